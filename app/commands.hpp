@@ -1,0 +1,7 @@
+#pragma once
+// One function per subcommand, each defined in its own app/cmd_<name>.cpp.
+#include <CLI/CLI.hpp>
+
+namespace isocurate::cli {
+// (commands are added here as their stages land)
+}  // namespace isocurate::cli

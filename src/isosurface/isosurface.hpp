@@ -1,0 +1,76 @@
+#pragma once
+// Stage "isosurface": marching tetrahedra on the Freudenthal subdivision (DESIGN.md §3), the
+// indexed triangle Mesh, and its topology report.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "common/geometry.hpp"
+#include "common/progress.hpp"
+#include "volume/volume.hpp"
+
+namespace isocurate {
+
+/// An indexed triangle mesh. Triangles are counter-clockwise seen from outside: for an
+/// isosurface the normal cross(b-a, c-a) points from {f >= iso} towards {f < iso}.
+struct Mesh {
+  std::vector<Vec3> vertices;
+  std::vector<std::array<int, 3>> triangles;
+};
+
+struct IsosurfaceOptions {
+  /// Use effectiveIsovalue(volume, iso) (default) so no vertex lands on a grid vertex.
+  bool nudgeIsovalue = true;
+  ProgressFn progress;
+};
+
+/// Marching tetrahedra on the 6-tetrahedra Freudenthal split of every grid cube. Vertices are
+/// welded (one per crossed grid edge), triangles consistently oriented outward. Pass a padded
+/// volume (padVolume) for closed surfaces. Deterministic; parallel over slabs.
+Mesh extractIsosurface(const Volume& volume, double iso, const IsosurfaceOptions& opt = {});
+
+/// Connected components through shared edges. label[t] for each triangle, components numbered
+/// from 0 by decreasing triangle count (ties: smallest first triangle).
+std::vector<int> triangleComponents(const Mesh& mesh);
+
+/// The sub-mesh of the triangles with component label `component` (vertices renumbered).
+Mesh extractComponent(const Mesh& mesh, const std::vector<int>& labels, int component);
+
+/// The component whose enclosed solid contains `point` most tightly (smallest enclosed volume
+/// containing it), or whose surface is nearest the point when none contains it.
+int componentNearPoint(const Mesh& mesh, const std::vector<int>& labels, Vec3 point);
+
+struct ComponentTopology {
+  int vertices = 0, triangles = 0, edges = 0;
+  int euler = 0;
+  int genus = 0;   // (2 - χ) / 2 for a closed orientable component
+  double area = 0;
+  double volume = 0;  // signed (divergence theorem): positive when oriented outward
+  bool closed = false;  // no boundary edges, no non-manifold edges
+};
+
+struct MeshTopology {
+  int vertices = 0, triangles = 0, edges = 0;
+  int boundaryEdges = 0;      // edges with one triangle
+  int nonManifoldEdges = 0;   // edges with three or more triangles
+  int nonManifoldVertices = 0;  // vertices whose triangle fan is not a single disk
+  int inconsistentEdges = 0;  // manifold edges used twice in the same direction
+  int degenerateTriangles = 0;  // repeated vertex index
+  int euler = 0;
+  double area = 0, volume = 0;
+  std::vector<ComponentTopology> components;  // in triangleComponents order
+  int totalGenus() const {
+    int g = 0;
+    for (const auto& c : components) g += c.genus;
+    return g;
+  }
+  bool closedManifold() const {
+    return boundaryEdges == 0 && nonManifoldEdges == 0 && nonManifoldVertices == 0 &&
+           inconsistentEdges == 0 && degenerateTriangles == 0;
+  }
+};
+
+MeshTopology analyzeMesh(const Mesh& mesh);
+
+}  // namespace isocurate

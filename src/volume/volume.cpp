@@ -1,0 +1,110 @@
+#include "volume/volume.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace isocurate {
+
+Volume makeVolume(std::array<int, 3> dims, Vec3 spacing, Vec3 origin, float fill) {
+  if (dims[0] <= 0 || dims[1] <= 0 || dims[2] <= 0)
+    throw std::invalid_argument("makeVolume: dimensions must be positive");
+  Volume v;
+  v.dims = dims;
+  v.origin = origin;
+  v.axes = Mat3::diagonal(spacing);
+  v.values.assign(v.size(), fill);
+  return v;
+}
+
+ValueStats computeStats(const Volume& v) {
+  ValueStats s;
+  s.min = INFINITY;
+  s.max = -INFINITY;
+  double sum = 0, sum2 = 0;
+  std::size_t n = 0;
+  for (float f : v.values) {
+    if (!std::isfinite(f)) {
+      ++s.nonFinite;
+      continue;
+    }
+    s.min = std::min(s.min, double(f));
+    s.max = std::max(s.max, double(f));
+    sum += f;
+    ++n;
+  }
+  if (n == 0) return ValueStats{0, 0, 0, 0, s.nonFinite};
+  s.mean = sum / double(n);
+  for (float f : v.values)
+    if (std::isfinite(f)) sum2 += (f - s.mean) * (f - s.mean);
+  s.rms = std::sqrt(sum2 / double(n));
+  return s;
+}
+
+Volume padVolume(const Volume& v, std::optional<float> padValue) {
+  float pad;
+  if (padValue) {
+    pad = *padValue;
+  } else {
+    const ValueStats s = computeStats(v);
+    pad = float(s.min - std::max(1.0, s.max - s.min));
+  }
+  Volume p;
+  p.dims = {v.dims[0] + 2, v.dims[1] + 2, v.dims[2] + 2};
+  p.axes = v.axes;
+  p.origin = v.origin - v.axes * Vec3{1, 1, 1};
+  p.values.assign(p.size(), pad);
+  for (int k = 0; k < v.dims[2]; ++k)
+    for (int j = 0; j < v.dims[1]; ++j)
+      std::copy_n(&v.values[v.index(0, j, k)], v.dims[0], &p.values[p.index(1, j + 1, k + 1)]);
+  return p;
+}
+
+double effectiveIsovalue(const Volume& v, double iso) {
+  const float fiso = float(iso);
+  if (double(fiso) != iso) return iso;  // not representable: no float sample can equal it
+  bool hit = false;
+  double below = -INFINITY;
+  for (float f : v.values) {
+    if (f == fiso) hit = true;
+    else if (f < fiso && f > below) below = f;
+  }
+  if (!hit) return iso;
+  if (!std::isfinite(below)) return iso - 1.0;  // every sample >= iso: any lower value works
+  return 0.5 * (below + iso);
+}
+
+Interpolant::Interpolant(const Volume& v) : volume_(&v), inverseAxes_(inverse(v.axes)) {
+  if (v.dims[0] < 2 || v.dims[1] < 2 || v.dims[2] < 2)
+    throw std::invalid_argument("Interpolant: the grid needs at least 2 samples per axis");
+}
+
+double Interpolant::operator()(Vec3 world) const { return atGrid(toGrid(world)); }
+
+double Interpolant::atGrid(Vec3 g) const {
+  const Volume& v = *volume_;
+  int base[3];
+  double u[3];
+  for (int a = 0; a < 3; ++a) {
+    if (!(g[a] >= 0.0 && g[a] <= double(v.dims[a] - 1))) return -INFINITY;
+    base[a] = std::min(int(g[a]), v.dims[a] - 2);
+    u[a] = g[a] - base[a];
+  }
+  // Order the axes by decreasing local coordinate: that picks the Freudenthal tetrahedron.
+  int order[3] = {0, 1, 2};
+  if (u[order[0]] < u[order[1]]) std::swap(order[0], order[1]);
+  if (u[order[1]] < u[order[2]]) std::swap(order[1], order[2]);
+  if (u[order[0]] < u[order[1]]) std::swap(order[0], order[1]);
+  int c[3] = {base[0], base[1], base[2]};
+  double prev = v.at(c[0], c[1], c[2]);
+  double value = prev;
+  for (int s = 0; s < 3; ++s) {
+    ++c[order[s]];
+    const double next = v.at(c[0], c[1], c[2]);
+    value += (next - prev) * u[order[s]];
+    prev = next;
+  }
+  return value;
+}
+
+}  // namespace isocurate
