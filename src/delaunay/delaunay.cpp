@@ -1,0 +1,98 @@
+// Del(P), labels, Σ_P and the refinement loop of DESIGN.md §4.
+#include "delaunay/delaunay.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "delaunay/detail_cgal.hpp"
+
+namespace isocurate {
+namespace detail {
+
+/// Inserts the points (spatially sorted by CGAL's range insertion); vertex info = point index.
+void insertPoints(Delaunay& dt, const std::vector<Vec3>& points, int firstIndex) {
+  std::vector<std::pair<Point, int>> batch;
+  batch.reserve(points.size() - firstIndex);
+  for (int i = firstIndex; i < int(points.size()); ++i) batch.emplace_back(detail::toPoint(points[i]), i);
+  dt.insert(batch.begin(), batch.end());
+}
+
+Tetrahedralization exportTriangulation(Delaunay& dt, const std::vector<Vec3>& points) {
+  Tetrahedralization t;
+  t.points = points;
+  int n = 0;
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) c->info() = n++;
+  t.cells.resize(n);
+  t.neighbors.resize(n);
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
+    const int id = c->info();
+    for (int i = 0; i < 4; ++i) {
+      const auto v = c->vertex(i);
+      t.cells[id][i] = dt.is_infinite(v) ? Tetrahedralization::kInfinite : v->info();
+      t.neighbors[id][i] = c->neighbor(i)->info();
+    }
+  }
+  return t;
+}
+
+}  // namespace detail
+
+using detail::Delaunay;
+
+Vec3 circumcenter(const Tetrahedralization& t, int c) {
+  const auto& v = t.cells[c];
+  return detail::toVec(CGAL::circumcenter(detail::toPoint(t.points[v[0]]), detail::toPoint(t.points[v[1]]),
+                                          detail::toPoint(t.points[v[2]]), detail::toPoint(t.points[v[3]])));
+}
+
+std::vector<std::uint8_t> labelCells(const Tetrahedralization& t, const Volume& padded, double iso) {
+  const Interpolant f(padded);
+  std::vector<std::uint8_t> inside(t.cells.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 4096), [&](const tbb::blocked_range<int>& r) {
+    for (int c = r.begin(); c != r.end(); ++c)
+      if (!t.isInfinite(c)) inside[c] = f(circumcenter(t, c)) >= iso ? 1 : 0;
+  });
+  return inside;
+}
+
+void extractRestrictedSurface(RestrictedDelaunay& rd) {
+  const Tetrahedralization& t = rd.del;
+  rd.facets.clear();
+  for (int c = 0; c < t.cellCount(); ++c) {
+    if (!rd.inside[c]) continue;
+    for (int i = 0; i < 4; ++i)
+      if (!rd.inside[t.neighbors[c][i]]) rd.facets.push_back({c, i});
+  }
+  rd.surface = Mesh{};
+  rd.surfaceSample.clear();
+  std::vector<int> compact(t.points.size(), -1);
+  rd.surface.triangles.reserve(rd.facets.size());
+  for (const RestrictedFacet& f : rd.facets) {
+    std::array<int, 3> tri;
+    for (int j = 0; j < 3; ++j) {
+      const int p = t.cells[f.cell][kOutwardFacet[f.facet][j]];
+      if (compact[p] < 0) {
+        compact[p] = int(rd.surfaceSample.size());
+        rd.surfaceSample.push_back(p);
+        rd.surface.vertices.push_back(t.points[p]);
+      }
+      tri[j] = compact[p];
+    }
+    rd.surface.triangles.push_back(tri);
+  }
+}
+
+RestrictedDelaunay triangulateAndLabel(const Volume& padded, double iso, std::vector<Vec3> points) {
+  Delaunay dt;
+  detail::insertPoints(dt, points, 0);
+  RestrictedDelaunay rd;
+  rd.isovalue = iso;
+  rd.del = detail::exportTriangulation(dt, points);
+  rd.inside = labelCells(rd.del, padded, iso);
+  extractRestrictedSurface(rd);
+  return rd;
+}
+
+}  // namespace isocurate

@@ -1,0 +1,111 @@
+#pragma once
+// Stage "delaunay": samples P on the level set Σ, Del(P) with inside/outside cell labels, and the
+// restricted Delaunay surface Σ_P (DESIGN.md §4, paper §3.1). Output is a plain value type: the
+// triangulation's combinatorics and labels, so later stages never touch CGAL handles.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/geometry.hpp"
+#include "common/progress.hpp"
+#include "isosurface/isosurface.hpp"
+#include "volume/volume.hpp"
+
+namespace isocurate {
+
+/// Del(P) as arrays. The triangulation covers the 3-sphere: CGAL's infinite vertex is the
+/// vertex kInfinite, and the cells incident to it (one per convex-hull facet) are the
+/// "infinite cells". Cells are positively oriented (orientation(v0,v1,v2,v3) > 0 for finite
+/// cells); neighbors[c][i] is the cell across the facet opposite vertex i.
+struct Tetrahedralization {
+  static constexpr int kInfinite = -1;
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 4>> cells;
+  std::vector<std::array<int, 4>> neighbors;
+
+  bool isInfinite(int c) const {
+    const auto& v = cells[c];
+    return v[0] < 0 || v[1] < 0 || v[2] < 0 || v[3] < 0;
+  }
+  int cellCount() const { return int(cells.size()); }
+  /// Index of `cell` among the neighbours of neighbors[c][i] (the mirror facet).
+  int mirrorIndex(int c, int i) const {
+    const int n = neighbors[c][i];
+    for (int j = 0; j < 4; ++j)
+      if (neighbors[n][j] == c) return j;
+    return -1;
+  }
+};
+
+/// Vertices of the facet opposite vertex i of a cell, ordered so that the normal by the
+/// right-hand rule points out of the cell (away from vertex i).
+constexpr std::array<std::array<int, 3>, 4> kOutwardFacet{{{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}}};
+
+/// A triangle of Σ_P: the facet `facet` (opposite that vertex) of the inside cell `cell`.
+struct RestrictedFacet {
+  int cell = -1;
+  int facet = -1;
+};
+
+struct SamplingOptions {
+  /// Feature-sensitive decimation of the marching-tetrahedra vertices before triangulation
+  /// (see sampling.cpp): a vertex is dropped when a kept vertex lies within
+  /// `decimation` × local size. 0 keeps every vertex.
+  double decimation = 0.0;
+  /// Refinement criterion (a): a restricted facet whose surface Delaunay ball radius exceeds
+  /// `sizeBound` voxels gets its Voronoi-edge/Σ crossing inserted.
+  double sizeBound = 2.0;
+  /// Refinement passes before giving up (the result then reports failure).
+  int maxRounds = 10;
+  ProgressFn progress;
+};
+
+/// What refinement did and whether Σ_P is what it must be.
+struct SamplingReport {
+  int initialSamples = 0;       // after decimation
+  int isosurfaceVertices = 0;   // marching-tetrahedra vertices offered
+  int insertedPoints = 0;       // by refinement, all rounds
+  int rounds = 0;
+  bool closedManifold = false;  // Σ_P: every edge in 2 triangles, every vertex a single disk
+  bool topologyMatches = false; // Σ_P's components and χ equal the isosurface's
+  int components = 0, euler = 0;            // of Σ_P
+  int targetComponents = 0, targetEuler = 0;  // of the isosurface
+  int badEdges = 0, badVertices = 0;        // non-manifold edges / vertices left
+  std::string failure;  // empty on success, else why the guard failed
+  bool ok() const { return closedManifold && topologyMatches; }
+};
+
+struct RestrictedDelaunay {
+  Tetrahedralization del;
+  std::vector<std::uint8_t> inside;  // per cell: interpolant at the circumcenter >= iso
+  std::vector<RestrictedFacet> facets;  // Σ_P
+  Mesh surface;  // Σ_P (outward orientation): triangle t is facets[t]; vertices compacted
+  std::vector<int> surfaceSample;  // surface vertex -> index into del.points
+  double isovalue = 0;
+  SamplingReport report;
+};
+
+/// Samples the level set {f = iso} of `padded` starting from the vertices of `isosurface` (its
+/// marching-tetrahedra surface), triangulates, labels and refines until Σ_P is a closed
+/// 2-manifold with the isosurface's components and Euler characteristic, or maxRounds pass.
+/// Never silently wrong: check report.ok().
+RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, const Mesh& isosurface,
+                                           const SamplingOptions& opt = {});
+
+/// The labelled triangulation of exactly these points (no sampling, no refinement): for tests
+/// and for re-labelling after curation.
+RestrictedDelaunay triangulateAndLabel(const Volume& padded, double iso, std::vector<Vec3> points);
+
+/// Circumcenter of finite cell c (floating point; used for labels and attributes, never for
+/// combinatorial decisions, which go through exact predicates).
+Vec3 circumcenter(const Tetrahedralization& t, int c);
+
+/// Inside/outside label of every cell: interpolant at the circumcenter >= iso; infinite cells
+/// and circumcenters outside the grid are outside (DESIGN.md §4).
+std::vector<std::uint8_t> labelCells(const Tetrahedralization& t, const Volume& padded, double iso);
+
+/// Σ_P from the cell labels (re-run after labels change, e.g. by curation).
+void extractRestrictedSurface(RestrictedDelaunay& rd);
+
+}  // namespace isocurate

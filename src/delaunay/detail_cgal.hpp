@@ -1,0 +1,29 @@
+#pragma once
+// CGAL types of the delaunay stage (internal). Epick: exact predicates, inexact constructions.
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include "common/geometry.hpp"
+#include "delaunay/delaunay.hpp"
+
+namespace isocurate::detail {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<int, Kernel>;
+using CellBase =
+    CGAL::Triangulation_cell_base_with_info_3<int, Kernel, CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
+using Tds = CGAL::Triangulation_data_structure_3<VertexBase, CellBase>;
+using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, Tds>;
+
+/// Inserts points[firstIndex..] (spatially sorted by CGAL's range insertion); info = index.
+void insertPoints(Delaunay& dt, const std::vector<Vec3>& points, int firstIndex);
+/// The triangulation as arrays; sets every cell's info to its index.
+Tetrahedralization exportTriangulation(Delaunay& dt, const std::vector<Vec3>& points);
+
+inline Point toPoint(const Vec3& v) { return Point(v.x, v.y, v.z); }
+inline Vec3 toVec(const Point& p) { return Vec3{p.x(), p.y(), p.z()}; }
+
+}  // namespace isocurate::detail

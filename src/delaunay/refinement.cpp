@@ -1,0 +1,74 @@
+// The refinement loop of DESIGN.md §4: insert Voronoi-edge/Σ crossings until Σ_P is a closed
+// 2-manifold with the isosurface's components and Euler characteristic.
+#include <algorithm>
+
+#include "delaunay/delaunay.hpp"
+#include "delaunay/detail_cgal.hpp"
+#include "delaunay/detail_sampling.hpp"
+
+namespace isocurate {
+
+using detail::Delaunay;
+
+RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, const Mesh& isosurface,
+                                           const SamplingOptions& opt) {
+  const MeshTopology target = analyzeMesh(isosurface);
+  const double voxel = std::min({padded.spacing().x, padded.spacing().y, padded.spacing().z});
+  std::vector<Vec3> points = detail::initialSamples(isosurface, opt.decimation, voxel);
+
+  RestrictedDelaunay rd;
+  rd.isovalue = iso;
+  SamplingReport& rep = rd.report;
+  rep.isosurfaceVertices = int(isosurface.vertices.size());
+  rep.initialSamples = int(points.size());
+  rep.targetComponents = int(target.components.size());
+  rep.targetEuler = target.euler;
+
+  Delaunay dt;
+  report(opt.progress, "Delaunay triangulation", 0.0);
+  detail::insertPoints(dt, points, 0);
+  double sizeBound = opt.sizeBound * voxel;
+  for (int round = 0;; ++round) {
+    rd.del = detail::exportTriangulation(dt, points);
+    rd.inside = labelCells(rd.del, padded, iso);
+    extractRestrictedSurface(rd);
+    const detail::ManifoldCheck check = detail::checkManifold(rd);
+    const MeshTopology topo = analyzeMesh(rd.surface);
+    rep.closedManifold = check.badEdges == 0 && check.badVertices == 0 && topo.closedManifold();
+    rep.badEdges = check.badEdges;
+    rep.badVertices = check.badVertices;
+    rep.components = int(topo.components.size());
+    rep.euler = topo.euler;
+    rep.topologyMatches = rep.components == rep.targetComponents && rep.euler == rep.targetEuler;
+    rep.rounds = round;
+    report(opt.progress, "Delaunay refinement", std::min(1.0, double(round) / opt.maxRounds));
+    if (rep.ok() || round >= opt.maxRounds) break;
+    // A manifold of the wrong topology means the samples are too sparse somewhere the checks
+    // cannot point at: tighten the size bound (DESIGN.md §4, decimated samples).
+    if (rep.closedManifold) sizeBound *= 0.5;
+    std::vector<Vec3> added = detail::refinementPoints(rd, padded, iso, check, sizeBound, voxel);
+    while (added.empty() && rep.closedManifold && sizeBound > 0.05 * voxel) {
+      sizeBound *= 0.5;
+      added = detail::refinementPoints(rd, padded, iso, check, sizeBound, voxel);
+    }
+    if (added.empty()) break;
+    const int first = int(points.size());
+    points.insert(points.end(), added.begin(), added.end());
+    rep.insertedPoints += int(added.size());
+    detail::insertPoints(dt, points, first);
+  }
+  report(opt.progress, "Delaunay refinement", 1.0);
+  if (!rep.ok()) {
+    rep.failure = !rep.closedManifold
+                      ? "restricted Delaunay surface is not a closed 2-manifold (" +
+                            std::to_string(rep.badEdges) + " bad edges, " + std::to_string(rep.badVertices) +
+                            " bad vertices) after " + std::to_string(rep.rounds) + " refinement rounds"
+                      : "restricted Delaunay surface has " + std::to_string(rep.components) +
+                            " components and Euler characteristic " + std::to_string(rep.euler) +
+                            ", the isosurface " + std::to_string(rep.targetComponents) + " and " +
+                            std::to_string(rep.targetEuler);
+  }
+  return rd;
+}
+
+}  // namespace isocurate

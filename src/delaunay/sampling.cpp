@@ -1,0 +1,212 @@
+// Initial samples, manifold check and refinement points of the delaunay stage (DESIGN.md §4).
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "delaunay/detail_cgal.hpp"
+#include "delaunay/detail_sampling.hpp"
+
+namespace isocurate::detail {
+namespace {
+
+/// Key of the cubic hash cell of side h holding p.
+struct CellKey {
+  std::int64_t x, y, z;
+  bool operator==(const CellKey&) const = default;
+};
+struct CellKeyHash {
+  std::size_t operator()(const CellKey& k) const {
+    return std::size_t(k.x * 73856093) ^ std::size_t(k.y * 19349663) ^ std::size_t(k.z * 83492791);
+  }
+};
+CellKey keyOf(Vec3 p, double h) {
+  return {std::int64_t(std::floor(p.x / h)), std::int64_t(std::floor(p.y / h)), std::int64_t(std::floor(p.z / h))};
+}
+
+/// Keeps points in order, dropping each one that lies within r of a point already kept.
+class PoissonFilter {
+ public:
+  explicit PoissonFilter(double r) : r_(r) {}
+  bool tryKeep(Vec3 p) {
+    const CellKey k = keyOf(p, r_);
+    for (std::int64_t dz = -1; dz <= 1; ++dz)
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+        for (std::int64_t dx = -1; dx <= 1; ++dx) {
+          auto it = grid_.find({k.x + dx, k.y + dy, k.z + dz});
+          if (it == grid_.end()) continue;
+          for (const Vec3& q : it->second)
+            if (squaredNorm(p - q) < r_ * r_) return false;
+        }
+    grid_[k].push_back(p);
+    return true;
+  }
+
+ private:
+  double r_;
+  std::unordered_map<CellKey, std::vector<Vec3>, CellKeyHash> grid_;
+};
+
+/// Points where the segment a-b crosses {f = iso}, located by sampling then bisection.
+std::vector<Vec3> segmentCrossings(const Interpolant& f, double iso, Vec3 a, Vec3 b, double step) {
+  std::vector<Vec3> out;
+  const double len = distance(a, b);
+  const int n = std::clamp(int(std::ceil(len / step)), 1, 20000);
+  Vec3 prev = a;
+  bool prevIn = f(a) >= iso;
+  for (int s = 1; s <= n; ++s) {
+    const Vec3 cur = a + (b - a) * (double(s) / n);
+    const bool curIn = f(cur) >= iso;
+    if (curIn != prevIn) {
+      Vec3 lo = prev, hi = cur;  // lo has prevIn's side
+      for (int it = 0; it < 40; ++it) {
+        const Vec3 mid = (lo + hi) * 0.5;
+        ((f(mid) >= iso) == prevIn ? lo : hi) = mid;
+      }
+      out.push_back((lo + hi) * 0.5);
+    }
+    prev = cur;
+    prevIn = curIn;
+  }
+  return out;
+}
+
+/// Clips the segment a-b to the grid's box (outside it every point is outside Σ).
+std::pair<Vec3, Vec3> clipToGrid(const Interpolant& f, const Volume& v, Vec3 a, Vec3 b) {
+  const Vec3 ga = f.toGrid(a), gb = f.toGrid(b);
+  double t0 = 0, t1 = 1;
+  for (int k = 0; k < 3; ++k) {
+    const double d = gb[k] - ga[k], hi = v.dims[k] - 1;
+    if (std::abs(d) < 1e-300) {
+      if (ga[k] < 0 || ga[k] > hi) return {a, a};
+      continue;
+    }
+    double s0 = (0 - ga[k]) / d, s1 = (hi - ga[k]) / d;
+    if (s0 > s1) std::swap(s0, s1);
+    t0 = std::max(t0, s0);
+    t1 = std::min(t1, s1);
+  }
+  if (t1 <= t0) return {a, a};
+  return {a + (b - a) * t0, a + (b - a) * t1};
+}
+
+}  // namespace
+
+std::vector<Vec3> initialSamples(const Mesh& isosurface, double decimation, double voxel) {
+  // Merge near-duplicates first: marching-tetrahedra vertices on different grid edges can
+  // nearly coincide next to a grid vertex whose value is just above the isovalue.
+  PoissonFilter dedupe(1e-3 * voxel);
+  std::vector<Vec3> unique;
+  unique.reserve(isosurface.vertices.size());
+  for (const Vec3& p : isosurface.vertices)
+    if (dedupe.tryKeep(p)) unique.push_back(p);
+  if (decimation <= 0) return unique;
+  PoissonFilter sparse(decimation * voxel);
+  std::vector<Vec3> kept;
+  for (const Vec3& p : unique)
+    if (sparse.tryKeep(p)) kept.push_back(p);
+  return kept;
+}
+
+ManifoldCheck checkManifold(const RestrictedDelaunay& rd) {
+  const Mesh& m = rd.surface;
+  ManifoldCheck check;
+  check.badPoint.assign(rd.del.points.size(), 0);
+  std::vector<std::uint8_t> badSurfaceVertex(m.vertices.size(), 0);
+  // Edges: every edge of Σ_P in exactly two triangles.
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(3 * m.triangles.size());
+  for (const auto& t : m.triangles)
+    for (int j = 0; j < 3; ++j) edges.emplace_back(std::minmax(t[j], t[(j + 1) % 3]));
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    if (j - i != 2) {
+      ++check.badEdges;
+      badSurfaceVertex[edges[i].first] = badSurfaceVertex[edges[i].second] = 1;
+    }
+    i = j;
+  }
+  // Vertices: the link of every vertex is one cycle (its triangles form one disk).
+  std::vector<int> start(m.vertices.size() + 1, 0);
+  for (const auto& t : m.triangles)
+    for (int v : t) ++start[v + 1];
+  for (std::size_t v = 0; v < m.vertices.size(); ++v) start[v + 1] += start[v];
+  std::vector<int> fill(start.begin(), start.end() - 1), incident(start.back());
+  for (int t = 0; t < int(m.triangles.size()); ++t)
+    for (int v : m.triangles[t]) incident[fill[v]++] = t;
+  for (std::size_t v = 0; v < m.vertices.size(); ++v) {
+    // Link edges (a -> b) in the triangles' orientation; a disk's link is one directed cycle.
+    std::unordered_map<int, int> next;
+    bool ok = true;
+    for (int k = start[v]; k < start[v + 1] && ok; ++k) {
+      const auto& t = m.triangles[incident[k]];
+      const int j = t[0] == int(v) ? 0 : (t[1] == int(v) ? 1 : 2);
+      ok = next.emplace(t[(j + 1) % 3], t[(j + 2) % 3]).second;
+    }
+    if (ok && !next.empty()) {
+      int steps = 0, cur = next.begin()->first;
+      do {
+        auto it = next.find(cur);
+        if (it == next.end()) {
+          ok = false;
+          break;
+        }
+        cur = it->second;
+        ++steps;
+      } while (cur != next.begin()->first && steps <= int(next.size()));
+      ok = ok && steps == int(next.size());
+    }
+    if (!ok) badSurfaceVertex[v] = 1;
+  }
+  for (std::size_t v = 0; v < m.vertices.size(); ++v)
+    if (badSurfaceVertex[v]) {
+      ++check.badVertices;
+      check.badPoint[rd.surfaceSample[v]] = 1;
+    }
+  return check;
+}
+
+std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, const Volume& padded, double iso,
+                                   const ManifoldCheck& check, double sizeBound, double voxel) {
+  const Tetrahedralization& t = rd.del;
+  const Interpolant f(padded);
+  const Vec3 boxDiagonal = padded.axes * Vec3{double(padded.dims[0]), double(padded.dims[1]), double(padded.dims[2])};
+  const double rayLength = 2.0 * norm(boxDiagonal);
+  std::vector<std::optional<Vec3>> candidate(rd.facets.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rd.facets.size(), 256), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      const RestrictedFacet& rf = rd.facets[k];
+      const auto& cv = t.cells[rf.cell];
+      const Vec3 p0 = t.points[cv[kOutwardFacet[rf.facet][0]]], p1 = t.points[cv[kOutwardFacet[rf.facet][1]]],
+                 p2 = t.points[cv[kOutwardFacet[rf.facet][2]]];
+      const Vec3 a = circumcenter(t, rf.cell);
+      const int n = t.neighbors[rf.cell][rf.facet];
+      const Vec3 b = t.isInfinite(n) ? a + normalized(cross(p1 - p0, p2 - p0)) * rayLength : circumcenter(t, n);
+      const auto [ca, cb] = clipToGrid(f, padded, a, b);
+      const std::vector<Vec3> xs = segmentCrossings(f, iso, ca, cb, 0.25 * voxel);
+      if (xs.empty()) continue;
+      const Vec3 cf = toVec(CGAL::circumcenter(toPoint(p0), toPoint(p1), toPoint(p2)));
+      Vec3 x = xs.front();
+      for (const Vec3& y : xs)
+        if (squaredNorm(y - cf) < squaredNorm(x - cf)) x = y;
+      const bool tooBig = distance(x, p0) > sizeBound;
+      const bool nonManifold = check.badPoint[cv[kOutwardFacet[rf.facet][0]]] ||
+                               check.badPoint[cv[kOutwardFacet[rf.facet][1]]] ||
+                               check.badPoint[cv[kOutwardFacet[rf.facet][2]]];
+      if (tooBig || nonManifold) candidate[k] = x;
+    }
+  });
+  // Several facets around one bad vertex propose nearly the same point: keep one per 0.25 voxel.
+  PoissonFilter spread(0.25 * voxel);
+  std::vector<Vec3> out;
+  for (const auto& c : candidate)
+    if (c && spread.tryKeep(*c)) out.push_back(*c);
+  return out;
+}
+
+}  // namespace isocurate::detail

@@ -1,0 +1,253 @@
+// Critical points of h_P, the discrete flow and its basins (paper §2.3, §3.2; DESIGN.md §5–§6).
+#include "flow/flow.hpp"
+
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "delaunay/detail_cgal.hpp"
+#include "flow/detail_manifolds.hpp"
+
+namespace isocurate {
+namespace {
+
+using detail::Kernel;
+using detail::toPoint;
+
+/// Bit i set: the circumcenter of the cell lies strictly beyond the facet opposite vertex i.
+std::vector<std::uint8_t> beyondFacets(const Tetrahedralization& t) {
+  std::vector<std::uint8_t> beyond(t.cells.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 4096), [&](const tbb::blocked_range<int>& r) {
+    const auto side = Kernel().side_of_bounded_sphere_3_object();
+    for (int c = r.begin(); c != r.end(); ++c) {
+      if (t.isInfinite(c)) continue;
+      const auto& v = t.cells[c];
+      std::uint8_t bits = 0;
+      for (int i = 0; i < 4; ++i) {
+        const auto& f = kOutwardFacet[i];
+        if (side(toPoint(t.points[v[f[0]]]), toPoint(t.points[v[f[1]]]), toPoint(t.points[v[f[2]]]),
+                 toPoint(t.points[v[i]])) == CGAL::ON_BOUNDED_SIDE)
+          bits |= std::uint8_t(1u << i);
+      }
+      beyond[c] = bits;
+    }
+  });
+  return beyond;
+}
+
+double squaredCircumradius(const Tetrahedralization& t, int c) {
+  if (t.isInfinite(c)) return std::numeric_limits<double>::infinity();
+  return squaredNorm(circumcenter(t, c) - t.points[t.cells[c][0]]);
+}
+
+/// Signed distance of x beyond the plane of facet i of cell c (positive: outside the cell), and
+/// whether the projection of x onto that plane falls inside the facet triangle.
+std::pair<double, bool> beyondFacet(const Tetrahedralization& t, int c, int i, Vec3 x) {
+  const auto& v = t.cells[c];
+  const Vec3 a = t.points[v[kOutwardFacet[i][0]]], b = t.points[v[kOutwardFacet[i][1]]],
+             d = t.points[v[kOutwardFacet[i][2]]];
+  const Vec3 n = normalized(cross(b - a, d - a));
+  const double dist = dot(x - a, n);
+  const Vec3 p = x - n * dist;
+  const bool in = dot(cross(b - a, p - a), n) >= 0 && dot(cross(d - b, p - b), n) >= 0 &&
+                  dot(cross(a - d, p - d), n) >= 0;
+  return {dist, in};
+}
+
+/// The facet a cell flows across, given its beyond bits (see computeFlow for the rule).
+int chooseFlowFacet(const Tetrahedralization& t, int c, std::uint8_t bits) {
+  int count = 0, only = -1;
+  for (int i = 0; i < 4; ++i)
+    if (bits >> i & 1) ++count, only = i;
+  if (count <= 1) return only;
+  const Vec3 x = circumcenter(t, c);
+  int best = -1, driverFacet = -1, drivers = 0;
+  double bestDist = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 4; ++i) {
+    if (!(bits >> i & 1)) continue;
+    const auto [dist, in] = beyondFacet(t, c, i, x);
+    if (in) ++drivers, driverFacet = i;
+    if (dist > bestDist) bestDist = dist, best = i;
+  }
+  return drivers == 1 ? driverFacet : best;
+}
+
+/// Redirects flows that cross Σ (see computeFlow). Returns the new target, -1 for a cut maximum.
+int cutTarget(const Tetrahedralization& t, const std::vector<std::uint8_t>& inside, int c,
+              const std::vector<double>& r2) {
+  int best = -1;
+  double bestR2 = r2[c];
+  for (int i = 0; i < 4; ++i) {
+    const int n = t.neighbors[c][i];
+    if (inside[n] != inside[c]) continue;
+    if (r2[n] > bestR2) bestR2 = r2[n], best = n;
+  }
+  return best;
+}
+
+/// Follows flowTo to the maxima; returns per cell the index of its maximum cell (or -2 for
+/// m∞). Cycles (impossible when the circumradius grows strictly) are broken at their first
+/// cell, which becomes a maximum, and counted.
+std::vector<int> followFlow(const Tetrahedralization& t, std::vector<int>& flowTo, int& brokenCycles) {
+  const int n = t.cellCount();
+  constexpr int kUnknown = -3, kOnPath = -4, kInfinity = -2;
+  std::vector<int> end(n, kUnknown);
+  std::vector<int> path;
+  for (int c0 = 0; c0 < n; ++c0) {
+    if (end[c0] != kUnknown) continue;
+    path.clear();
+    int c = c0;
+    int result;
+    for (;;) {
+      if (end[c] >= 0 || end[c] == kInfinity) {
+        result = end[c];
+        break;
+      }
+      if (end[c] == kOnPath) {  // cycle: make c a maximum
+        ++brokenCycles;
+        flowTo[c] = -1;
+        result = c;
+        break;
+      }
+      if (t.isInfinite(c)) {
+        result = kInfinity;
+        end[c] = kInfinity;
+        break;
+      }
+      if (flowTo[c] < 0) {
+        result = c;
+        break;
+      }
+      end[c] = kOnPath;
+      path.push_back(c);
+      c = flowTo[c];
+    }
+    if (end[c] == kUnknown || end[c] == kOnPath) end[c] = result;
+    for (int p : path) end[p] = result;
+  }
+  return end;
+}
+
+bool triangleContainsCircumcenter(const Tetrahedralization& t, const std::array<int, 3>& v) {
+  const auto side = Kernel().side_of_bounded_sphere_3_object();
+  for (int j = 0; j < 3; ++j)
+    if (side(toPoint(t.points[v[(j + 1) % 3]]), toPoint(t.points[v[(j + 2) % 3]]), toPoint(t.points[v[j]])) ==
+        CGAL::ON_BOUNDED_SIDE)
+      return false;
+  return true;
+}
+
+Location locationOf(bool insideA, bool insideB) {
+  if (insideA && insideB) return Location::Interior;
+  if (!insideA && !insideB) return Location::Exterior;
+  return Location::Straddling;
+}
+
+std::vector<IndexTwoSaddle> findIndexTwoSaddles(const RestrictedDelaunay& rd,
+                                                const std::vector<std::uint8_t>& beyond) {
+  const Tetrahedralization& t = rd.del;
+  std::vector<std::vector<IndexTwoSaddle>> perBlock((t.cellCount() + 4095) / 4096);
+  tbb::parallel_for(0, int(perBlock.size()), [&](int b) {
+    for (int c = b * 4096; c < std::min(t.cellCount(), (b + 1) * 4096); ++c) {
+      if (t.isInfinite(c)) continue;
+      for (int i = 0; i < 4; ++i) {
+        const int n = t.neighbors[c][i];
+        if (!t.isInfinite(n) && n < c) continue;  // each triangle once, from its lower finite cell
+        if (beyond[c] >> i & 1) continue;
+        const int j = t.mirrorIndex(c, i);
+        if (!t.isInfinite(n) && (beyond[n] >> j & 1)) continue;
+        IndexTwoSaddle s;
+        s.cell = c;
+        s.facet = i;
+        for (int k = 0; k < 3; ++k) s.vertices[k] = t.cells[c][kOutwardFacet[i][k]];
+        if (!triangleContainsCircumcenter(t, s.vertices)) continue;
+        const auto& p = s.vertices;
+        s.position = detail::toVec(CGAL::circumcenter(toPoint(t.points[p[0]]), toPoint(t.points[p[1]]),
+                                                      toPoint(t.points[p[2]])));
+        s.h = distance(s.position, t.points[p[0]]);
+        s.location = locationOf(rd.inside[c], rd.inside[n]);
+        perBlock[b].push_back(s);
+      }
+    }
+  });
+  std::vector<IndexTwoSaddle> all;
+  for (auto& v : perBlock) all.insert(all.end(), v.begin(), v.end());
+  return all;
+}
+
+}  // namespace
+
+const char* locationName(Location l) {
+  switch (l) {
+    case Location::Interior: return "interior";
+    case Location::Exterior: return "exterior";
+    case Location::Straddling: return "straddling";
+  }
+  return "?";
+}
+
+
+FlowComplex computeFlow(const RestrictedDelaunay& rd, const FlowOptions& opt) {
+  const Tetrahedralization& t = rd.del;
+  const int n = t.cellCount();
+  FlowComplex fc;
+  fc.minima = int(t.points.size());
+  const std::vector<std::uint8_t> beyond = beyondFacets(t);
+  std::vector<double> r2(n);
+  tbb::parallel_for(0, n, [&](int c) { r2[c] = squaredCircumradius(t, c); });
+
+  fc.flowTo.assign(n, -1);
+  for (int c = 0; c < n; ++c) {
+    if (t.isInfinite(c)) continue;
+    const int bits = std::popcount(unsigned(beyond[c]));
+    if (bits == 2) ++fc.stats.twoFacetCells;
+    if (bits == 3) ++fc.stats.threeFacetCells;
+    const int f = chooseFlowFacet(t, c, beyond[c]);
+    if (f < 0) continue;
+    int target = t.neighbors[c][f];
+    if (opt.cutAtSurface && rd.inside[target] != rd.inside[c]) {
+      (rd.inside[c] ? fc.stats.cutInsideToOutside : fc.stats.cutOutsideToInside)++;
+      target = cutTarget(t, rd.inside, c, r2);
+      if (target < 0) ++fc.stats.cutMaxima;
+    }
+    if (target >= 0 && !(r2[target] > r2[c])) ++fc.stats.equalRadiusSteps;
+    fc.flowTo[c] = target;
+  }
+
+  const std::vector<int> end = followFlow(t, fc.flowTo, fc.stats.brokenCycles);
+  // Maxima: m∞ first, then finite maxima in cell order (deterministic numbering).
+  fc.maxima.push_back(Maximum{-1, {}, std::numeric_limits<double>::infinity(), Location::Exterior, true, false});
+  std::vector<int> maxOfCell(n, -1);
+  for (int c = 0; c < n; ++c) {
+    if (t.isInfinite(c) || fc.flowTo[c] >= 0) continue;
+    Maximum m;
+    m.cell = c;
+    m.position = circumcenter(t, c);
+    m.h = std::sqrt(r2[c]);
+    m.location = rd.inside[c] ? Location::Interior : Location::Exterior;
+    m.cut = beyond[c] != 0;
+    maxOfCell[c] = int(fc.maxima.size());
+    fc.maxima.push_back(m);
+  }
+  fc.basin.resize(n);
+  for (int c = 0; c < n; ++c) fc.basin[c] = end[c] < 0 ? FlowComplex::kInfinityMaximum : maxOfCell[end[c]];
+
+  fc.saddles = findIndexTwoSaddles(rd, beyond);
+  for (int s = 0; s < int(fc.saddles.size()); ++s) {
+    IndexTwoSaddle& sd = fc.saddles[s];
+    sd.maxima = {fc.basin[sd.cell], fc.basin[t.neighbors[sd.cell][sd.facet]]};
+    for (int k = 0; k < (sd.maxima[0] == sd.maxima[1] ? 1 : 2); ++k) {
+      const int m = sd.maxima[k];
+      const bool red = fc.maxima[m].location == Location::Interior;
+      (red ? fc.graph.red : fc.graph.green).push_back({s, m});
+    }
+  }
+  if (opt.computePatches) computePatches(rd, fc);
+  if (opt.computeIndexOneSaddles) fc.indexOneSaddles = findIndexOneSaddles(rd);
+  return fc;
+}
+
+}  // namespace isocurate

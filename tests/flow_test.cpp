@@ -1,0 +1,146 @@
+// The flow complex of h_P against brute force in exact arithmetic, Morse relations, and the
+// known answers of DESIGN.md §5–§7 on sampled analytic surfaces.
+#include <gtest/gtest.h>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "delaunay/delaunay.hpp"
+#include "flow/flow.hpp"
+
+using namespace isocurate;
+using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+
+namespace {
+
+EK::Point_3 exact(Vec3 p) { return EK::Point_3(p.x, p.y, p.z); }
+
+/// A volume holding a field sampled from f over a box, for labels.
+template <class F>
+Volume sampleField(F f, Vec3 lo, Vec3 hi, double h) {
+  std::array<int, 3> dims;
+  for (int a = 0; a < 3; ++a) dims[a] = int(std::ceil((hi[a] - lo[a]) / h)) + 1;
+  Volume v = makeVolume(dims, {h, h, h}, lo);
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i < dims[0]; ++i) v.at(i, j, k) = float(f(v.position(i, j, k)));
+  return v;
+}
+
+std::vector<Vec3> randomPoints(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-10.0, 10.0);
+  std::vector<Vec3> p(n);
+  for (auto& x : p) x = {u(rng), u(rng), u(rng)};
+  return p;
+}
+
+RestrictedDelaunay triangulateRandom(int n, unsigned seed) {
+  const Volume v = padVolume(sampleField([](Vec3 p) { return 5.0 - norm(p); }, {-11, -11, -11}, {11, 11, 11}, 1.0));
+  return triangulateAndLabel(v, 0.0, randomPoints(n, seed));
+}
+
+std::set<std::array<int, 3>> sortedTriangle(std::array<int, 3> v, std::set<std::array<int, 3>>& s) {
+  std::sort(v.begin(), v.end());
+  s.insert(v);
+  return s;
+}
+
+}  // namespace
+
+TEST(FlowComplex, CriticalPointsMatchExactBruteForce) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const RestrictedDelaunay rd = triangulateRandom(400, seed);
+    const Tetrahedralization& t = rd.del;
+    FlowOptions raw;
+    raw.cutAtSurface = false;
+    const FlowComplex fc = computeFlow(rd, raw);
+
+    // Maxima: Voronoi vertices inside their dual tetrahedra (paper §2.3), exactly.
+    std::set<int> bruteMax, flowMax;
+    for (int c = 0; c < t.cellCount(); ++c) {
+      if (t.isInfinite(c)) continue;
+      const auto& v = t.cells[c];
+      const EK::Tetrahedron_3 tet(exact(t.points[v[0]]), exact(t.points[v[1]]), exact(t.points[v[2]]),
+                                  exact(t.points[v[3]]));
+      const EK::Point_3 cc = CGAL::circumcenter(tet[0], tet[1], tet[2], tet[3]);
+      if (tet.has_on_bounded_side(cc)) bruteMax.insert(c);
+    }
+    for (const Maximum& m : fc.maxima)
+      if (!m.atInfinity) flowMax.insert(m.cell);
+    EXPECT_EQ(bruteMax, flowMax) << "seed " << seed;
+
+    // Index-2 saddles: Voronoi edges crossing their dual triangles, exactly.
+    std::set<std::array<int, 3>> bruteSaddle, flowSaddle;
+    for (int c = 0; c < t.cellCount(); ++c) {
+      if (t.isInfinite(c)) continue;
+      for (int i = 0; i < 4; ++i) {
+        const int n = t.neighbors[c][i];
+        if (!t.isInfinite(n) && n < c) continue;
+        std::array<int, 3> tri;
+        for (int k = 0; k < 3; ++k) tri[k] = t.cells[c][kOutwardFacet[i][k]];
+        const EK::Triangle_3 T(exact(t.points[tri[0]]), exact(t.points[tri[1]]), exact(t.points[tri[2]]));
+        const auto& v = t.cells[c];
+        const EK::Point_3 a = CGAL::circumcenter(exact(t.points[v[0]]), exact(t.points[v[1]]),
+                                                 exact(t.points[v[2]]), exact(t.points[v[3]]));
+        bool crosses;
+        if (t.isInfinite(n)) {
+          const EK::Vector_3 out = CGAL::cross_product(T[1] - T[0], T[2] - T[0]);
+          crosses = CGAL::do_intersect(EK::Ray_3(a, out), T);
+        } else {
+          const auto& w = t.cells[n];
+          const EK::Point_3 b = CGAL::circumcenter(exact(t.points[w[0]]), exact(t.points[w[1]]),
+                                                   exact(t.points[w[2]]), exact(t.points[w[3]]));
+          crosses = CGAL::do_intersect(EK::Segment_3(a, b), T);
+        }
+        if (crosses) sortedTriangle(tri, bruteSaddle);
+      }
+    }
+    for (const IndexTwoSaddle& s : fc.saddles) sortedTriangle(s.vertices, flowSaddle);
+    EXPECT_EQ(bruteSaddle, flowSaddle) << "seed " << seed;
+
+    // Morse relation for h_P on R³ (general position): #min − #index1 + #index2 − #max = χ(R³) = 1.
+    const long long euler = fc.minima - (long long)fc.indexOneSaddles.size() + (long long)fc.saddles.size() -
+                            (long long)(fc.maxima.size() - 1);
+    EXPECT_EQ(euler, 1) << "seed " << seed;
+
+    // The flow is acyclic because the circumradius grows strictly along it.
+    EXPECT_EQ(fc.stats.brokenCycles, 0);
+    EXPECT_EQ(fc.stats.equalRadiusSteps, 0);
+    EXPECT_EQ(fc.stats.threeFacetCells, 0);
+    EXPECT_GT(fc.stats.twoFacetCells, 0);
+    for (int c = 0; c < t.cellCount(); ++c) {
+      const int n = fc.flowTo[c];
+      if (n < 0 || t.isInfinite(n)) continue;
+      EXPECT_GT(distance(circumcenter(t, n), t.points[t.cells[n][0]]),
+                distance(circumcenter(t, c), t.points[t.cells[c][0]]));
+    }
+  }
+}
+
+TEST(FlowComplex, BasinsPartitionTheCellsAndSaddlesJoinTheirBasins) {
+  const RestrictedDelaunay rd = triangulateRandom(300, 11);
+  const FlowComplex fc = computeFlow(rd);
+  const Tetrahedralization& t = rd.del;
+  for (int c = 0; c < t.cellCount(); ++c) {
+    ASSERT_GE(fc.basin[c], 0);
+    ASSERT_LT(fc.basin[c], int(fc.maxima.size()));
+    if (t.isInfinite(c)) EXPECT_EQ(fc.basin[c], FlowComplex::kInfinityMaximum);
+  }
+  for (int m = 1; m < int(fc.maxima.size()); ++m) EXPECT_EQ(fc.basin[fc.maxima[m].cell], m);
+  // With the flow cut at Σ, every basin lies on one side of Σ.
+  for (int c = 0; c < t.cellCount(); ++c) {
+    const Maximum& m = fc.maxima[fc.basin[c]];
+    EXPECT_EQ(rd.inside[c] != 0, m.location == Location::Interior);
+  }
+  for (const IndexTwoSaddle& s : fc.saddles) {
+    EXPECT_EQ(s.maxima[0], fc.basin[s.cell]);
+    EXPECT_EQ(s.maxima[1], fc.basin[t.neighbors[s.cell][s.facet]]);
+    ASSERT_GE(s.patch, 0);
+    EXPECT_FALSE(fc.patches[s.patch].triangles.empty());
+  }
+  EXPECT_EQ(fc.graph.red.size() + fc.graph.green.size() > 0, !fc.saddles.empty());
+}
