@@ -43,10 +43,10 @@ RestrictedDelaunay triangulateRandom(int n, unsigned seed) {
   return triangulateAndLabel(v, 0.0, randomPoints(n, seed));
 }
 
-std::set<std::array<int, 3>> sortedTriangle(std::array<int, 3> v, std::set<std::array<int, 3>>& s) {
+void sortedTriangle(std::array<int, 3> v, std::set<std::array<int, 3>>& s) {
   std::sort(v.begin(), v.end());
   s.insert(v);
-  return s;
+
 }
 
 }  // namespace
@@ -143,4 +143,106 @@ TEST(FlowComplex, BasinsPartitionTheCellsAndSaddlesJoinTheirBasins) {
     EXPECT_FALSE(fc.patches[s.patch].triangles.empty());
   }
   EXPECT_EQ(fc.graph.red.size() + fc.graph.green.size() > 0, !fc.saddles.empty());
+}
+
+namespace {
+
+/// Points on a torus (major R, minor r) about the z axis, a regular parameter grid with jitter.
+std::vector<Vec3> torusSamples(double R, double r, int nu, int nv, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> j(-0.2, 0.2);
+  std::vector<Vec3> p;
+  for (int a = 0; a < nu; ++a)
+    for (int b = 0; b < nv; ++b) {
+      const double u = 2 * M_PI * (a + j(rng)) / nu, v = 2 * M_PI * (b + j(rng)) / nv;
+      p.push_back({(R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)});
+    }
+  return p;
+}
+
+/// Fibonacci points on a sphere of radius r about c.
+std::vector<Vec3> sphereSamples(double r, Vec3 c, int n) {
+  std::vector<Vec3> p;
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / n, rho = std::sqrt(1.0 - z * z);
+    p.push_back(c + Vec3{rho * std::cos(golden * i), rho * std::sin(golden * i), z} * r);
+  }
+  return p;
+}
+
+std::vector<std::uint8_t> outsideCells(const RestrictedDelaunay& rd) {
+  std::vector<std::uint8_t> out(rd.inside.size());
+  for (std::size_t c = 0; c < out.size(); ++c) out[c] = !rd.inside[c];
+  return out;
+}
+
+}  // namespace
+
+TEST(FlowComplex, OutsideComplexOfTorusHasOneLoop) {
+  // Alexander duality: b1 of the outside complex (with the infinite cells) = genus of Σ.
+  const double R = 8, r = 3;
+  const Volume v = padVolume(sampleField(
+      [&](Vec3 p) { return r - std::hypot(std::hypot(p.x, p.y) - R, p.z); }, {-13, -13, -5}, {13, 13, 5}, 0.5));
+  const RestrictedDelaunay rd = triangulateAndLabel(v, 0.0, torusSamples(R, r, 120, 40, 5));
+  const CellSetHomology out = cellSetHomology(rd.del, outsideCells(rd));
+  EXPECT_EQ(out.b0, 1);
+  EXPECT_EQ(out.b1, 1);
+  EXPECT_EQ(out.b2, 0);
+  const CellSetHomology in = cellSetHomology(rd.del, rd.inside);
+  EXPECT_EQ(in.b0, 1);
+  EXPECT_EQ(in.b1, 1);
+  // The torus hole: either exterior saddles whose two sides reach m∞ (a chamber-less tunnel)
+  // or exterior maxima in the hole; either way m∞'s basin or a finite exterior region holds it.
+  const FlowComplex fc = computeFlow(rd);
+  int throughHole = 0;
+  for (const IndexTwoSaddle& s : fc.saddles)
+    if (s.location == Location::Exterior && s.h > 3.0) ++throughHole;
+  EXPECT_GT(throughHole, 0);
+}
+
+TEST(FlowComplex, HollowBallCavityCannotReachInfinity) {
+  // Outer sphere radius 10, cavity radius 5: the cavity's outside cells flow to finite maxima.
+  const Volume v = padVolume(sampleField([](Vec3 p) { return std::min(10.0 - norm(p), norm(p) - 5.0); },
+                                         {-11, -11, -11}, {11, 11, 11}, 0.5));
+  std::vector<Vec3> pts = sphereSamples(10, {}, 3000);
+  const std::vector<Vec3> inner = sphereSamples(5, {}, 800);
+  pts.insert(pts.end(), inner.begin(), inner.end());
+  const RestrictedDelaunay rd = triangulateAndLabel(v, 0.0, pts);
+  const FlowComplex fc = computeFlow(rd);
+  const CellSetHomology out = cellSetHomology(rd.del, outsideCells(rd));
+  EXPECT_EQ(out.b0, 2);  // the cavity and the unbounded outside
+  EXPECT_EQ(out.b1, 0);
+  int cavityCells = 0;
+  for (int c = 0; c < rd.del.cellCount(); ++c) {
+    if (rd.inside[c] || rd.del.isInfinite(c)) continue;
+    if (norm(circumcenter(rd.del, c)) < 4.9) {
+      ++cavityCells;
+      EXPECT_NE(fc.basin[c], FlowComplex::kInfinityMaximum);
+    }
+  }
+  EXPECT_GT(cavityCells, 100);
+  // The cavity's deepest maximum is near its center with h close to the cavity radius.
+  double best = 0;
+  for (const Maximum& m : fc.maxima)
+    if (!m.atInfinity && m.location == Location::Exterior && norm(m.position) < 5) best = std::max(best, m.h);
+  EXPECT_NEAR(best, 5.0, 0.3);
+}
+
+TEST(FlowComplex, SphereHasNoSignificantExteriorMaximum) {
+  const Volume v = padVolume(sampleField([](Vec3 p) { return 10.0 - norm(p); }, {-11, -11, -11}, {11, 11, 11}, 0.5));
+  const RestrictedDelaunay rd = triangulateAndLabel(v, 0.0, sphereSamples(10, {}, 3000));
+  const FlowComplex fc = computeFlow(rd);
+  // Samples ~0.65 apart: any finite exterior maximum is sampling noise, far smaller than the ball.
+  for (const Maximum& m : fc.maxima)
+    if (!m.atInfinity && m.location == Location::Exterior) EXPECT_LT(m.h, 1.0);
+  // The interior has a big maximum near the center.
+  double best = 0;
+  for (const Maximum& m : fc.maxima)
+    if (m.location == Location::Interior) best = std::max(best, m.h);
+  EXPECT_NEAR(best, 10.0, 0.2);
+  const CellSetHomology out = cellSetHomology(rd.del, outsideCells(rd));
+  EXPECT_EQ(out.b0, 1);
+  EXPECT_EQ(out.b1, 0);
+  EXPECT_EQ(out.b2, 0);
 }
