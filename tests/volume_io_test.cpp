@@ -736,3 +736,231 @@ TEST(WriteMrc, GemmiPythonReadsOurFileIdentically) {
   EXPECT_EQ(float(v1), v.at(8, 6, 4));
   EXPECT_EQ(float(v2), v.at(3, 2, 1));
 }
+
+// ---------------------------------------------------------------------------------------------
+// Raw samples.
+
+TEST(ReadRaw, TypesByteOrdersHeaderSkipAndGeometry) {
+  TempDir dir;
+  RawLayout l;
+  l.dims = {3, 2, 2};
+  l.spacing = {0.5, 0.75, 2.0};
+  l.origin = {1, -2, 3};
+  const std::vector<float> f = iota(12, 1.5f);
+  writeBytes(dir / "f.raw", sampleBytes(f));
+  Volume v = readRaw(dir / "f.raw", l);
+  EXPECT_EQ(v.values, f);
+  EXPECT_EQ(v.dims, l.dims);
+  EXPECT_EQ(v.axes, Mat3::diagonal(l.spacing));
+  EXPECT_EQ(v.origin, l.origin);
+  EXPECT_EQ(v.position(2, 1, 1), (Vec3{2.0, -1.25, 5.0}));
+
+  std::vector<std::uint16_t> u(12);
+  for (int i = 0; i < 12; ++i) u[std::size_t(i)] = std::uint16_t(5000 * i + 7);
+  l.type = RawType::UInt16;
+  l.bigEndian = true;
+  l.headerBytes = 5;
+  writeBytes(dir / "u.raw", "HEADR" + sampleBytes(u, true));
+  v = readRaw(dir / "u.raw", l);
+  for (int i = 0; i < 12; ++i) EXPECT_EQ(v.values[std::size_t(i)], float(5000 * i + 7));
+  writeGzip(dir / "u.raw.gz", "HEADR" + sampleBytes(u, true));
+  EXPECT_EQ(readRaw(dir / "u.raw.gz", l).values, v.values);
+
+  std::vector<std::int16_t> s(12);
+  for (int i = 0; i < 12; ++i) s[std::size_t(i)] = std::int16_t(-2900 * i);
+  l = RawLayout{};
+  l.dims = {3, 2, 2};
+  l.type = RawType::Int16;
+  writeBytes(dir / "s.raw", sampleBytes(s));
+  v = readRaw(dir / "s.raw", l);
+  for (int i = 0; i < 12; ++i) EXPECT_EQ(v.values[std::size_t(i)], float(-2900 * i));
+
+  std::vector<std::uint8_t> b(12);
+  for (int i = 0; i < 12; ++i) b[std::size_t(i)] = std::uint8_t(20 * i + 15);
+  l.type = RawType::UInt8;
+  writeBytes(dir / "b.raw", sampleBytes(b));
+  v = readRaw(dir / "b.raw", l);
+  for (int i = 0; i < 12; ++i) EXPECT_EQ(v.values[std::size_t(i)], float(20 * i + 15));
+}
+
+TEST(ReadRaw, SizeMismatchNonFiniteAndBadLayout) {
+  TempDir dir;
+  RawLayout l;
+  l.dims = {3, 2, 2};
+  writeBytes(dir / "short.raw", sampleBytes(iota(11)));
+  auto expectRawError = [&](const fs::path& p, const RawLayout& layout, const std::string& problem) {
+    try {
+      readRaw(p, layout);
+      ADD_FAILURE() << "no error for " << p;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(p.string() + ": ", 0), 0u) << e.what();
+      EXPECT_NE(std::string(e.what()).find(problem), std::string::npos) << e.what();
+    }
+  };
+  expectRawError(dir / "short.raw", l, "file size 44 does not match the raw layout");
+  writeGzip(dir / "short.raw.gz", sampleBytes(iota(11)));
+  expectRawError(dir / "short.raw.gz", l, "truncated");
+  writeGzip(dir / "long.raw.gz", sampleBytes(iota(13)));
+  expectRawError(dir / "long.raw.gz", l, "does not match the raw layout");
+  std::vector<float> f = iota(12);
+  f[4] = INFINITY;
+  writeBytes(dir / "inf.raw", sampleBytes(f));
+  expectRawError(dir / "inf.raw", l, "1 of 12 samples are NaN or infinite, the first at grid index (1, 1, 0)");
+  RawLayout zero = l;
+  zero.dims = {3, 0, 2};
+  expectRawError(dir / "inf.raw", zero, "every dimension must be positive");
+  RawLayout huge = l;
+  huge.dims = {1 << 30, 1 << 30, 4};
+  expectRawError(dir / "inf.raw", huge, "memory limit");
+  RawLayout badSpacing = l;
+  badSpacing.spacing = {1, 0, 1};
+  expectRawError(dir / "inf.raw", badSpacing, "positive finite spacing");
+}
+
+// ---------------------------------------------------------------------------------------------
+// VTK ImageData (.vti). The base64 and zlib literals were produced with Python's base64, zlib
+// and struct modules, independently of the decoder under test.
+
+namespace {
+
+std::string vtiFile(const std::string& fileAttrs, const std::string& imageAttrs,
+                    const std::string& extent, const std::string& pointData,
+                    const std::string& tail = "") {
+  return "<?xml version=\"1.0\"?>\n<!-- written by a test -->\n<VTKFile type=\"ImageData\" "
+         "version=\"1.0\" " + fileAttrs + ">\n  <ImageData WholeExtent=\"" + extent + "\" " +
+         imageAttrs + ">\n    <Piece Extent=\"" + extent + "\">\n      " + pointData +
+         "\n      <CellData/>\n    </Piece>\n  </ImageData>\n" + tail + "</VTKFile>\n";
+}
+
+}  // namespace
+
+TEST(ReadVti, AsciiWithExtentOffsetOriginSpacingAndDirection) {
+  TempDir dir;
+  std::string values;
+  for (int i = 0; i < 12; ++i) values += std::to_string(0.25 * i - 1) + (i % 5 == 4 ? "\n" : " ");
+  writeBytes(dir / "a.vti",
+             vtiFile("byte_order=\"LittleEndian\"",
+                     "Origin=\"10 20 30\" Spacing=\"0.5 1 2\" Direction=\"0 -1 0 1 0 0 0 0 1\"",
+                     "1 3 0 1 -1 0",
+                     "<PointData Scalars=\"rho\"><DataArray type=\"Float64\" Name=\"rho\" "
+                     "format=\"ascii\">" + values + "</DataArray></PointData>"));
+  const Volume v = readVolume(dir / "a.vti");
+  EXPECT_EQ(v.dims, (std::array<int, 3>{3, 2, 2}));
+  for (int i = 0; i < 12; ++i) EXPECT_EQ(v.values[std::size_t(i)], float(0.25 * i - 1));
+  // World = Origin + Direction * (Spacing ∘ index), index (1, 0, -1) at volume (0, 0, 0).
+  EXPECT_EQ(v.axes.col[0], (Vec3{0, 0.5, 0}));
+  EXPECT_EQ(v.axes.col[1], (Vec3{-1, 0, 0}));
+  EXPECT_EQ(v.axes.col[2], (Vec3{0, 0, 2}));
+  EXPECT_EQ(v.origin, (Vec3{10, 20.5, 28}));
+}
+
+TEST(ReadVti, InlineBase64UncompressedAndZlib) {
+  TempDir dir;
+  writeBytes(dir / "b.vti",
+             vtiFile("byte_order=\"LittleEndian\" header_type=\"UInt32\"", "Spacing=\"2 2 2\"",
+                     "0 1 0 1 0 1",
+                     "<PointData><DataArray type=\"Float32\" Name=\"f\" format=\"binary\">\n"
+                     "IAAAAA==AACAvwAAAL8AAAAAAAAAPwAAgD8AAMA/AAAAQAAAIEA=\n</DataArray></PointData>"));
+  Volume v = readVti(dir / "b.vti");
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(v.values[std::size_t(i)], 0.5f * float(i) - 1.0f);
+  EXPECT_EQ(v.axes, Mat3::diagonal({2, 2, 2}));
+
+  // Int16 in three zlib blocks of 16 bytes (the last one partial), UInt64 headers.
+  writeBytes(dir / "z.vti",
+             vtiFile("byte_order=\"LittleEndian\" header_type=\"UInt64\" "
+                     "compressor=\"vtkZLibDataCompressor\"",
+                     "", "0 2 0 2 0 1",
+                     "<PointData Scalars=\"s\"><DataArray type=\"Int16\" Name=\"s\" format=\"binary\">"
+                     "AwAAAAAAAAAQAAAAAAAAAAQAAAAAAAAAGQAAAAAAAAAZAAAAAAAAAAwAAAAAAAAA"
+                     "eJyb8//g/2f/uRkMGEIZNv2//h8AUl0JWHic+/NfkcGNYfH/E//f/hdiMGcAAEukCAF4nIth2PkfAAPlAhU="
+                     "</DataArray></PointData>"));
+  v = readVti(dir / "z.vti");
+  const std::vector<int> expect{-100, -63, -26, 11, 48, 85, -78, -41, -4,
+                                33,   70,  -93, -56, -19, 18, 55, 92, -71};
+  ASSERT_EQ(v.values.size(), expect.size());
+  for (std::size_t i = 0; i < expect.size(); ++i) EXPECT_EQ(v.values[i], float(expect[i]));
+}
+
+TEST(ReadVti, AppendedRawBigEndianPicksTheScalarsArray) {
+  TempDir dir;
+  // Two arrays: a 3-component vector first, then the scalars the PointData names.
+  std::vector<float> vec(8 * 3, 9.0f);
+  std::vector<std::uint16_t> rho(8);
+  for (int i = 0; i < 8; ++i) rho[std::size_t(i)] = std::uint16_t(1000 * i + 1);
+  auto be32 = [](std::uint32_t u) { return sampleBytes(std::vector<std::uint32_t>{u}, true); };
+  const std::string a0 = be32(96) + sampleBytes(vec, true);
+  const std::string a1 = be32(16) + sampleBytes(rho, true);
+  writeBytes(dir / "r.vti",
+             vtiFile("byte_order=\"BigEndian\"", "Origin=\"-1 -1 -1\"", "0 1 0 1 0 1",
+                     "<PointData Scalars=\"rho\">"
+                     "<DataArray type=\"Float32\" Name=\"grad\" NumberOfComponents=\"3\" "
+                     "format=\"appended\" offset=\"0\"/>"
+                     "<DataArray type=\"UInt16\" Name=\"rho\" format=\"appended\" offset=\"" +
+                         std::to_string(a0.size()) + "\"/></PointData>",
+                     "  <AppendedData encoding=\"raw\">\n   _" + a0 + a1 + "\n  </AppendedData>\n"));
+  const Volume v = readVti(dir / "r.vti");
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(v.values[std::size_t(i)], float(1000 * i + 1));
+  EXPECT_EQ(v.origin, (Vec3{-1, -1, -1}));
+}
+
+TEST(ReadVti, AppendedBase64Zlib) {
+  TempDir dir;
+  // Same Int16 blocks as above, appended as base64 (offsets count base64 characters).
+  const std::string hdr = "AwAAAAAAAAAQAAAAAAAAAAQAAAAAAAAAGQAAAAAAAAAZAAAAAAAAAAwAAAAAAAAA";
+  const std::string body = "eJyb8//g/2f/uRkMGEIZNv2//h8AUl0JWHic+/NfkcGNYfH/E//f/hdiMGcAAEukCAF4nIth2PkfAAPlAhU=";
+  writeBytes(dir / "ab.vti",
+             vtiFile("byte_order=\"LittleEndian\" header_type=\"UInt64\" "
+                     "compressor=\"vtkZLibDataCompressor\"",
+                     "", "0 2 0 2 0 1",
+                     "<PointData><DataArray type=\"Int16\" Name=\"s\" format=\"appended\" "
+                     "offset=\"0\"/></PointData>",
+                     "<AppendedData encoding=\"base64\">_" + hdr + body + "</AppendedData>\n"));
+  const Volume v = readVti(dir / "ab.vti");
+  EXPECT_EQ(v.values[0], -100.0f);
+  EXPECT_EQ(v.values[17], -71.0f);
+}
+
+TEST(ReadVti, BadFiles) {
+  TempDir dir;
+  const std::string pd = "<PointData><DataArray type=\"Float32\" Name=\"f\" format=\"ascii\">1 2 3 "
+                         "4 5 6 7 8</DataArray></PointData>";
+  writeBytes(dir / "ok.vti", vtiFile("", "", "0 1 0 1 0 1", pd));
+  EXPECT_NO_THROW(readVti(dir / "ok.vti"));
+  writeBytes(dir / "count.vti", vtiFile("", "", "0 2 0 1 0 1", pd));
+  expectReadError(dir / "count.vti", "holds 8 values, the extent needs 12");
+  writeBytes(dir / "ext.vti", vtiFile("", "", "0 1 0 1 0", pd));
+  expectReadError(dir / "ext.vti", "WholeExtent needs 6 integers");
+  writeBytes(dir / "neg.vti", vtiFile("", "", "0 1 3 1 0 1", pd));
+  expectReadError(dir / "neg.vti", "every dimension must be positive");
+  writeBytes(dir / "huge.vti", vtiFile("", "", "0 99999 0 99999 0 99999", pd));
+  expectReadError(dir / "huge.vti", "memory limit");
+  writeBytes(dir / "poly.vti", "<VTKFile type=\"PolyData\"></VTKFile>");
+  expectReadError(dir / "poly.vti", "expected ImageData");
+  writeBytes(dir / "text.vti", "hello");
+  expectReadError(dir / "text.vti", "not a VTK XML file");
+  std::string nan = pd;
+  nan.replace(nan.find("4 5"), 1, "nan");
+  writeBytes(dir / "nan.vti", vtiFile("", "", "0 1 0 1 0 1", nan));
+  expectReadError(dir / "nan.vti", "1 of 8 samples are NaN or infinite, the first at grid index (1, 1, 0)");
+  writeBytes(dir / "vec.vti",
+             vtiFile("", "", "0 1 0 1 0 1",
+                     "<PointData><DataArray type=\"Float32\" NumberOfComponents=\"3\" "
+                     "format=\"ascii\">1</DataArray></PointData>"));
+  expectReadError(dir / "vec.vti", "has 3 components");
+  writeBytes(dir / "trunc.vti",
+             vtiFile("", "", "0 1 0 1 0 1",
+                     "<PointData><DataArray type=\"Float32\" format=\"binary\">IAAAAA==AACAvwAAAL8="
+                     "</DataArray></PointData>"));
+  expectReadError(dir / "trunc.vti", "truncated DataArray");
+  writeBytes(dir / "b64.vti",
+             vtiFile("", "", "0 1 0 1 0 1",
+                     "<PointData><DataArray type=\"Float32\" format=\"binary\">IAA*AA=="
+                     "</DataArray></PointData>"));
+  expectReadError(dir / "b64.vti", "invalid base64");
+  writeBytes(dir / "lz4.vti", vtiFile("compressor=\"vtkLZ4DataCompressor\"", "", "0 1 0 1 0 1",
+                                      "<PointData><DataArray type=\"Float32\" format=\"binary\">"
+                                      "AAAA</DataArray></PointData>"));
+  expectReadError(dir / "lz4.vti", "unsupported compressor");
+  writeBytes(dir / "nodata.vti", vtiFile("", "", "0 1 0 1 0 1", "<PointData/>"));
+  expectReadError(dir / "nodata.vti", "no point-data DataArray");
+}

@@ -25,6 +25,7 @@ VolumeFormat formatOf(const std::filesystem::path& path) {
   if (lower(p.extension().string()) == ".gz") p = p.stem();
   const std::string ext = lower(p.extension().string());
   if (ext == ".mrc" || ext == ".map" || ext == ".ccp4") return VolumeFormat::Map;
+  if (ext == ".vti") return VolumeFormat::Vti;
   return VolumeFormat::Unknown;
 }
 
@@ -66,11 +67,11 @@ bool isVolumeFile(const std::filesystem::path& path) {
 Volume readVolume(const std::filesystem::path& path, const ReadOptions& opt) {
   switch (formatOf(path)) {
     case VolumeFormat::Map: return readMap(path, opt);
-    case VolumeFormat::Vti: break;
+    case VolumeFormat::Vti: return readVti(path, opt);
     case VolumeFormat::Unknown: break;
   }
   throw InputError(path.string(), "unknown volume format (expected .mrc, .map or .ccp4, "
-                                  "optionally .gz; raw samples need explicit dimensions)");
+                                  "optionally .gz, or .vti; raw samples need explicit dimensions)");
 }
 
 Volume readRaw(const std::filesystem::path& path, const RawLayout& layout, const ReadOptions& opt) {
