@@ -38,20 +38,26 @@ std::vector<int> triangleComponents(const Mesh& mesh);
 Mesh extractComponent(const Mesh& mesh, const std::vector<int>& labels, int component);
 
 /// The component whose enclosed solid contains `point` most tightly (smallest enclosed volume
-/// containing it), or whose surface is nearest the point when none contains it.
+/// containing it), or whose surface is nearest the point when none contains it. "Contains" is
+/// decided by the generalized winding number of the component (|w| > 1/2), so a point in a
+/// cavity picks the cavity's wall. Ties: the smaller label. -1 when the mesh has no triangles.
 int componentNearPoint(const Mesh& mesh, const std::vector<int>& labels, Vec3 point);
 
 struct ComponentTopology {
   int vertices = 0, triangles = 0, edges = 0;
   int euler = 0;
-  int genus = 0;   // (2 - χ) / 2 for a closed orientable component
+  int boundaryLoops = 0;  // connected components of the boundary edges
+  int genus = 0;   // (2 - χ - boundaryLoops) / 2: (2 - χ) / 2 for a closed orientable component
   double area = 0;
   double volume = 0;  // signed (divergence theorem): positive when oriented outward
   bool closed = false;  // no boundary edges, no non-manifold edges
 };
 
+/// Counts are over the surface: `vertices` are those used by a non-degenerate triangle, and
+/// degenerate triangles take no part in edges, fans, χ, area or volume (they are only counted).
 struct MeshTopology {
   int vertices = 0, triangles = 0, edges = 0;
+  int isolatedVertices = 0;   // mesh vertices used by no (non-degenerate) triangle
   int boundaryEdges = 0;      // edges with one triangle
   int nonManifoldEdges = 0;   // edges with three or more triangles
   int nonManifoldVertices = 0;  // vertices whose triangle fan is not a single disk
@@ -71,6 +77,7 @@ struct MeshTopology {
   }
 };
 
+/// The topology report. Throws std::invalid_argument on a vertex index out of range.
 MeshTopology analyzeMesh(const Mesh& mesh);
 
 }  // namespace isocurate
