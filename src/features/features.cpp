@@ -1,0 +1,227 @@
+// Clusters of exterior critical points, regions, mouths, classification and the topology check
+// (paper §3.2–§3.3, DESIGN.md §7).
+#include "features/features.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "features/detail_features.hpp"
+
+namespace isocurate {
+namespace detail {
+
+SaddleIndex::SaddleIndex(const Tetrahedralization& t, const FlowComplex& fc) {
+  for (int s = 0; s < int(fc.saddles.size()); ++s) {
+    const IndexTwoSaddle& sd = fc.saddles[s];
+    bySide_[{sd.cell, sd.facet}] = s;
+    const int n = t.neighbors[sd.cell][sd.facet];
+    bySide_[{n, t.mirrorIndex(sd.cell, sd.facet)}] = s;
+  }
+}
+
+int SaddleIndex::find(int cell, int facet) const {
+  auto it = bySide_.find({cell, facet});
+  return it == bySide_.end() ? -1 : it->second;
+}
+
+double cellVolume(const Tetrahedralization& t, int c) {
+  if (t.isInfinite(c)) return 0;
+  const auto& v = t.cells[c];
+  const Vec3 a = t.points[v[0]];
+  return std::abs(dot(t.points[v[1]] - a, cross(t.points[v[2]] - a, t.points[v[3]] - a))) / 6.0;
+}
+
+double circumradius(const Tetrahedralization& t, int c) {
+  if (t.isInfinite(c)) return std::numeric_limits<double>::infinity();
+  return distance(circumcenter(t, c), t.points[t.cells[c][0]]);
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::UnionFind;
+
+/// Rule 2 (unconditional, DESIGN.md §7): finite exterior maxima joined by an exterior index-2
+/// saddle whose two sides flow to them. Returns the clusters, each a sorted list of maxima.
+std::vector<std::vector<int>> clusterMaxima(const FlowComplex& fc) {
+  const int m = int(fc.maxima.size());
+  UnionFind uf(m);
+  auto finiteExterior = [&](int k) {
+    return k != FlowComplex::kInfinityMaximum && fc.maxima[k].location == Location::Exterior;
+  };
+  for (const IndexTwoSaddle& s : fc.saddles)
+    if (s.location == Location::Exterior && finiteExterior(s.maxima[0]) && finiteExterior(s.maxima[1]))
+      uf.unite(s.maxima[0], s.maxima[1]);
+  std::vector<int> clusterOfRoot(m, -1);
+  std::vector<std::vector<int>> clusters;
+  for (int k = 0; k < m; ++k) {
+    if (!finiteExterior(k)) continue;
+    int& id = clusterOfRoot[uf.find(k)];
+    if (id < 0) id = int(clusters.size()), clusters.emplace_back();
+    clusters[id].push_back(k);
+  }
+  return clusters;
+}
+
+/// Connected components through shared edges of a set of triangles given as (cell, facet).
+std::vector<std::vector<std::array<int, 2>>> edgeComponents(const Tetrahedralization& t,
+                                                            const std::vector<std::array<int, 2>>& tris) {
+  std::vector<std::array<int, 3>> uses;  // (a, b, triangle)
+  for (int k = 0; k < int(tris.size()); ++k) {
+    const auto v = detail::facetVertices(t, tris[k][0], tris[k][1]);
+    for (int j = 0; j < 3; ++j) {
+      const auto [a, b] = std::minmax(v[j], v[(j + 1) % 3]);
+      uses.push_back({a, b, k});
+    }
+  }
+  std::sort(uses.begin(), uses.end());
+  UnionFind uf(int(tris.size()));
+  for (std::size_t i = 1; i < uses.size(); ++i)
+    if (uses[i][0] == uses[i - 1][0] && uses[i][1] == uses[i - 1][1]) uf.unite(uses[i][2], uses[i - 1][2]);
+  std::vector<int> idOfRoot(tris.size(), -1);
+  std::vector<std::vector<std::array<int, 2>>> out;
+  for (int k = 0; k < int(tris.size()); ++k) {
+    int& id = idOfRoot[uf.find(k)];
+    if (id < 0) id = int(out.size()), out.emplace_back();
+    out[id].push_back(tris[k]);
+  }
+  return out;
+}
+
+/// Regions, walls, mouths and the cluster's saddles of every cluster.
+std::vector<Feature> buildFeatures(const RestrictedDelaunay& rd, const FlowComplex& fc,
+                                   const std::vector<std::vector<int>>& clusters, const detail::SaddleIndex& si) {
+  const Tetrahedralization& t = rd.del;
+  std::vector<int> clusterOfMax(fc.maxima.size(), -1);
+  for (int k = 0; k < int(clusters.size()); ++k)
+    for (int m : clusters[k]) clusterOfMax[m] = k;
+  std::vector<int> clusterOfCell(t.cells.size(), -1);
+  std::vector<Feature> features(clusters.size());
+  for (int c = 0; c < t.cellCount(); ++c) {
+    const int k = clusterOfMax[fc.basin[c]];
+    if (k < 0 || rd.inside[c]) continue;
+    clusterOfCell[c] = k;
+    features[k].cells.push_back(c);
+  }
+  for (int w = 0; w < int(rd.facets.size()); ++w) {
+    const int outsideCell = t.neighbors[rd.facets[w].cell][rd.facets[w].facet];
+    if (clusterOfCell[outsideCell] >= 0) features[clusterOfCell[outsideCell]].wall.push_back(w);
+  }
+  for (int k = 0; k < int(clusters.size()); ++k) {
+    Feature& f = features[k];
+    f.maxima = clusters[k];
+    std::vector<std::array<int, 2>> interface;
+    for (int c : f.cells)
+      for (int i = 0; i < 4; ++i)
+        if (fc.basin[t.neighbors[c][i]] == FlowComplex::kInfinityMaximum) interface.push_back({c, i});
+    for (auto& tris : edgeComponents(t, interface)) {
+      Mouth m;
+      m.triangles = std::move(tris);
+      for (const auto& [c, i] : m.triangles)
+        if (const int s = si.find(c, i); s >= 0) m.saddles.push_back(s);
+      f.mouths.push_back(std::move(m));
+    }
+    f.type = f.mouths.empty() ? FeatureType::Void : (f.mouths.size() == 1 ? FeatureType::Pocket : FeatureType::Tunnel);
+  }
+  for (int s = 0; s < int(fc.saddles.size()); ++s) {
+    const IndexTwoSaddle& sd = fc.saddles[s];
+    if (sd.location == Location::Interior) continue;
+    const int a = clusterOfMax[sd.maxima[0]], b = clusterOfMax[sd.maxima[1]];
+    if (a >= 0) features[a].saddles.push_back(s);
+    if (b >= 0 && b != a) features[b].saddles.push_back(s);
+  }
+  return features;
+}
+
+/// Loops of m∞'s basin (chamber-less tunnels) with their throat saddles: the widest exterior
+/// saddles with m∞ on both sides, one per loop, greedily kept apart by their radii.
+std::vector<ChamberlessTunnel> chamberlessTunnels(const RestrictedDelaunay& rd, const FlowComplex& fc, int loops) {
+  std::vector<int> candidates;
+  for (int s = 0; s < int(fc.saddles.size()); ++s) {
+    const IndexTwoSaddle& sd = fc.saddles[s];
+    if (sd.location == Location::Exterior && sd.maxima[0] == FlowComplex::kInfinityMaximum &&
+        sd.maxima[1] == FlowComplex::kInfinityMaximum)
+      candidates.push_back(s);
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [&](int a, int b) { return fc.saddles[a].h > fc.saddles[b].h; });
+  std::vector<ChamberlessTunnel> out;
+  for (int s : candidates) {
+    if (int(out.size()) >= loops) break;
+    bool apart = true;
+    for (const ChamberlessTunnel& c : out) {
+      const IndexTwoSaddle& o = fc.saddles[c.throatSaddle];
+      if (distance(o.position, fc.saddles[s].position) < o.h + fc.saddles[s].h) apart = false;
+    }
+    if (apart) out.push_back({s, fc.saddles[s].h});
+  }
+  (void)rd;
+  return out;
+}
+
+TopologyCheck checkTopology(const RestrictedDelaunay& rd, const FlowComplex& fc, const std::vector<Feature>& features,
+                            int chamberless) {
+  TopologyCheck ck;
+  ck.genus = analyzeMesh(rd.surface).totalGenus();
+  ck.chamberless = chamberless;
+  for (const Feature& f : features) {
+    if (f.type == FeatureType::Tunnel) ck.tunnelTerm += int(f.mouths.size()) - 1;
+    if (f.type == FeatureType::Void) ++ck.voidFeatures;
+  }
+  std::vector<std::uint8_t> outside(rd.inside.size());
+  for (std::size_t c = 0; c < outside.size(); ++c) outside[c] = !rd.inside[c];
+  const CellSetHomology out = cellSetHomology(rd.del, outside);
+  ck.outsideB1 = out.b1;
+  ck.enclosedCavities = out.b0 - 1;
+  ck.leftover = ck.genus - ck.tunnelTerm - ck.chamberless;
+  if (ck.leftover != 0) {
+    // Regions that touch without a merging saddle make loops the mouth counts do not see.
+    const Tetrahedralization& t = rd.del;
+    std::vector<int> featureOfCell(t.cells.size(), -1);
+    for (int k = 0; k < int(features.size()); ++k)
+      for (int c : features[k].cells) featureOfCell[c] = k;
+    std::vector<std::pair<int, int>> touching;
+    for (int c = 0; c < t.cellCount(); ++c)
+      for (int i = 0; i < 4; ++i) {
+        const int a = featureOfCell[c], b = featureOfCell[t.neighbors[c][i]];
+        if (a >= 0 && b >= 0 && a < b) touching.emplace_back(a, b);
+      }
+    std::sort(touching.begin(), touching.end());
+    touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
+    ck.leftoverReason = std::to_string(touching.size()) +
+                        " pairs of feature regions touch without an exterior saddle between them; a "
+                        "knotted or linked handle also leaves loops that mouths do not count";
+  }
+  (void)fc;
+  return ck;
+}
+
+}  // namespace
+
+const char* featureTypeName(FeatureType t) {
+  switch (t) {
+    case FeatureType::Void: return "void";
+    case FeatureType::Pocket: return "pocket";
+    case FeatureType::Tunnel: return "tunnel";
+  }
+  return "?";
+}
+
+FeatureSet detectFeatures(const RestrictedDelaunay& rd, const FlowComplex& fc, const FeatureOptions& opt) {
+  const detail::SaddleIndex si(rd.del, fc);
+  FeatureSet set;
+  set.features = buildFeatures(rd, fc, clusterMaxima(fc), si);
+  for (Feature& f : set.features) detail::measureFeature(rd, fc, si, f);
+  std::vector<std::uint8_t> infinityBasin(rd.inside.size());
+  for (std::size_t c = 0; c < infinityBasin.size(); ++c)
+    infinityBasin[c] = fc.basin[c] == FlowComplex::kInfinityMaximum;
+  const int loops = std::max(0, cellSetHomology(rd.del, infinityBasin).b1);
+  set.chamberless = chamberlessTunnels(rd, fc, loops);
+  set.check = checkTopology(rd, fc, set.features, loops);
+  detail::rankFeatures(set, opt);
+  return set;
+}
+
+}  // namespace isocurate

@@ -1,0 +1,122 @@
+#pragma once
+// Stage "features": tunnels, pockets and voids of Σ_P from the flow complex of h_P (paper
+// §3.2–§3.4, DESIGN.md §7): clusters, mouths, classification, attributes, ranking, and the
+// topology check that ties them to the genus of the surface.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/geometry.hpp"
+#include "delaunay/delaunay.hpp"
+#include "flow/flow.hpp"
+
+namespace isocurate {
+
+enum class FeatureType { Void, Pocket, Tunnel };
+const char* featureTypeName(FeatureType t);
+
+/// A mouth: one connected patch (through shared edges) of the interface between a feature's
+/// region and m∞'s basin — the paper's sub-cluster of type B/C saddles (§3.3).
+struct Mouth {
+  std::vector<std::array<int, 2>> triangles;  // (region cell, facet) of the interface
+  std::vector<int> saddles;  // exterior/straddling index-2 saddles on it
+  double area = 0;          // area spanned by the rim (|vector area| of the boundary loops)
+  double patchArea = 0;     // area of the jagged interface triangles themselves
+  double openingRadius = 0; // largest ball passing through: max h of its saddles (DESIGN.md §7)
+  bool openingFromSaddle = true;  // false: no saddle on the patch, radius from the area
+  Vec3 centroid{};          // area-weighted centroid of the patch
+  Vec3 normal{};            // unit normal of the rim, pointing out of the feature
+};
+
+/// One sample of a tunnel's radius profile (HOLE-style): distance along the path, radius.
+struct ProfilePoint {
+  double distance = 0;
+  double radius = 0;
+  Vec3 position{};
+};
+
+struct Feature {
+  int id = 0;  // rank by importance, 1 = most important
+  FeatureType type = FeatureType::Pocket;
+  std::vector<int> maxima;   // finite exterior maxima of the cluster (indices into FlowComplex)
+  std::vector<int> saddles;  // the cluster's exterior (type A/B/C) and straddling saddles
+  std::vector<int> cells;    // the region: union of the maxima's basins (outside cells)
+  std::vector<int> wall;     // indices into RestrictedDelaunay::facets bounding the region
+  std::vector<Mouth> mouths;
+
+  // Attributes (paper §3.4).
+  double volume = 0;           // Å³: sum of the region's tetrahedra
+  double wallArea = 0;         // Å²
+  double mouthArea = 0;        // Å²: sum over mouths
+  double openingRadius = 0;    // Å: largest over mouths
+  double bottleneckRadius = 0; // Å: tunnels: largest ball passing from one mouth to another
+  double inscribedRadius = 0;  // Å: h at the deepest maximum
+  double depth = 0;            // Å: farthest wall point from the (first) mouth's plane
+  double length = 0;           // Å: tunnels: mouth-to-mouth path length; else extent on axis
+  Vec3 centroid{};
+  Vec3 axis{};                 // principal axis (unit) of the region
+  std::vector<ProfilePoint> profile;  // tunnels: radius along the widest mouth-to-mouth path
+
+  double importance = 0;
+  bool noise = false;  // the active cut-off would fill it
+};
+
+/// A tunnel with no chamber: a loop of m∞'s basin (a thin ring's hole spanned only by saddles
+/// with m∞ on both sides). Counted by b1 of the basin, not by its saddles (DESIGN.md §7).
+struct ChamberlessTunnel {
+  int throatSaddle = -1;        // the widest exterior saddle with m∞ on both sides
+  double bottleneckRadius = 0;  // its h
+};
+
+/// genus = Σ_tunnels (mouths − 1) + b1(m∞'s basin) + leftover (DESIGN.md §7).
+struct TopologyCheck {
+  int genus = 0;             // of Σ_P
+  int tunnelTerm = 0;        // Σ over tunnels of (mouths − 1)
+  int chamberless = 0;       // b1 of m∞'s basin
+  int leftover = 0;
+  std::string leftoverReason;
+  int voidFeatures = 0;      // features with no mouth
+  int enclosedCavities = 0;  // components of the outside complex not reaching infinity
+  int outsideB1 = 0;         // b1 of the outside complex: must equal the genus (Alexander)
+  bool ok() const { return leftover == 0 && voidFeatures == enclosedCavities && outsideB1 == genus; }
+};
+
+struct FeatureSet {
+  std::vector<Feature> features;  // ranked: features[0] is the most important
+  std::vector<ChamberlessTunnel> chamberless;
+  TopologyCheck check;
+  std::string importanceName;
+};
+
+/// What "noise" means: the default cut-off marks a feature as noise when its volume is below
+/// minVolume (default: 30 Å³ at 1 Å grid spacing, scaled by (spacing / 1 Å)^1.5 — between
+/// the voxel-volume scaling of corrugation artefacts and a fixed size; see DESIGN.md §7) or its
+/// widest opening is below minOpeningRadius.
+struct NoiseCutoff {
+  std::optional<double> minVolume;        // Å³; unset: the default scaled by the grid
+  double minMouthArea = 0;                // Å²
+  double minOpeningRadius = 0;            // Å
+  std::optional<int> keepTop;             // keep only the N most important
+  std::vector<int> keep;                  // ids always kept
+  std::string expression;                 // importance below `expressionMin` is noise
+  double expressionMin = 0;
+};
+
+struct FeatureOptions {
+  /// Ranking: "volume" (default), "mouth_area", "opening_radius", or an expression over the
+  /// attribute names (see importance.cpp).
+  std::string importance = "volume";
+  NoiseCutoff cutoff;
+  double gridSpacing = 1.0;  // Å, scales the default cut-off
+};
+
+/// Detects, measures, ranks and marks the features. Pure function of its inputs.
+FeatureSet detectFeatures(const RestrictedDelaunay& rd, const FlowComplex& fc, const FeatureOptions& opt = {});
+
+/// Names of the attributes an importance expression may use.
+std::vector<std::string> attributeNames();
+/// Value of a named attribute of a feature (throws std::invalid_argument on unknown names).
+double attribute(const Feature& f, const std::string& name);
+
+}  // namespace isocurate
