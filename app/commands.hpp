@@ -4,4 +4,5 @@
 
 namespace isocurate::cli {
 // (commands are added here as their stages land)
+void addInfoCommand(CLI::App& app);  // app/cmd_info.cpp
 }  // namespace isocurate::cli

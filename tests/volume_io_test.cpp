@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -21,6 +22,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "common/error.hpp"
 #include "volume/volume.hpp"
@@ -963,4 +966,67 @@ TEST(ReadVti, BadFiles) {
   expectReadError(dir / "lz4.vti", "unsupported compressor");
   writeBytes(dir / "nodata.vti", vtiFile("", "", "0 1 0 1 0 1", "<PointData/>"));
   expectReadError(dir / "nodata.vti", "no point-data DataArray");
+}
+
+// ---------------------------------------------------------------------------------------------
+// The CLI: isocurate info.
+
+namespace {
+
+struct RunResult {
+  int status = -1;
+  std::string out, err;
+};
+
+RunResult runCli(const std::string& args, const TempDir& dir) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = std::string(ISOCURATE_BINARY) + " " + args + " > " + out.string() +
+                          " 2> " + err.string();
+  RunResult r;
+  const int raw = std::system(cmd.c_str());
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = readBytes(out);
+  r.err = readBytes(err);
+  return r;
+}
+
+}  // namespace
+
+TEST(InfoCommand, JsonOnStdoutForA3pqrMap) {
+  TempDir dir;
+  const fs::path p = kData / "3PQR_xray_density.ccp4.gz";
+  const RunResult r = runCli("info " + p.string() + " --json", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);  // throws if anything but JSON is on stdout
+  EXPECT_EQ(j["dims"], (std::vector<int>{100, 69, 59}));
+  EXPECT_EQ(j["header"]["dims_crs"], (std::vector<int>{69, 100, 59}));
+  EXPECT_EQ(j["header"]["axis_order"], (std::vector<int>{2, 1, 3}));
+  EXPECT_EQ(j["header"]["space_group"], 155);
+  EXPECT_NEAR(j["axis_angles"][2].get<double>(), 120.0, 1e-6);
+  EXPECT_NEAR(j["rms"].get<double>(), 0.1422, 5e-5);
+  EXPECT_NEAR(j["header"]["stored_stats"]["rms"].get<double>(), 0.1422, 5e-5);
+  EXPECT_NE(j["header"]["labels"][0].get<std::string>().find("MAPMAN"), std::string::npos);
+}
+
+TEST(InfoCommand, HumanSummaryForEmd1832) {
+  TempDir dir;
+  const RunResult r = runCli("info " + (kData / "emd_1832.map").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("grid      64 x 64 x 64"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("origin    -182.4 -182.4 -182.4 A"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("::::EMDATABANK.org::::EMD-1832::::"), std::string::npos) << r.out;
+}
+
+TEST(InfoCommand, BadFileGivesOneErrorLineAndNonZeroExit) {
+  TempDir dir;
+  MrcFile m;
+  m.data = sampleBytes(iota(20));  // 2 x 3 x 4 needs 24
+  writeBytes(dir / "cut.mrc", m.bytes());
+  for (const std::string flags : {"", " --json"}) {
+    const RunResult r = runCli("info " + (dir / "cut.mrc").string() + flags, dir);
+    EXPECT_NE(r.status, 0);
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find((dir / "cut.mrc").string() + ": truncated"), std::string::npos) << r.err;
+  }
 }

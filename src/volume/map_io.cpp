@@ -220,7 +220,7 @@ MapGeometry mapGeometry(const ParsedHeader& p,
   const gemmi::UnitCell uc(1.0, 1.0, 1.0, al, be, ga);
   Mat3 frac2orth;
   for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) frac2orth.col[c][r] = uc.orth.mat[r][c];
+    for (int r = 0; r < 3; ++r) frac2orth.col[c][r] = uc.orth.mat[r][c] + 0.0;  // no -0.0
   for (int c = 0; c < 3; ++c) g.axes.col[c] = frac2orth.col[c] * step[c];
 
   const Vec3 originField = f.originField;
