@@ -1,5 +1,6 @@
 // Sequential plain/gzip reading and the checks shared by every volume reader.
 #include <algorithm>
+#include <bit>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -20,29 +21,47 @@ ByteSource::ByteSource(const std::filesystem::path& path) : name_(path.string())
   if (ec) throw InputError(name_, "cannot open file (" + ec.message() + ")");
   fileSize_ = size;
   errno = 0;
-  file_ = gzopen(name_.c_str(), "rb");
-  if (!file_)
+  plain_ = std::fopen(name_.c_str(), "rb");
+  if (!plain_)
+    throw InputError(name_, std::string("cannot open file (") + std::strerror(errno) + ")");
+  unsigned char magic[2] = {0, 0};
+  const std::size_t got = std::fread(magic, 1, 2, plain_);
+  compressed_ = got == 2 && magic[0] == 0x1f && magic[1] == 0x8b;
+  if (!compressed_) {
+    std::rewind(plain_);
+    return;
+  }
+  std::fclose(plain_);
+  plain_ = nullptr;
+  gz_ = gzopen(name_.c_str(), "rb");
+  if (!gz_)
     throw InputError(name_, std::string("cannot open file (") +
                                 (errno ? std::strerror(errno) : "out of memory") + ")");
-  gzbuffer(file_, 256 * 1024);
-  // gzdirect right after gzopen looks at the first bytes: 0 means a gzip stream follows.
-  compressed_ = gzdirect(file_) == 0;
+  gzbuffer(gz_, 256 * 1024);
 }
 
 ByteSource::~ByteSource() {
-  if (file_) gzclose_r(file_);
+  if (gz_) gzclose_r(gz_);
+  if (plain_) std::fclose(plain_);
 }
 
 std::size_t ByteSource::read(void* dst, std::size_t n) {
   auto* out = static_cast<char*>(dst);
+  if (plain_) {
+    const std::size_t got = std::fread(out, 1, n, plain_);
+    if (got < n && std::ferror(plain_))
+      throw InputError(name_, std::string("read error (") + std::strerror(errno) + ")");
+    position_ += got;
+    return got;
+  }
   std::size_t done = 0;
   while (done < n) {
     // gzread takes an unsigned count; read in chunks well below its limit.
     const unsigned chunk = unsigned(std::min<std::size_t>(n - done, std::size_t(1) << 30));
-    const int got = gzread(file_, out + done, chunk);
+    const int got = gzread(gz_, out + done, chunk);
     if (got < 0) {
       int err = 0;
-      const char* msg = gzerror(file_, &err);
+      const char* msg = gzerror(gz_, &err);
       if (err == Z_ERRNO) throw InputError(name_, std::string("read error (") + std::strerror(errno) + ")");
       throw InputError(name_, std::string("corrupt gzip data (") + msg + ")");
     }
@@ -50,7 +69,7 @@ std::size_t ByteSource::read(void* dst, std::size_t n) {
     position_ += std::uint64_t(got);
     if (unsigned(got) < chunk) {
       int err = 0;
-      const char* msg = gzerror(file_, &err);
+      const char* msg = gzerror(gz_, &err);
       // zlib reports a gzip stream cut short as Z_BUF_ERROR once the input runs out.
       if (err == Z_BUF_ERROR)
         throw InputError(name_, "truncated gzip stream (the compressed file ends early)");
@@ -76,7 +95,8 @@ std::uint64_t ByteSource::skip(std::uint64_t n) {
 bool ByteSource::atEnd() {
   char c;
   if (read(&c, 1) == 0) return true;
-  gzungetc(static_cast<unsigned char>(c), file_);
+  if (plain_) std::ungetc(static_cast<unsigned char>(c), plain_);
+  else gzungetc(static_cast<unsigned char>(c), gz_);
   --position_;
   return false;
 }
@@ -158,15 +178,17 @@ void checkVolumeSize(const std::string& file, std::array<long long, 3> dims,
 }
 
 void handleNonFinite(const std::string& file, Volume& v, const ReadOptions& opt) {
-  std::size_t count = 0, first = 0;
+  // Fast pass: NaN and Inf are the floats whose exponent bits are all set. Counting them on the
+  // bits vectorises; std::isfinite in a branchy loop made this scan cost more than the read.
+  std::size_t count = 0;
+  for (float f : v.values) count += (std::bit_cast<std::uint32_t>(f) & 0x7f800000u) == 0x7f800000u;
+  if (count == 0) return;
+  std::size_t first = v.values.size();
   float finiteMin = INFINITY;
   for (std::size_t i = 0; i < v.values.size(); ++i) {
     const float f = v.values[i];
-    if (std::isfinite(f)) {
-      finiteMin = std::min(finiteMin, f);
-    } else if (count++ == 0) {
-      first = i;
-    }
+    if (std::isfinite(f)) finiteMin = std::min(finiteMin, f);
+    else if (first == v.values.size()) first = i;
   }
   if (count == 0) return;
   const std::size_t nx = std::size_t(v.dims[0]), nxy = nx * std::size_t(v.dims[1]);

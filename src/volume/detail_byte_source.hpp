@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <optional>
@@ -18,8 +19,8 @@
 namespace isocurate::detail {
 
 /// Reads a file front to back. Compression is recognised by the gzip magic bytes, not by the
-/// name, so a gzipped "map.mrc" and a plain "map.mrc.gz" both read correctly. zlib reads plain
-/// files transparently, so one code path serves both.
+/// name, so a gzipped "map.mrc" and a plain "map.mrc.gz" both read correctly. Plain files are read
+/// with stdio (large reads go straight into the caller's buffer), gzip streams with zlib.
 class ByteSource {
  public:
   /// Throws InputError(file, "cannot open ...") when the file cannot be opened.
@@ -47,7 +48,8 @@ class ByteSource {
 
  private:
   std::string name_;
-  gzFile file_ = nullptr;
+  gzFile gz_ = nullptr;
+  std::FILE* plain_ = nullptr;
   bool compressed_ = false;
   std::uint64_t fileSize_ = 0;
   std::uint64_t position_ = 0;

@@ -355,18 +355,24 @@ Volume readMap(const std::filesystem::path& path, const ReadOptions& opt) {
   const std::size_t strideC = xyzStride[g.crsToXyz[0]], strideR = xyzStride[g.crsToXyz[1]],
                     strideS = xyzStride[g.crsToXyz[2]];
   const bool swapped = p.words.swapped && width > 1;
-  const std::size_t sectionBytes = nc * nr * width;
-  std::vector<char> section(sectionBytes);
-  for (std::size_t s = 0; s < ns; ++s) {
-    const std::size_t got = src.read(section.data(), sectionBytes);
-    if (got < sectionBytes)
-      throw bad(fmt::format("truncated: the {} but the data ends after {} bytes (in section {} "
-                            "of {})",
-                            describe(), s * sectionBytes + got, s + 1, ns));
-    if (swapped) detail::byteSwapInPlace(section.data(), nc * nr, width);
-    for (std::size_t r = 0; r < nr; ++r)
-      decodeRun(section.data() + r * nc * width, nc, f.mode, unsignedBytes,
-                v.values.data() + s * strideS + r * strideR, strideC);
+  const auto truncated = [&](std::uint64_t got) {
+    return bad(fmt::format("truncated: the {} but the data ends after {} bytes", describe(), got));
+  };
+  if (f.mode == 2 && !swapped && strideC == 1 && strideR == nc) {
+    // File order is memory order: read straight into the volume.
+    const std::size_t got = src.read(v.values.data(), std::size_t(dataBytes));
+    if (got < dataBytes) throw truncated(got);
+  } else {
+    const std::size_t sectionBytes = nc * nr * width;
+    std::vector<char> section(sectionBytes);
+    for (std::size_t s = 0; s < ns; ++s) {
+      const std::size_t got = src.read(section.data(), sectionBytes);
+      if (got < sectionBytes) throw truncated(s * sectionBytes + got);
+      if (swapped) detail::byteSwapInPlace(section.data(), nc * nr, width);
+      for (std::size_t r = 0; r < nr; ++r)
+        decodeRun(section.data() + r * nc * width, nc, f.mode, unsignedBytes,
+                  v.values.data() + s * strideS + r * strideR, strideC);
+    }
   }
   if (src.compressed() && !src.atEnd()) {
     const std::uint64_t extra = src.countRemaining();
@@ -374,7 +380,8 @@ Volume readMap(const std::filesystem::path& path, const ReadOptions& opt) {
                           "before the decompressed data does",
                           describe(), extra));
   }
-  detail::handleNonFinite(file, v, opt);
+  // Integer modes cannot hold NaN or Inf.
+  if (f.mode == 2 || f.mode == 12) detail::handleNonFinite(file, v, opt);
   return v;
 }
 
