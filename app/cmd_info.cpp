@@ -52,6 +52,8 @@ nlohmann::json headerJson(const MapHeader& h) {
           {"space_group_name", spaceGroupName(h.spaceGroup)},
           {"origin_field", {h.originField.x, h.originField.y, h.originField.z}},
           {"extended_header_bytes", h.extendedHeaderBytes},
+          {"byte_order", h.bigEndian ? "big-endian" : "little-endian"},
+          {"map_stamp", h.hasMapStamp},
           {"stored_stats", {{"min", h.dmin}, {"max", h.dmax}, {"mean", h.dmean}, {"rms", h.rms}}},
           {"labels", h.labels}};
 }
@@ -66,8 +68,10 @@ void printHeader(std::FILE* out, const MapHeader& h) {
   std::fprintf(out, "            cell %.6g %.6g %.6g A, %.6g %.6g %.6g deg, space group %d%s%s%s\n",
                h.cell[0], h.cell[1], h.cell[2], h.cell[3], h.cell[4], h.cell[5], h.spaceGroup,
                sg.empty() ? "" : " (", sg.c_str(), sg.empty() ? "" : ")");
-  std::fprintf(out, "            ORIGIN %.6g %.6g %.6g A, extended header %u bytes\n",
-               h.originField.x, h.originField.y, h.originField.z, h.extendedHeaderBytes);
+  std::fprintf(out, "            ORIGIN %.6g %.6g %.6g A, extended header %u bytes, %s%s\n",
+               h.originField.x, h.originField.y, h.originField.z, h.extendedHeaderBytes,
+               h.bigEndian ? "big-endian" : "little-endian",
+               h.hasMapStamp ? "" : ", no 'MAP ' stamp (old-style MRC)");
   std::fprintf(out, "            stored min %.5g  max %.5g  mean %.5g  rms %.5g\n", h.dmin, h.dmax,
                h.dmean, h.rms);
   for (const std::string& l : h.labels) std::fprintf(out, "            label \"%s\"\n", l.c_str());

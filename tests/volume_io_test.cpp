@@ -389,6 +389,11 @@ TEST(MapModes, Float32BigEndianAndAxisOrder312) {
     for (int r = 0; r < 2; ++r)
       for (int c = 0; c < 4; ++c)
         EXPECT_EQ(v.at(r, s, c), vals[std::size_t(c + 4 * (r + 2 * s))]);
+  const MapHeader h = readMapHeader(dir / "f.map");
+  EXPECT_TRUE(h.bigEndian);
+  EXPECT_TRUE(h.hasMapStamp);
+  EXPECT_EQ(h.dims, (std::array<int, 3>{4, 2, 3}));
+  EXPECT_EQ(h.axisOrder, (std::array<int, 3>{3, 1, 2}));
 }
 
 TEST(MapModes, OriginFieldWinsOverStartAndGzipIsRecognisedByContent) {
@@ -410,6 +415,8 @@ TEST(MapModes, OriginFieldWinsOverStartAndGzipIsRecognisedByContent) {
   m.stamp = false;
   writeBytes(dir / "old.mrc", m.bytes());
   EXPECT_EQ(readMap(dir / "old.mrc").origin, (Vec3{3, 3, 3}));
+  EXPECT_FALSE(readMapHeader(dir / "old.mrc").hasMapStamp);
+  EXPECT_FALSE(readMapHeader(dir / "old.mrc").bigEndian);
 }
 
 TEST(MapModes, SpuriousExtendedHeaderSizeIsIgnoredWhenTheFileSizeProvesIt) {

@@ -146,6 +146,8 @@ ParsedHeader parseHeader(detail::ByteSource& src) {
   f.dmean = h.f32(22);
   f.spaceGroup = h.i32(23);
   f.extendedHeaderBytes = std::uint32_t(std::max(0, h.i32(24)));
+  f.bigEndian = h.swapped == detail::hostIsLittleEndian();
+  f.hasMapStamp = p.stamp;
   if (p.stamp) {
     f.originField = {h.f32(50), h.f32(51), h.f32(52)};
     f.rms = h.f32(55);

@@ -100,8 +100,13 @@ struct ReadOptions {
 };
 
 /// Reads an MRC/MRC2014 or CCP4 map (.mrc .map .ccp4, optionally .gz): modes 0, 1, 2, 6, 12;
-/// axis order from MAPC/MAPR/MAPS; origin from ORIGIN, else N[XYZ]START × voxel size; oblique
-/// cells from the unit-cell angles. Throws InputError naming the file and the problem.
+/// axis order from MAPC/MAPR/MAPS (samples are reordered so x varies fastest); origin from a
+/// non-zero ORIGIN (MRC2014 files), else N[XYZ]START × voxel step (ChimeraX's rule); oblique
+/// cells from the unit-cell angles (PDB orthogonalisation, a along x). Gzip is recognised by
+/// content. Refuses, with InputError("FILE: problem"), before allocating: truncated files,
+/// dimensions that disagree with the file size, dimensions beyond opt.maxBytes, non-positive
+/// dimensions, unknown modes, bad axis orders or cells, non-map files; after reading: NaN/Inf
+/// samples (unless opt.rejectNonFinite is false).
 Volume readMap(const std::filesystem::path& path, const ReadOptions& opt = {});
 
 enum class RawType { Float32, UInt8, UInt16, Int16 };
@@ -127,9 +132,13 @@ Volume readVolume(const std::filesystem::path& path, const ReadOptions& opt = {}
 /// True when the path names a volume format readVolume understands.
 bool isVolumeFile(const std::filesystem::path& path);
 
-/// Writes an MRC2014 mode-2 (float32) map with the cell, axis order 1,2,3, ORIGIN and
-/// N[XYZ]START set so ChimeraX and PyMOL place it exactly where `v` is. Atomic (temp + rename).
-/// Oblique axes are written as a cell with angles. Throws InputError on failure.
+/// Writes an MRC2014 mode-2 (float32) map: cell = dims × step (MX = NX ...), axis order 1,2,3,
+/// little-endian stamp on little-endian hosts. The origin goes into N[XYZ]START (ORIGIN = 0) when
+/// it lies on the grid lattice through the world origin, which every reader places identically;
+/// otherwise into ORIGIN (N[XYZ]START = 0), which ChimeraX's MRC reader, PyMOL and readMap use
+/// but CCP4-style readers ignore (prefer the .mrc suffix for such maps). Oblique axes are written
+/// as a cell with angles; rotated axes cannot be stored and are refused. Atomic (temp + rename).
+/// Throws InputError on failure.
 void writeMrc(const Volume& v, const std::filesystem::path& path);
 
 /// Header facts for `isocurate info` (what the file says, before conversion).
@@ -143,6 +152,8 @@ struct MapHeader {
   int spaceGroup = 0;
   Vec3 originField{0, 0, 0};
   std::uint32_t extendedHeaderBytes = 0;
+  bool bigEndian = false;    // byte order of the header words (found from MODE and MAPC/R/S)
+  bool hasMapStamp = true;   // 'MAP ' at byte 208 (MRC2000/MRC2014/CCP4); false: old-style MRC
   std::vector<std::string> labels;
   double dmin = 0, dmax = 0, dmean = 0, rms = 0;  // as stored in the header
 };
