@@ -318,6 +318,15 @@ TEST(MapModes, Int8SignedAndImodUnsigned) {
   writeBytes(dir / "u8.mrc", m.bytes());
   v = readMap(dir / "u8.mrc");
   for (int i = 0; i < 24; ++i) EXPECT_EQ(v.values[std::size_t(i)], float(std::uint8_t(i * 11 - 128)));
+  // IMOD flag bit 0 set: signed again.
+  m.imodFlags = 1;
+  writeBytes(dir / "s8imod.mrc", m.bytes());
+  EXPECT_EQ(readMap(dir / "s8imod.mrc").values[0], -128.0f);
+  // Pre-2000 MRC (no stamp): unsigned, as ChimeraX reads them.
+  m.imodStamp = 0;
+  m.stamp = false;
+  writeBytes(dir / "old8.mrc", m.bytes());
+  EXPECT_EQ(readMap(dir / "old8.mrc").values[0], 128.0f);
 }
 
 TEST(MapModes, Int16AndUInt16BothByteOrders) {
@@ -745,6 +754,40 @@ TEST(WriteMrc, GemmiPythonReadsOurFileIdentically) {
   EXPECT_EQ(float(v0), v.at(0, 0, 0));
   EXPECT_EQ(float(v1), v.at(8, 6, 4));
   EXPECT_EQ(float(v2), v.at(3, 2, 1));
+}
+
+TEST(WriteMrc, GemmiPythonReadsOurHexagonalCell) {
+  if (std::system("/usr/bin/python3 -c 'import gemmi' > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "python3-gemmi is not installed (scripts/setup installs it)";
+  TempDir dir;
+  const Volume v = readMap(kData / "3PQR_xray_density.ccp4.gz");
+  writeMrc(v, dir / "h.mrc");
+  // gemmi places grid point (u, v, w) of the written file at orth(fractional): compare with our
+  // world position of the same sample.
+  writeBytes(dir / "read.py",
+             "import gemmi, sys\n"
+             "m = gemmi.read_ccp4_map(sys.argv[1])\n"
+             "g = m.grid\n"
+             "s = [m.header_i32(5 + i) for i in range(3)]\n"
+             "for (i, j, k) in [(0, 0, 0), (99, 68, 58), (17, 40, 3)]:\n"
+             "    f = gemmi.Fractional((i + s[0]) / g.nu, (j + s[1]) / g.nv, (k + s[2]) / g.nw)\n"
+             "    p = g.unit_cell.orthogonalize(f)\n"
+             "    print('%.9f %.9f %.9f %r' % (p.x, p.y, p.z, g.get_value(i, j, k)))\n");
+  const fs::path out = dir / "out.txt";
+  const std::string cmd = "/usr/bin/python3 " + (dir / "read.py").string() + " " +
+                          (dir / "h.mrc").string() + " > " + out.string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << readBytes(out);
+  std::istringstream in(readBytes(out));
+  for (auto [i, j, k] : {std::array<int, 3>{0, 0, 0}, {99, 68, 58}, {17, 40, 3}}) {
+    double x, y, z, value;
+    in >> x >> y >> z >> value;
+    ASSERT_FALSE(in.fail()) << readBytes(out);
+    const Vec3 p = v.position(i, j, k);
+    EXPECT_NEAR(x, p.x, 1e-4);
+    EXPECT_NEAR(y, p.y, 1e-4);
+    EXPECT_NEAR(z, p.z, 1e-4);
+    EXPECT_EQ(float(value), v.at(i, j, k));
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
