@@ -3,6 +3,7 @@
 #include <gemmi/symmetry.hpp>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "cli.hpp"
@@ -37,7 +38,7 @@ const char* modeName(int mode) {
 }
 
 double angleDeg(Vec3 a, Vec3 b) {
-  return std::acos(std::clamp(dot(a, b) / (norm(a) * norm(b)), -1.0, 1.0)) * 180.0 / M_PI;
+  return std::acos(std::clamp(dot(a, b) / (norm(a) * norm(b)), -1.0, 1.0)) * 180.0 / std::numbers::pi;
 }
 
 nlohmann::json headerJson(const MapHeader& h) {

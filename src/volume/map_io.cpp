@@ -30,6 +30,7 @@
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <numbers>
 
 #include <Eigen/Core>
 #include <fmt/format.h>
@@ -414,7 +415,7 @@ CellForWriting cellOf(const Volume& v, const std::string& file) {
   auto angle = [](Vec3 p, Vec3 q) {
     const double cosine = dot(p, q) / (norm(p) * norm(q));
     if (cosine == 0) return 90.0;  // keep right angles exact
-    return std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / M_PI;
+    return std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / std::numbers::pi;
   };
   c.cell[3] = angle(m.col[1], m.col[2]);
   c.cell[4] = angle(m.col[0], m.col[2]);
