@@ -2,6 +2,7 @@
 // converted volume's geometry and statistics, readVolume).
 #include <gemmi/symmetry.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
