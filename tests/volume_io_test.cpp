@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -21,6 +22,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "common/error.hpp"
 #include "volume/volume.hpp"
@@ -315,6 +318,15 @@ TEST(MapModes, Int8SignedAndImodUnsigned) {
   writeBytes(dir / "u8.mrc", m.bytes());
   v = readMap(dir / "u8.mrc");
   for (int i = 0; i < 24; ++i) EXPECT_EQ(v.values[std::size_t(i)], float(std::uint8_t(i * 11 - 128)));
+  // IMOD flag bit 0 set: signed again.
+  m.imodFlags = 1;
+  writeBytes(dir / "s8imod.mrc", m.bytes());
+  EXPECT_EQ(readMap(dir / "s8imod.mrc").values[0], -128.0f);
+  // Pre-2000 MRC (no stamp): unsigned, as ChimeraX reads them.
+  m.imodStamp = 0;
+  m.stamp = false;
+  writeBytes(dir / "old8.mrc", m.bytes());
+  EXPECT_EQ(readMap(dir / "old8.mrc").values[0], 128.0f);
 }
 
 TEST(MapModes, Int16AndUInt16BothByteOrders) {
@@ -386,6 +398,11 @@ TEST(MapModes, Float32BigEndianAndAxisOrder312) {
     for (int r = 0; r < 2; ++r)
       for (int c = 0; c < 4; ++c)
         EXPECT_EQ(v.at(r, s, c), vals[std::size_t(c + 4 * (r + 2 * s))]);
+  const MapHeader h = readMapHeader(dir / "f.map");
+  EXPECT_TRUE(h.bigEndian);
+  EXPECT_TRUE(h.hasMapStamp);
+  EXPECT_EQ(h.dims, (std::array<int, 3>{4, 2, 3}));
+  EXPECT_EQ(h.axisOrder, (std::array<int, 3>{3, 1, 2}));
 }
 
 TEST(MapModes, OriginFieldWinsOverStartAndGzipIsRecognisedByContent) {
@@ -407,6 +424,8 @@ TEST(MapModes, OriginFieldWinsOverStartAndGzipIsRecognisedByContent) {
   m.stamp = false;
   writeBytes(dir / "old.mrc", m.bytes());
   EXPECT_EQ(readMap(dir / "old.mrc").origin, (Vec3{3, 3, 3}));
+  EXPECT_FALSE(readMapHeader(dir / "old.mrc").hasMapStamp);
+  EXPECT_FALSE(readMapHeader(dir / "old.mrc").bigEndian);
 }
 
 TEST(MapModes, SpuriousExtendedHeaderSizeIsIgnoredWhenTheFileSizeProvesIt) {
@@ -737,6 +756,40 @@ TEST(WriteMrc, GemmiPythonReadsOurFileIdentically) {
   EXPECT_EQ(float(v2), v.at(3, 2, 1));
 }
 
+TEST(WriteMrc, GemmiPythonReadsOurHexagonalCell) {
+  if (std::system("/usr/bin/python3 -c 'import gemmi' > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "python3-gemmi is not installed (scripts/setup installs it)";
+  TempDir dir;
+  const Volume v = readMap(kData / "3PQR_xray_density.ccp4.gz");
+  writeMrc(v, dir / "h.mrc");
+  // gemmi places grid point (u, v, w) of the written file at orth(fractional): compare with our
+  // world position of the same sample.
+  writeBytes(dir / "read.py",
+             "import gemmi, sys\n"
+             "m = gemmi.read_ccp4_map(sys.argv[1])\n"
+             "g = m.grid\n"
+             "s = [m.header_i32(5 + i) for i in range(3)]\n"
+             "for (i, j, k) in [(0, 0, 0), (99, 68, 58), (17, 40, 3)]:\n"
+             "    f = gemmi.Fractional((i + s[0]) / g.nu, (j + s[1]) / g.nv, (k + s[2]) / g.nw)\n"
+             "    p = g.unit_cell.orthogonalize(f)\n"
+             "    print('%.9f %.9f %.9f %r' % (p.x, p.y, p.z, g.get_value(i, j, k)))\n");
+  const fs::path out = dir / "out.txt";
+  const std::string cmd = "/usr/bin/python3 " + (dir / "read.py").string() + " " +
+                          (dir / "h.mrc").string() + " > " + out.string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << readBytes(out);
+  std::istringstream in(readBytes(out));
+  for (auto [i, j, k] : {std::array<int, 3>{0, 0, 0}, {99, 68, 58}, {17, 40, 3}}) {
+    double x, y, z, value;
+    in >> x >> y >> z >> value;
+    ASSERT_FALSE(in.fail()) << readBytes(out);
+    const Vec3 p = v.position(i, j, k);
+    EXPECT_NEAR(x, p.x, 1e-4);
+    EXPECT_NEAR(y, p.y, 1e-4);
+    EXPECT_NEAR(z, p.z, 1e-4);
+    EXPECT_EQ(float(value), v.at(i, j, k));
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Raw samples.
 
@@ -963,4 +1016,67 @@ TEST(ReadVti, BadFiles) {
   expectReadError(dir / "lz4.vti", "unsupported compressor");
   writeBytes(dir / "nodata.vti", vtiFile("", "", "0 1 0 1 0 1", "<PointData/>"));
   expectReadError(dir / "nodata.vti", "no point-data DataArray");
+}
+
+// ---------------------------------------------------------------------------------------------
+// The CLI: isocurate info.
+
+namespace {
+
+struct RunResult {
+  int status = -1;
+  std::string out, err;
+};
+
+RunResult runCli(const std::string& args, const TempDir& dir) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = std::string(ISOCURATE_BINARY) + " " + args + " > " + out.string() +
+                          " 2> " + err.string();
+  RunResult r;
+  const int raw = std::system(cmd.c_str());
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = readBytes(out);
+  r.err = readBytes(err);
+  return r;
+}
+
+}  // namespace
+
+TEST(InfoCommand, JsonOnStdoutForA3pqrMap) {
+  TempDir dir;
+  const fs::path p = kData / "3PQR_xray_density.ccp4.gz";
+  const RunResult r = runCli("info " + p.string() + " --json", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);  // throws if anything but JSON is on stdout
+  EXPECT_EQ(j["dims"], (std::vector<int>{100, 69, 59}));
+  EXPECT_EQ(j["header"]["dims_crs"], (std::vector<int>{69, 100, 59}));
+  EXPECT_EQ(j["header"]["axis_order"], (std::vector<int>{2, 1, 3}));
+  EXPECT_EQ(j["header"]["space_group"], 155);
+  EXPECT_NEAR(j["axis_angles"][2].get<double>(), 120.0, 1e-6);
+  EXPECT_NEAR(j["rms"].get<double>(), 0.1422, 5e-5);
+  EXPECT_NEAR(j["header"]["stored_stats"]["rms"].get<double>(), 0.1422, 5e-5);
+  EXPECT_NE(j["header"]["labels"][0].get<std::string>().find("MAPMAN"), std::string::npos);
+}
+
+TEST(InfoCommand, HumanSummaryForEmd1832) {
+  TempDir dir;
+  const RunResult r = runCli("info " + (kData / "emd_1832.map").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("grid      64 x 64 x 64"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("origin    -182.4 -182.4 -182.4 A"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("::::EMDATABANK.org::::EMD-1832::::"), std::string::npos) << r.out;
+}
+
+TEST(InfoCommand, BadFileGivesOneErrorLineAndNonZeroExit) {
+  TempDir dir;
+  MrcFile m;
+  m.data = sampleBytes(iota(20));  // 2 x 3 x 4 needs 24
+  writeBytes(dir / "cut.mrc", m.bytes());
+  for (const std::string flags : {"", " --json"}) {
+    const RunResult r = runCli("info " + (dir / "cut.mrc").string() + flags, dir);
+    EXPECT_NE(r.status, 0);
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find((dir / "cut.mrc").string() + ": truncated"), std::string::npos) << r.err;
+  }
 }
