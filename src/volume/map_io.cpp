@@ -30,6 +30,7 @@
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <numbers>
 
 #include <Eigen/Core>
 #include <fmt/format.h>
@@ -146,6 +147,8 @@ ParsedHeader parseHeader(detail::ByteSource& src) {
   f.dmean = h.f32(22);
   f.spaceGroup = h.i32(23);
   f.extendedHeaderBytes = std::uint32_t(std::max(0, h.i32(24)));
+  f.bigEndian = h.swapped == detail::hostIsLittleEndian();
+  f.hasMapStamp = p.stamp;
   if (p.stamp) {
     f.originField = {h.f32(50), h.f32(51), h.f32(52)};
     f.rms = h.f32(55);
@@ -220,7 +223,7 @@ MapGeometry mapGeometry(const ParsedHeader& p,
   const gemmi::UnitCell uc(1.0, 1.0, 1.0, al, be, ga);
   Mat3 frac2orth;
   for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) frac2orth.col[c][r] = uc.orth.mat[r][c];
+    for (int r = 0; r < 3; ++r) frac2orth.col[c][r] = uc.orth.mat[r][c] + 0.0;  // no -0.0
   for (int c = 0; c < 3; ++c) g.axes.col[c] = frac2orth.col[c] * step[c];
 
   const Vec3 originField = f.originField;
@@ -355,18 +358,24 @@ Volume readMap(const std::filesystem::path& path, const ReadOptions& opt) {
   const std::size_t strideC = xyzStride[g.crsToXyz[0]], strideR = xyzStride[g.crsToXyz[1]],
                     strideS = xyzStride[g.crsToXyz[2]];
   const bool swapped = p.words.swapped && width > 1;
-  const std::size_t sectionBytes = nc * nr * width;
-  std::vector<char> section(sectionBytes);
-  for (std::size_t s = 0; s < ns; ++s) {
-    const std::size_t got = src.read(section.data(), sectionBytes);
-    if (got < sectionBytes)
-      throw bad(fmt::format("truncated: the {} but the data ends after {} bytes (in section {} "
-                            "of {})",
-                            describe(), s * sectionBytes + got, s + 1, ns));
-    if (swapped) detail::byteSwapInPlace(section.data(), nc * nr, width);
-    for (std::size_t r = 0; r < nr; ++r)
-      decodeRun(section.data() + r * nc * width, nc, f.mode, unsignedBytes,
-                v.values.data() + s * strideS + r * strideR, strideC);
+  const auto truncated = [&](std::uint64_t got) {
+    return bad(fmt::format("truncated: the {} but the data ends after {} bytes", describe(), got));
+  };
+  if (f.mode == 2 && !swapped && strideC == 1 && strideR == nc) {
+    // File order is memory order: read straight into the volume.
+    const std::size_t got = src.read(v.values.data(), std::size_t(dataBytes));
+    if (got < dataBytes) throw truncated(got);
+  } else {
+    const std::size_t sectionBytes = nc * nr * width;
+    std::vector<char> section(sectionBytes);
+    for (std::size_t s = 0; s < ns; ++s) {
+      const std::size_t got = src.read(section.data(), sectionBytes);
+      if (got < sectionBytes) throw truncated(s * sectionBytes + got);
+      if (swapped) detail::byteSwapInPlace(section.data(), nc * nr, width);
+      for (std::size_t r = 0; r < nr; ++r)
+        decodeRun(section.data() + r * nc * width, nc, f.mode, unsignedBytes,
+                  v.values.data() + s * strideS + r * strideR, strideC);
+    }
   }
   if (src.compressed() && !src.atEnd()) {
     const std::uint64_t extra = src.countRemaining();
@@ -374,7 +383,8 @@ Volume readMap(const std::filesystem::path& path, const ReadOptions& opt) {
                           "before the decompressed data does",
                           describe(), extra));
   }
-  detail::handleNonFinite(file, v, opt);
+  // Integer modes cannot hold NaN or Inf.
+  if (f.mode == 2 || f.mode == 12) detail::handleNonFinite(file, v, opt);
   return v;
 }
 
@@ -405,7 +415,7 @@ CellForWriting cellOf(const Volume& v, const std::string& file) {
   auto angle = [](Vec3 p, Vec3 q) {
     const double cosine = dot(p, q) / (norm(p) * norm(q));
     if (cosine == 0) return 90.0;  // keep right angles exact
-    return std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / M_PI;
+    return std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / std::numbers::pi;
   };
   c.cell[3] = angle(m.col[1], m.col[2]);
   c.cell[4] = angle(m.col[0], m.col[2]);
