@@ -50,28 +50,28 @@ class PoissonFilter {
   std::unordered_map<CellKey, std::vector<Vec3>, CellKeyHash> grid_;
 };
 
-/// Points where the segment a-b crosses {f = iso}, located by sampling then bisection.
-std::vector<Vec3> segmentCrossings(const Interpolant& f, double iso, Vec3 a, Vec3 b, double step) {
-  std::vector<Vec3> out;
+/// The crossing of the segment a-b with {f = iso} nearest the parameter t0 (a is inside, b
+/// outside): sample outwards from t0 in both directions at `step`, then bisect the first bracket.
+std::optional<Vec3> crossingNear(const Interpolant& f, double iso, Vec3 a, Vec3 b, double t0, double step) {
   const double len = distance(a, b);
-  const int n = std::clamp(int(std::ceil(len / step)), 1, 20000);
-  Vec3 prev = a;
-  bool prevIn = f(a) >= iso;
-  for (int s = 1; s <= n; ++s) {
-    const Vec3 cur = a + (b - a) * (double(s) / n);
-    const bool curIn = f(cur) >= iso;
-    if (curIn != prevIn) {
-      Vec3 lo = prev, hi = cur;  // lo has prevIn's side
-      for (int it = 0; it < 40; ++it) {
-        const Vec3 mid = (lo + hi) * 0.5;
-        ((f(mid) >= iso) == prevIn ? lo : hi) = mid;
-      }
-      out.push_back((lo + hi) * 0.5);
+  if (len <= 0) return std::nullopt;
+  const double dt = std::min(1.0, step / len);
+  auto in = [&](double t) { return f(a + (b - a) * t) >= iso; };
+  auto bisect = [&](double lo, double hi) {  // in(lo) != in(hi)
+    const bool loIn = in(lo);
+    for (int it = 0; it < 40; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (in(mid) == loIn ? lo : hi) = mid;
     }
-    prev = cur;
-    prevIn = curIn;
+    return a + (b - a) * (0.5 * (lo + hi));
+  };
+  const bool centre = in(t0);
+  for (double d = dt;; d += dt) {
+    const double up = std::min(1.0, t0 + d), down = std::max(0.0, t0 - d);
+    if (in(up) != centre) return bisect(std::min(1.0, t0 + d - dt), up);
+    if (in(down) != centre) return bisect(std::max(0.0, t0 - d + dt), down);
+    if (up >= 1.0 && down <= 0.0) return std::nullopt;
   }
-  return out;
 }
 
 /// Clips the segment a-b to the grid's box (outside it every point is outside Σ).
@@ -98,7 +98,7 @@ std::pair<Vec3, Vec3> clipToGrid(const Interpolant& f, const Volume& v, Vec3 a, 
 std::vector<Vec3> initialSamples(const Mesh& isosurface, double decimation, double voxel) {
   // Merge near-duplicates first: marching-tetrahedra vertices on different grid edges can
   // nearly coincide next to a grid vertex whose value is just above the isovalue.
-  PoissonFilter dedupe(1e-3 * voxel);
+  PoissonFilter dedupe(0.1 * voxel);
   std::vector<Vec3> unique;
   unique.reserve(isosurface.vertices.size());
   for (const Vec3& p : isosurface.vertices)
@@ -184,20 +184,24 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, const Volume& p
       const auto& cv = t.cells[rf.cell];
       const Vec3 p0 = t.points[cv[kOutwardFacet[rf.facet][0]]], p1 = t.points[cv[kOutwardFacet[rf.facet][1]]],
                  p2 = t.points[cv[kOutwardFacet[rf.facet][2]]];
-      const Vec3 a = circumcenter(t, rf.cell);
-      const int n = t.neighbors[rf.cell][rf.facet];
-      const Vec3 b = t.isInfinite(n) ? a + normalized(cross(p1 - p0, p2 - p0)) * rayLength : circumcenter(t, n);
-      const auto [ca, cb] = clipToGrid(f, padded, a, b);
-      const std::vector<Vec3> xs = segmentCrossings(f, iso, ca, cb, 0.25 * voxel);
-      if (xs.empty()) continue;
-      const Vec3 cf = toVec(CGAL::circumcenter(toPoint(p0), toPoint(p1), toPoint(p2)));
-      Vec3 x = xs.front();
-      for (const Vec3& y : xs)
-        if (squaredNorm(y - cf) < squaredNorm(x - cf)) x = y;
-      const bool tooBig = distance(x, p0) > sizeBound;
       const bool nonManifold = check.badPoint[cv[kOutwardFacet[rf.facet][0]]] ||
                                check.badPoint[cv[kOutwardFacet[rf.facet][1]]] ||
                                check.badPoint[cv[kOutwardFacet[rf.facet][2]]];
+      const Vec3 a = circumcenter(t, rf.cell);
+      const int n = t.neighbors[rf.cell][rf.facet];
+      const Vec3 b = t.isInfinite(n) ? a + normalized(cross(p1 - p0, p2 - p0)) * rayLength : circumcenter(t, n);
+      // Balls centred on the Voronoi edge grow towards its ends, so when both end balls are
+      // within the bound the surface Delaunay ball is too: skip the crossing search.
+      if (!nonManifold && !t.isInfinite(n) && std::max(distance(a, p0), distance(b, p0)) <= sizeBound) continue;
+      const auto [ca, cb] = clipToGrid(f, padded, a, b);
+      // The surface Delaunay ball: centred where the dual Voronoi edge crosses Σ, the crossing
+      // nearest the triangle (the edge's point closest to the triangle's circumcenter).
+      const Vec3 cf = toVec(CGAL::circumcenter(toPoint(p0), toPoint(p1), toPoint(p2)));
+      const double along = squaredNorm(cb - ca) > 0 ? dot(cf - ca, cb - ca) / squaredNorm(cb - ca) : 0.0;
+      const std::optional<Vec3> crossing = crossingNear(f, iso, ca, cb, std::clamp(along, 0.0, 1.0), 0.25 * voxel);
+      if (!crossing) continue;
+      const Vec3 x = *crossing;
+      const bool tooBig = distance(x, p0) > sizeBound;
       if (tooBig || nonManifold) candidate[k] = x;
     }
   });
