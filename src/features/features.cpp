@@ -123,6 +123,9 @@ std::vector<Feature> buildFeatures(const RestrictedDelaunay& rd, const FlowCompl
         if (const int s = si.find(c, i); s >= 0) m.saddles.push_back(s);
       f.mouths.push_back(std::move(m));
     }
+    std::vector<std::array<int, 2>> wall;
+    for (int w : f.wall) wall.push_back({rd.facets[w].cell, rd.facets[w].facet});
+    f.wallComponents = int(edgeComponents(t, wall).size());
     f.type = f.mouths.empty() ? FeatureType::Void : (f.mouths.size() == 1 ? FeatureType::Pocket : FeatureType::Tunnel);
   }
   for (int s = 0; s < int(fc.saddles.size()); ++s) {
@@ -135,14 +138,25 @@ std::vector<Feature> buildFeatures(const RestrictedDelaunay& rd, const FlowCompl
   return features;
 }
 
-/// Loops of m∞'s basin (chamber-less tunnels) with their throat saddles: the widest exterior
-/// saddles with m∞ on both sides, one per loop, greedily kept apart by their radii.
-std::vector<ChamberlessTunnel> chamberlessTunnels(const RestrictedDelaunay& rd, const FlowComplex& fc, int loops) {
+/// Cells of the background: m∞'s basin and the regions of noise features.
+std::vector<std::uint8_t> backgroundCells(const FlowComplex& fc, const std::vector<Feature>& features) {
+  std::vector<std::uint8_t> bg(fc.basin.size());
+  for (std::size_t c = 0; c < bg.size(); ++c) bg[c] = fc.basin[c] == FlowComplex::kInfinityMaximum;
+  for (const Feature& f : features)
+    if (f.noise)
+      for (int c : f.cells) bg[c] = 1;
+  return bg;
+}
+
+/// Throat saddles of the background's loops: the widest exterior saddles with background on both
+/// sides, one per loop, greedily kept apart by their radii (several saddles can span one hole).
+std::vector<ChamberlessTunnel> chamberlessTunnels(const RestrictedDelaunay& rd, const FlowComplex& fc,
+                                                  const std::vector<std::uint8_t>& background, int loops) {
+  const Tetrahedralization& t = rd.del;
   std::vector<int> candidates;
   for (int s = 0; s < int(fc.saddles.size()); ++s) {
     const IndexTwoSaddle& sd = fc.saddles[s];
-    if (sd.location == Location::Exterior && sd.maxima[0] == FlowComplex::kInfinityMaximum &&
-        sd.maxima[1] == FlowComplex::kInfinityMaximum)
+    if (sd.location == Location::Exterior && background[sd.cell] && background[t.neighbors[sd.cell][sd.facet]])
       candidates.push_back(s);
   }
   std::stable_sort(candidates.begin(), candidates.end(),
@@ -157,18 +171,16 @@ std::vector<ChamberlessTunnel> chamberlessTunnels(const RestrictedDelaunay& rd, 
     }
     if (apart) out.push_back({s, fc.saddles[s].h});
   }
-  (void)rd;
   return out;
 }
 
-TopologyCheck checkTopology(const RestrictedDelaunay& rd, const FlowComplex& fc, const std::vector<Feature>& features,
-                            int chamberless) {
+TopologyCheck checkTopology(const RestrictedDelaunay& rd, const std::vector<Feature>& features, int chamberless) {
   TopologyCheck ck;
   ck.genus = analyzeMesh(rd.surface).totalGenus();
   ck.chamberless = chamberless;
   for (const Feature& f : features) {
-    if (f.type == FeatureType::Tunnel) ck.tunnelTerm += int(f.mouths.size()) - 1;
-    if (f.type == FeatureType::Void) ++ck.voidFeatures;
+    if (f.type == FeatureType::Tunnel && !f.noise) ck.tunnelTerm += int(f.mouths.size()) - 1;
+    if (f.type == FeatureType::Void && !f.noise) ++ck.voidFeatures;
   }
   std::vector<std::uint8_t> outside(rd.inside.size());
   for (std::size_t c = 0; c < outside.size(); ++c) outside[c] = !rd.inside[c];
@@ -177,24 +189,13 @@ TopologyCheck checkTopology(const RestrictedDelaunay& rd, const FlowComplex& fc,
   ck.enclosedCavities = out.b0 - 1;
   ck.leftover = ck.genus - ck.tunnelTerm - ck.chamberless;
   if (ck.leftover != 0) {
-    // Regions that touch without a merging saddle make loops the mouth counts do not see.
-    const Tetrahedralization& t = rd.del;
-    std::vector<int> featureOfCell(t.cells.size(), -1);
-    for (int k = 0; k < int(features.size()); ++k)
-      for (int c : features[k].cells) featureOfCell[c] = k;
-    std::vector<std::pair<int, int>> touching;
-    for (int c = 0; c < t.cellCount(); ++c)
-      for (int i = 0; i < 4; ++i) {
-        const int a = featureOfCell[c], b = featureOfCell[t.neighbors[c][i]];
-        if (a >= 0 && b >= 0 && a < b) touching.emplace_back(a, b);
-      }
-    std::sort(touching.begin(), touching.end());
-    touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
-    ck.leftoverReason = std::to_string(touching.size()) +
-                        " pairs of feature regions touch without an exterior saddle between them; a "
-                        "knotted or linked handle also leaves loops that mouths do not count";
+    int bridging = 0;
+    for (const Feature& f : features) bridging += !f.noise && f.bridging();
+    ck.leftoverReason = std::to_string(bridging) +
+                        " significant regions bridge separate parts of the surface; regions that touch "
+                        "each other without an exterior saddle, or a knotted or linked handle, also leave "
+                        "loops that mouths do not count";
   }
-  (void)fc;
   return ck;
 }
 
@@ -214,13 +215,11 @@ FeatureSet detectFeatures(const RestrictedDelaunay& rd, const FlowComplex& fc, c
   FeatureSet set;
   set.features = buildFeatures(rd, fc, clusterMaxima(fc), si);
   for (Feature& f : set.features) detail::measureFeature(rd, fc, si, f);
-  std::vector<std::uint8_t> infinityBasin(rd.inside.size());
-  for (std::size_t c = 0; c < infinityBasin.size(); ++c)
-    infinityBasin[c] = fc.basin[c] == FlowComplex::kInfinityMaximum;
-  const int loops = std::max(0, cellSetHomology(rd.del, infinityBasin).b1);
-  set.chamberless = chamberlessTunnels(rd, fc, loops);
-  set.check = checkTopology(rd, fc, set.features, loops);
   detail::rankFeatures(set, opt);
+  const std::vector<std::uint8_t> background = backgroundCells(fc, set.features);
+  const int loops = std::max(0, cellSetHomology(rd.del, background).b1);
+  set.chamberless = chamberlessTunnels(rd, fc, background, loops);
+  set.check = checkTopology(rd, set.features, loops);
   return set;
 }
 

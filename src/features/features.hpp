@@ -44,6 +44,10 @@ struct Feature {
   std::vector<int> cells;    // the region: union of the maxima's basins (outside cells)
   std::vector<int> wall;     // indices into RestrictedDelaunay::facets bounding the region
   std::vector<Mouth> mouths;
+  /// Connected components (through shared edges) of the wall. A region with more than one
+  /// bridges parts of the surface: filling it would add handles, so curation leaves it alone.
+  int wallComponents = 0;
+  bool bridging() const { return wallComponents > 1; }
 
   // Attributes (paper §3.4).
   double volume = 0;           // Å³: sum of the region's tetrahedra
@@ -62,18 +66,22 @@ struct Feature {
   bool noise = false;  // the active cut-off would fill it
 };
 
-/// A tunnel with no chamber: a loop of m∞'s basin (a thin ring's hole spanned only by saddles
+/// A tunnel with no chamber: a loop of the background (m∞'s basin and the noise regions) (a thin ring's hole spanned only by saddles
 /// with m∞ on both sides). Counted by b1 of the basin, not by its saddles (DESIGN.md §7).
 struct ChamberlessTunnel {
-  int throatSaddle = -1;        // the widest exterior saddle with m∞ on both sides
+  int throatSaddle = -1;        // the widest exterior saddle with the background on both sides
   double bottleneckRadius = 0;  // its h
 };
 
-/// genus = Σ_tunnels (mouths − 1) + b1(m∞'s basin) + leftover (DESIGN.md §7).
+/// genus = Σ_tunnels (mouths − 1) + b1(background) + leftover (DESIGN.md §7), where the sum
+/// runs over the significant (non-noise) tunnels and the background is m∞'s basin together with
+/// the noise regions: a leaky sampling of a ring's hole (a thin region with gaps to the wall)
+/// is then one loop of the background, as the user sees it, rather than several loops around the
+/// region's bridges.
 struct TopologyCheck {
   int genus = 0;             // of Σ_P
-  int tunnelTerm = 0;        // Σ over tunnels of (mouths − 1)
-  int chamberless = 0;       // b1 of m∞'s basin
+  int tunnelTerm = 0;        // Σ over significant tunnels of (mouths − 1)
+  int chamberless = 0;       // b1 of the background
   int leftover = 0;
   std::string leftoverReason;
   int voidFeatures = 0;      // features with no mouth

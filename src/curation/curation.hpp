@@ -1,0 +1,35 @@
+#pragma once
+// Stage "curation": fill the insignificant features (paper §3.4): relabel their regions inside,
+// recompute Σ_P, and raise the map inside the filled regions so any viewer contouring the curated
+// map at the isovalue sees the curated topology.
+#include <vector>
+
+#include "delaunay/delaunay.hpp"
+#include "features/features.hpp"
+#include "volume/volume.hpp"
+
+namespace isocurate {
+
+struct Curation {
+  RestrictedDelaunay curated;   // the labelled triangulation with filled regions inside
+  std::vector<int> filledIds;   // ids of the filled features
+  /// Per triangle of curated.surface: true where it bounds a filled region (the paper's blue
+  /// patches), false on the original surface.
+  std::vector<std::uint8_t> filledPatch;
+  int filledCells = 0;
+};
+
+/// The ids of the features the cut-off marked as noise, except bridging ones (filling a region
+/// whose wall has several components would add handles to the surface).
+std::vector<int> noiseFeatureIds(const FeatureSet& features);
+
+/// Relabels the regions of the features with the given ids as inside and recomputes Σ_P.
+Curation fillFeatures(const RestrictedDelaunay& rd, const FeatureSet& features, const std::vector<int>& ids);
+
+/// The map with every grid sample inside a filled cell raised to at least iso + raise (raise > 0,
+/// default a millionth of the value range, at least float precision). `volume` is the map the
+/// restricted Delaunay surface was built from (padded or not: positions are world coordinates).
+Volume curateMap(const Volume& volume, double iso, const RestrictedDelaunay& rd, const FeatureSet& features,
+                 const std::vector<int>& ids, double raise = 0);
+
+}  // namespace isocurate

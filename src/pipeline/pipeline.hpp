@@ -1,0 +1,41 @@
+#pragma once
+// Stage "pipeline": the composition surface -> samples -> flow complex -> features that the CLI,
+// the benchmarks and the tests share, with the time of each step. No algorithm lives here.
+#include <string>
+#include <vector>
+
+#include "delaunay/delaunay.hpp"
+#include "features/features.hpp"
+#include "flow/flow.hpp"
+#include "isosurface/isosurface.hpp"
+#include "volume/volume.hpp"
+
+namespace isocurate {
+
+struct StepTime {
+  std::string step;
+  double seconds = 0;
+};
+
+struct PipelineOptions {
+  SamplingOptions sampling;
+  FlowOptions flow;
+  FeatureOptions features;
+  ProgressFn progress;
+};
+
+struct SurfaceAnalysis {
+  double isovalue = 0;  // the effective isovalue used (effectiveIsovalue)
+  Mesh isosurface;
+  MeshTopology isosurfaceTopology;
+  RestrictedDelaunay restricted;
+  FlowComplex flow;
+  FeatureSet features;
+  std::vector<StepTime> times;
+};
+
+/// Marching tetrahedra on `padded` at `iso`, restricted Delaunay surface, flow complex, features.
+/// Throws InputError-free std::runtime_error when the level set is empty.
+SurfaceAnalysis analyzeSurface(const Volume& padded, double iso, const PipelineOptions& opt = {});
+
+}  // namespace isocurate

@@ -1,0 +1,134 @@
+// Known answers of DESIGN.md §8 for the features stage: class, mouths, areas, volumes,
+// ranking, noise, and the genus accounting, over shapes, spacings, rotations and noise.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "curation/curation.hpp"
+#include "pipeline/pipeline.hpp"
+#include "synth/synth.hpp"
+
+using namespace isocurate;
+
+namespace {
+
+struct ShapeRun {
+  Shape shape;
+  Volume padded;
+  SurfaceAnalysis a;
+};
+
+ShapeRun run(ShapeKind kind, double spacing, Vec3 rot = {}, double noise = 0) {
+  ShapeOptions so;
+  so.kind = kind;
+  so.spacing = spacing;
+  so.rotationDeg = rot;
+  so.noise = noise;
+  ShapeRun r{makeShape(so), {}, {}};
+  r.padded = padVolume(r.shape.volume);
+  PipelineOptions po;
+  po.features.gridSpacing = spacing;
+  r.a = analyzeSurface(r.padded, r.shape.isovalue, po);
+  return r;
+}
+
+/// The non-noise feature nearest the expected one (by centroid distance).
+const Feature* match(const FeatureSet& fs, const ExpectedFeature& e) {
+  const Feature* best = nullptr;
+  for (const Feature& f : fs.features) {
+    if (f.noise) continue;
+    if (!best || distance(f.centroid, e.center) < distance(best->centroid, e.center)) best = &f;
+  }
+  return best;
+}
+
+void expectKnownAnswers(const ShapeRun& r, const std::string& label) {
+  SCOPED_TRACE(label);
+  const SurfaceAnalysis& a = r.a;
+  ASSERT_TRUE(a.restricted.report.ok()) << a.restricted.report.failure;
+  const TopologyCheck& ck = a.features.check;
+  EXPECT_EQ(ck.genus, r.shape.truth.genus);
+  EXPECT_EQ(ck.outsideB1, r.shape.truth.genus);
+  EXPECT_EQ(ck.leftover, 0) << ck.leftoverReason;
+  EXPECT_EQ(ck.enclosedCavities, r.shape.truth.voids);
+  int named = 0;
+  for (const ExpectedFeature& e : r.shape.truth.features) {
+    if (e.ring) continue;  // a ring hole: chamber-less tunnel or 2-mouth tunnel, checked below
+    ++named;
+    const Feature* f = match(a.features, e);
+    ASSERT_NE(f, nullptr) << e.type;
+    EXPECT_EQ(featureTypeName(f->type), e.type);
+    EXPECT_EQ(int(f->mouths.size()), e.mouths);
+    EXPECT_LT(distance(f->centroid, e.center), std::max(e.radius, 0.5 * e.length));
+    if (e.volume > 0) EXPECT_NEAR(f->volume, e.volume, 0.3 * e.volume) << e.type;
+    if (e.mouthArea > 0 && e.type == "tunnel")
+      for (const Mouth& m : f->mouths) EXPECT_NEAR(m.area, e.mouthArea, 0.25 * e.mouthArea);
+  }
+  int rings = 0;
+  for (const ExpectedFeature& e : r.shape.truth.features) rings += e.ring;
+  int ringTunnels = 0;
+  for (const Feature& f : a.features.features)
+    if (!f.noise && f.type == FeatureType::Tunnel && f.mouths.size() == 2) ++ringTunnels;
+  if (rings > 0) EXPECT_EQ(ck.chamberless + ringTunnels, rings);
+  // Everything else the cut-off marks as noise.
+  int kept = 0;
+  for (const Feature& f : a.features.features) kept += !f.noise;
+  EXPECT_EQ(kept, named + (rings > 0 ? ringTunnels : 0));
+}
+
+}  // namespace
+
+class ShapeFeatures : public ::testing::TestWithParam<ShapeKind> {};
+
+TEST_P(ShapeFeatures, KnownAnswersAtTwoSpacingsThreeRotationsAndWithNoise) {
+  const ShapeKind kind = GetParam();
+  for (double h : {1.0, 0.7})
+    for (Vec3 rot : {Vec3{0, 0, 0}, Vec3{20, 35, 10}, Vec3{47, 12, 63}}) {
+      if (h < 1.0 && rot.x != 0) continue;  // the finer grid once, unrotated (time)
+      expectKnownAnswers(run(kind, h, rot), shapeName(kind) + " h=" + std::to_string(h) + " rot.x=" +
+                                                std::to_string(rot.x));
+    }
+  ShapeOptions so;
+  so.kind = kind;
+  expectKnownAnswers(run(kind, 1.0, {10, 20, 30}, 0.5 * maxNoiseAmplitude(so)), shapeName(kind) + " noisy");
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, ShapeFeatures,
+                         ::testing::Values(ShapeKind::Sphere, ShapeKind::Torus, ShapeKind::DoubleTorus,
+                                           ShapeKind::ThroughHoleBlock, ShapeKind::BlindHoleBlock,
+                                           ShapeKind::HollowBall, ShapeKind::YChannelBlock,
+                                           ShapeKind::BallWithBlindHoles),
+                         [](const auto& info) {
+                           std::string n = shapeName(info.param);
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+TEST(Features, BallBlindHolesRankInSizeOrder) {
+  const ShapeRun r = run(ShapeKind::BallWithBlindHoles, 1.0);
+  std::vector<const Feature*> kept;
+  for (const Feature& f : r.a.features.features)
+    if (!f.noise) kept.push_back(&f);
+  ASSERT_EQ(kept.size(), 3u);
+  const auto& truth = r.shape.truth.features;  // by decreasing volume
+  for (int k = 0; k < 3; ++k) EXPECT_LT(distance(kept[k]->centroid, truth[k].center), truth[k].length);
+  EXPECT_GT(kept[0]->volume, kept[1]->volume);
+  EXPECT_GT(kept[1]->volume, kept[2]->volume);
+  // The opening radius of a cylindrical hole is its radius (DESIGN.md §7: the most reliable one).
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(kept[k]->openingRadius, truth[k].radius, 0.1 * truth[k].radius);
+}
+
+TEST(Features, ThroughHoleBottleneckAndProfile) {
+  const ShapeRun r = run(ShapeKind::ThroughHoleBlock, 1.0);
+  const Feature& f = r.a.features.features.front();
+  ASSERT_EQ(f.type, FeatureType::Tunnel);
+  const double radius = r.shape.truth.features.front().radius;
+  EXPECT_NEAR(f.bottleneckRadius, radius, 0.1 * radius);
+  ASSERT_GE(f.profile.size(), 3u);
+  // The profile runs mouth to mouth through the block along the hole.
+  EXPECT_NEAR(f.length, r.shape.truth.features.front().length, 0.35 * r.shape.truth.features.front().length);
+  for (const ProfilePoint& p : f.profile) EXPECT_GE(p.radius, f.bottleneckRadius - 1e-9);
+  EXPECT_GT(std::abs(dot(f.axis, r.shape.truth.features.front().axis)), 0.9);
+}
