@@ -22,11 +22,11 @@ struct EdgeTable {
   std::vector<EdgeUse> uses;
   std::vector<std::uint8_t> degenerate;  // per triangle
 
-  /// Calls fn(lo, hi, first, count) for every edge: uses[first .. first+count) are its uses.
+  /// Calls fn(lo, hi, first, count) for every edge with lo in [loBegin, loEnd): uses[first ..
+  /// first+count) are its uses.
   template <class Fn>
-  void forEachEdge(Fn&& fn) const {
-    const int nv = int(start.size()) - 1;
-    for (int lo = 0; lo < nv; ++lo) {
+  void forEachEdge(int loBegin, int loEnd, Fn&& fn) const {
+    for (int lo = loBegin; lo < loEnd; ++lo) {
       int u = start[lo];
       const int end = start[lo + 1];
       while (u < end) {
@@ -36,6 +36,10 @@ struct EdgeTable {
         u = w;
       }
     }
+  }
+  template <class Fn>
+  void forEachEdge(Fn&& fn) const {
+    forEachEdge(0, int(start.size()) - 1, fn);
   }
 };
 

@@ -123,6 +123,14 @@ const Tables& tables() {
 // ---------------------------------------------------------------------------------------------
 // Per-layer arrays.
 
+/// Bit counts of 8-bit masks. A table: the portable build (no -mpopcnt) would otherwise call
+/// libgcc's generic popcount in the innermost loops.
+constexpr std::array<std::uint8_t, 256> kBitCount = [] {
+  std::array<std::uint8_t, 256> t{};
+  for (int m = 0; m < 256; ++m) t[m] = std::uint8_t(std::popcount(unsigned(m)));
+  return t;
+}();
+
 struct Grid {
   const Volume* volume;
   int nx, ny, nz;
@@ -169,7 +177,7 @@ struct EdgeLayer {
   std::vector<Vec3> position;  // by id - layerFirst
 
   int id(std::size_t p, int d) const {
-    return first[p] + std::popcount(unsigned(mask[p]) & ((1u << d) - 1u));
+    return first[p] + kBitCount[mask[p] & ((1u << d) - 1u)];
   }
   const Vec3& pos(int vertexId) const { return position[std::size_t(vertexId - layerFirst)]; }
 };
@@ -193,7 +201,7 @@ void buildEdgeLayer(const Grid& g, int k, const std::uint8_t* lo, const std::uin
       layer.mask[p] = std::uint8_t(cross);
       layer.first[p] = next;
       if (cross == 0) continue;
-      next += std::popcount(cross);
+      next += kBitCount[cross];
       const double fa = v.at(i, j, k);
       for (int d = 1; d < 8; ++d) {
         if (!((cross >> d) & 1u)) continue;
@@ -214,14 +222,14 @@ void buildEdgeLayer(const Grid& g, int k, const std::uint8_t* lo, const std::uin
 }
 
 /// Number of crossed edges starting in vertex layer k and of triangles in cube layer k.
-std::pair<std::int64_t, std::int64_t> countLayer(const Grid& g, int k, const std::uint8_t* lo,
+std::pair<std::int64_t, std::int64_t> countLayer(const Grid& g, const std::uint8_t* lo,
                                                  const std::uint8_t* hi) {
   const Tables& tab = tables();
   std::int64_t edges = 0, triangles = 0;
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       const unsigned m = cornerMask(g, lo, hi, i, j);
-      edges += std::popcount(crossingMask(m));
+      edges += kBitCount[crossingMask(m)];
       if (hi && i + 1 < g.nx && j + 1 < g.ny) triangles += tab.trianglesPerCube[m];
     }
   }
@@ -306,7 +314,7 @@ Mesh extractIsosurface(const Volume& volume, double iso, const IsosurfaceOptions
     for (int k = r.begin(); k < r.end(); ++k) {
       insideFlags(g, k, lo);
       if (k + 1 < nz) insideFlags(g, k + 1, hi);
-      const auto [e, t] = countLayer(g, k, lo.data(), k + 1 < nz ? hi.data() : nullptr);
+      const auto [e, t] = countLayer(g, lo.data(), k + 1 < nz ? hi.data() : nullptr);
       edgeCount[k] = e;
       triCount[k] = t;
     }

@@ -6,6 +6,9 @@
 // mesh was made, so that they can catch a bug in the extraction.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -47,12 +50,20 @@ EdgeTable buildEdgeTable(const Mesh& mesh) {
       table.uses[std::size_t(fill[std::min(a, b)]++)] = EdgeUse{std::max(a, b), int(t), a < b};
     }
   }
-  // Buckets are small (the vertex degree); sorting each keeps the uses of an edge together.
-  for (int v = 0; v < nv; ++v)
-    std::sort(table.uses.begin() + table.start[v], table.uses.begin() + table.start[v + 1],
-              [](const EdgeUse& x, const EdgeUse& y) {
-                return x.hi != y.hi ? x.hi < y.hi : x.triangle < y.triangle;
-              });
+  // Buckets are small (about half the vertex degree): insertion sort, in parallel. Entries
+  // were filled in triangle order, so sorting by hi alone (stable) keeps triangles ascending.
+  tbb::parallel_for(tbb::blocked_range<int>(0, nv, 4096), [&](const tbb::blocked_range<int>& r) {
+    for (int v = r.begin(); v < r.end(); ++v) {
+      EdgeUse* b = table.uses.data() + table.start[v];
+      EdgeUse* e = table.uses.data() + table.start[v + 1];
+      for (EdgeUse* x = b + 1; x < e; ++x) {
+        const EdgeUse key = *x;
+        EdgeUse* y = x;
+        for (; y > b && (y - 1)->hi > key.hi; --y) *y = *(y - 1);
+        *y = key;
+      }
+    }
+  });
   return table;
 }
 
@@ -198,59 +209,178 @@ int componentNearPoint(const Mesh& mesh, const std::vector<int>& labels, Vec3 po
   return best;
 }
 
+namespace {
+
+// analyzeMesh works on fixed blocks (independent of the thread count) whose results are merged
+// in block order, so every sum, including the floating-point ones, is deterministic.
+constexpr int kBlock = 1 << 14;
+
+/// Run-length accumulation per component: consecutive items mostly share their component.
+template <class T>
+struct Runs {
+  std::vector<std::pair<int, T>> runs;
+  T& at(int component) {
+    if (runs.empty() || runs.back().first != component) runs.push_back({component, T{}});
+    return runs.back().second;
+  }
+};
+
+struct EdgeBlock {
+  int edges = 0, boundary = 0, nonManifold = 0, inconsistent = 0;
+  std::vector<std::array<int, 4>> irregular;  // (lo, hi, uses, component) for uses != 2
+};
+
+struct VertexBlock {
+  int vertices = 0, isolated = 0, nonManifold = 0;
+  Runs<int> perComponent;
+};
+
+struct Geometry {
+  double area = 0, volume = 0;
+};
+
+/// Whether the fan of v is one disc (interior vertex) or one half-disc (boundary vertex): its
+/// link, the edges (a, b) of the triangles (v, a, b), is a single cycle or a single path.
+bool fanIsDisc(const Mesh& mesh, int v, const int* fan, int count) {
+  // Links are small (the vertex degree): fixed arrays and linear search, no allocation.
+  constexpr int kMax = 64;
+  int node[kMax], degree[kMax], parent[kMax];
+  int n = 0, pieces = 0;
+  if (2 * count > kMax) {  // a vertex of very high degree: the general (sorting) way
+    std::vector<int> nodes;
+    for (int f = 0; f < count; ++f)
+      for (int c : mesh.triangles[fan[f]])
+        if (c != v) nodes.push_back(c);
+    std::sort(nodes.begin(), nodes.end());
+    std::vector<int> deg(nodes.size(), 0), par(nodes.size());
+    std::iota(par.begin(), par.end(), 0);
+    auto find = [&](int x) {
+      while (par[x] != x) x = par[x] = par[par[x]];
+      return x;
+    };
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    int comps = int(nodes.size());
+    for (int f = 0; f < count; ++f) {
+      const auto& t = mesh.triangles[fan[f]];
+      int c = 0;
+      while (t[c] != v) ++c;
+      const int x = int(std::lower_bound(nodes.begin(), nodes.end(), t[(c + 1) % 3]) - nodes.begin());
+      const int y = int(std::lower_bound(nodes.begin(), nodes.end(), t[(c + 2) % 3]) - nodes.begin());
+      if (++deg[x] > 2 || ++deg[y] > 2) return false;
+      const int rx = find(x), ry = find(y);
+      if (rx != ry) {
+        par[rx] = ry;
+        --comps;
+      }
+    }
+    return comps == 1;
+  }
+  auto local = [&](int x) {
+    for (int q = 0; q < n; ++q)
+      if (node[q] == x) return q;
+    node[n] = x;
+    degree[n] = 0;
+    parent[n] = n;
+    ++pieces;
+    return n++;
+  };
+  auto root = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (int f = 0; f < count; ++f) {
+    const auto& t = mesh.triangles[fan[f]];
+    int c = 0;
+    while (t[c] != v) ++c;
+    const int x = local(t[(c + 1) % 3]), y = local(t[(c + 2) % 3]);
+    if (++degree[x] > 2 || ++degree[y] > 2) return false;  // an edge (v, .) in > 2 triangles
+    const int rx = root(x), ry = root(y);
+    if (rx != ry) {
+      parent[rx] = ry;
+      --pieces;
+    }
+  }
+  return pieces == 1;
+}
+
+}  // namespace
+
 MeshTopology analyzeMesh(const Mesh& mesh) {
   const detail::EdgeTable table = detail::buildEdgeTable(mesh);
   const std::vector<int> labels = componentsFromTable(mesh, table);
-  const std::size_t nv = mesh.vertices.size(), nt = mesh.triangles.size();
+  const int nv = int(mesh.vertices.size());
+  const std::size_t nt = mesh.triangles.size();
   const int nc = componentCount(labels);
+  auto blocks = [](std::size_t n) { return int((n + kBlock - 1) / kBlock); };
+  auto forBlocks = [](int count, auto&& fn) {
+    tbb::parallel_for(tbb::blocked_range<int>(0, count, 1),
+                      [&](const tbb::blocked_range<int>& r) {
+                        for (int b = r.begin(); b < r.end(); ++b) fn(b);
+                      });
+  };
 
   MeshTopology report;
   report.triangles = int(nt);
   report.components.resize(nc);
-  // Degenerate triangles each form a component of their own in `labels` (they share no edge);
-  // they are counted in their component's triangles but not in its χ.
+  std::vector<std::uint8_t> componentOpen(nc, 0);
+  // F: degenerate triangles each form a component of their own in `labels` (they share no
+  // edge); they count in their component's triangles but not in χ, and make it "not closed".
   for (std::size_t t = 0; t < nt; ++t) {
-    report.components[labels[t]].triangles++;
+    ComponentTopology& comp = report.components[labels[t]];
+    comp.triangles++;
     if (table.degenerate[t]) {
       report.degenerateTriangles++;
-      report.components[labels[t]].euler--;  // undo the +F added below for every triangle
+      componentOpen[labels[t]] = 1;
+    } else {
+      comp.euler++;
     }
   }
-  for (auto& c : report.components) c.euler += c.triangles;
 
-  // Edges: use counts and directions.
-  UnionFind boundaryUf(nv);  // joins the vertices of boundary edges into loops
-  std::vector<std::pair<int, int>> boundaryEdges;  // (component, lower vertex)
-  table.forEachEdge([&](int lo, int hi, int first, int count) {
-    report.edges++;
-    ComponentTopology& comp = report.components[labels[table.uses[first].triangle]];
-    comp.edges++;
-    comp.euler--;
-    if (count == 1) {
-      report.boundaryEdges++;
-      boundaryUf.unite(lo, hi);
-      boundaryEdges.emplace_back(labels[table.uses[first].triangle], lo);
-    } else if (count >= 3) {
-      report.nonManifoldEdges++;
-    } else if (table.uses[first].forward == table.uses[first + 1].forward) {
-      report.inconsistentEdges++;
-    }
+  // E: 2E = 3F + Σ_e (2 - uses_e), so only the irregular edges (uses != 2) need per-edge work.
+  std::vector<EdgeBlock> eb(blocks(std::size_t(nv)));
+  forBlocks(int(eb.size()), [&](int b) {
+    EdgeBlock& out = eb[b];
+    table.forEachEdge(b * kBlock, std::min(nv, (b + 1) * kBlock), [&](int lo, int hi, int first, int count) {
+      out.edges++;
+      if (count == 2) {
+        if (table.uses[first].forward == table.uses[first + 1].forward) out.inconsistent++;
+        return;
+      }
+      (count == 1 ? out.boundary : out.nonManifold)++;
+      out.irregular.push_back({lo, hi, count, labels[table.uses[first].triangle]});
+    });
   });
-  std::vector<std::uint8_t> componentOpen(nc, 0);
+  std::vector<int> twiceEdges(nc, 0);  // 2 E_c
   for (std::size_t t = 0; t < nt; ++t)
-    if (table.degenerate[t]) componentOpen[labels[t]] = 1;
-  table.forEachEdge([&](int, int, int first, int count) {
-    if (count != 2) componentOpen[labels[table.uses[first].triangle]] = 1;
-  });
+    if (!table.degenerate[t]) twiceEdges[labels[t]] += 3;
+  UnionFind boundaryUf{std::size_t(nv)};  // joins the vertices of boundary edges into loops
+  std::vector<std::pair<int, int>> boundaryEdges;  // (component, lower vertex)
+  for (const EdgeBlock& b : eb) {
+    report.edges += b.edges;
+    report.boundaryEdges += b.boundary;
+    report.nonManifoldEdges += b.nonManifold;
+    report.inconsistentEdges += b.inconsistent;
+    for (const auto& [lo, hi, uses, comp] : b.irregular) {
+      twiceEdges[comp] += 2 - uses;
+      componentOpen[comp] = 1;
+      if (uses == 1) {
+        boundaryUf.unite(lo, hi);
+        boundaryEdges.emplace_back(comp, lo);
+      }
+    }
+  }
+  for (int c = 0; c < nc; ++c) {
+    report.components[c].edges = twiceEdges[c] / 2;
+    report.components[c].euler -= twiceEdges[c] / 2;
+  }
   // Boundary loops per component: distinct (component, loop root) pairs.
   for (auto& [comp, v] : boundaryEdges) v = boundaryUf.find(v);
   std::sort(boundaryEdges.begin(), boundaryEdges.end());
   boundaryEdges.erase(std::unique(boundaryEdges.begin(), boundaryEdges.end()), boundaryEdges.end());
   for (const auto& [comp, root] : boundaryEdges) report.components[comp].boundaryLoops++;
 
-  // Vertex fans: the link of v (edge (a, b) for each triangle (v, a, b)) must be one cycle or
-  // one path. Vertices per component are counted once for each component they touch.
-  std::vector<int> fanStart(nv + 1, 0);
+  // V and the vertex fans. A vertex counts once in each component it touches.
+  std::vector<int> fanStart(std::size_t(nv) + 1, 0);
   for (std::size_t t = 0; t < nt; ++t)
     if (!table.degenerate[t])
       for (int v : mesh.triangles[t]) ++fanStart[v + 1];
@@ -262,73 +392,60 @@ MeshTopology analyzeMesh(const Mesh& mesh) {
       if (!table.degenerate[t])
         for (int v : mesh.triangles[t]) fan[fill[v]++] = int(t);
   }
-  std::vector<int> nodes, degree, parent, comps;
-  for (std::size_t v = 0; v < nv; ++v) {
-    const int b = fanStart[v], e = fanStart[v + 1];
-    if (b == e) {
-      report.isolatedVertices++;
-      continue;
-    }
-    report.vertices++;
-    comps.clear();
-    nodes.clear();
-    for (int f = b; f < e; ++f) {
-      const int t = fan[f];
-      comps.push_back(labels[t]);
-      const auto& tri = mesh.triangles[t];
-      for (int c = 0; c < 3; ++c)
-        if (tri[c] != int(v)) nodes.push_back(tri[c]);
-    }
-    std::sort(comps.begin(), comps.end());
-    comps.erase(std::unique(comps.begin(), comps.end()), comps.end());
-    for (int c : comps) {
-      report.components[c].vertices++;
-      report.components[c].euler++;
-    }
-    std::sort(nodes.begin(), nodes.end());
-    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-    const auto local = [&](int x) {
-      return int(std::lower_bound(nodes.begin(), nodes.end(), x) - nodes.begin());
-    };
-    degree.assign(nodes.size(), 0);
-    parent.resize(nodes.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    const auto root = [&](int x) {
-      while (parent[x] != x) x = parent[x] = parent[parent[x]];
-      return x;
-    };
-    int pieces = int(nodes.size());
-    bool manifold = true;
-    for (int f = b; f < e; ++f) {
-      const auto& tri = mesh.triangles[fan[f]];
-      int c = 0;
-      while (tri[c] != int(v)) ++c;
-      const int x = local(tri[(c + 1) % 3]), y = local(tri[(c + 2) % 3]);
-      if (++degree[x] > 2 || ++degree[y] > 2) manifold = false;
-      const int rx = root(x), ry = root(y);
-      if (rx != ry) {
-        parent[rx] = ry;
-        --pieces;
+  std::vector<VertexBlock> vb(blocks(std::size_t(nv)));
+  forBlocks(int(vb.size()), [&](int b) {
+    VertexBlock& out = vb[b];
+    std::vector<int> comps;  // reused: no allocation per vertex
+    for (int v = b * kBlock; v < std::min(nv, (b + 1) * kBlock); ++v) {
+      const int first = fanStart[v], count = fanStart[v + 1] - first;
+      if (count == 0) {
+        out.isolated++;
+        continue;
       }
+      out.vertices++;
+      // Distinct components around v (one, except at a pinch between components).
+      comps.clear();
+      for (int f = first; f < first + count; ++f) {
+        const int c = labels[fan[f]];
+        if (std::find(comps.begin(), comps.end(), c) == comps.end()) comps.push_back(c);
+      }
+      for (int c : comps) out.perComponent.at(c)++;
+      if (!fanIsDisc(mesh, v, fan.data() + first, count)) out.nonManifold++;
     }
-    if (!manifold || pieces != 1) report.nonManifoldVertices++;
+  });
+  for (const VertexBlock& b : vb) {
+    report.vertices += b.vertices;
+    report.isolatedVertices += b.isolated;
+    report.nonManifoldVertices += b.nonManifold;
+    for (const auto& [c, n] : b.perComponent.runs) {
+      report.components[c].vertices += n;
+      report.components[c].euler += n;
+    }
   }
 
-  // Geometry.
+  // Area and signed volume (divergence theorem about a reference point near the mesh).
   const Vec3 r = referencePoint(mesh);
-  for (std::size_t t = 0; t < nt; ++t) {
-    if (table.degenerate[t]) continue;
-    const auto& tri = mesh.triangles[t];
-    const Vec3 a = mesh.vertices[tri[0]] - r, b = mesh.vertices[tri[1]] - r,
-               c = mesh.vertices[tri[2]] - r;
-    ComponentTopology& comp = report.components[labels[t]];
-    comp.area += 0.5 * norm(cross(b - a, c - a));
-    comp.volume += dot(a, cross(b, c)) / 6.0;
-  }
+  std::vector<Runs<Geometry>> gb(blocks(nt));
+  forBlocks(int(gb.size()), [&](int b) {
+    for (std::size_t t = std::size_t(b) * kBlock; t < std::min(nt, std::size_t(b + 1) * kBlock); ++t) {
+      if (table.degenerate[t]) continue;
+      const auto& tri = mesh.triangles[t];
+      const Vec3 a = mesh.vertices[tri[0]] - r, p = mesh.vertices[tri[1]] - r,
+                 c = mesh.vertices[tri[2]] - r;
+      Geometry& g = gb[b].at(labels[t]);
+      g.area += 0.5 * norm(cross(p - a, c - a));
+      g.volume += dot(a, cross(p, c)) / 6.0;
+    }
+  });
+  for (const auto& b : gb)
+    for (const auto& [c, g] : b.runs) {
+      report.components[c].area += g.area;
+      report.components[c].volume += g.volume;
+    }
 
   for (int c = 0; c < nc; ++c) {
     ComponentTopology& comp = report.components[c];
-    comp.closed = !componentOpen[c] && comp.boundaryLoops == 0;
+    comp.closed = !componentOpen[c];
     // χ = 2 - 2g - b for an orientable surface with b boundary loops.
     comp.genus = (2 - comp.euler - comp.boundaryLoops) / 2;
     report.area += comp.area;
