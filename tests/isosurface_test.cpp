@@ -644,3 +644,55 @@ TEST(MeshTopology, ComponentsOrderedBySizeAndPointQueries) {
 
 }  // namespace
 }  // namespace isocurate
+
+// ------------------------------------------------------------------------------ real maps
+
+namespace isocurate {
+namespace {
+
+/// Every real map in shared/data at mean + 1.5σ and mean + 2σ (no map states its recommended
+/// contour; PROVENANCE.md): after padVolume the surface is a closed, consistently oriented
+/// 2-manifold and every component's χ is even and equals 2 - 2g.
+class RealMap : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RealMap, ClosedOrientedManifoldAtOneAndAHalfAndTwoSigma) {
+  const std::string path = std::string(ISOCURATE_DATA_DIR) + "/" + GetParam();
+  const Volume map = readMap(path);
+  const ValueStats s = computeStats(map);
+  const Volume v = padVolume(map);
+  for (double k : {1.5, 2.0}) {
+    SCOPED_TRACE(std::string(GetParam()) + " at mean + " + std::to_string(k) + " sigma");
+    const double iso = s.mean + k * s.rms;
+    const Mesh m = extractIsosurface(v, iso);
+    if (iso > s.max) {  // emd_3197 at 2σ: mean + 2σ = 5.58 lies above its maximum 5.577
+      EXPECT_TRUE(m.triangles.empty());
+      continue;
+    }
+    ASSERT_FALSE(m.triangles.empty());
+    const MeshTopology t = analyzeMesh(m);
+    expectClosedManifold(t);
+    int chi = 0;
+    for (const auto& c : t.components) chi += c.euler;
+    EXPECT_EQ(chi, t.euler);
+    EXPECT_GT(t.volume, 0.0);  // outer surfaces dominate; cavity walls count negative
+    EXPECT_GT(t.components[0].volume, 0.0);  // the largest component is an outer surface
+    expectOnLevelSetAndOutward(v, m, iso, std::max(std::abs(s.min), std::abs(s.max)));
+    std::printf("%s mean+%.1fσ: iso %.4g, %d vertices, %d triangles, %zu components, genus %d, "
+                "area %.4g, volume %.4g\n",
+                GetParam(), k, iso, t.vertices, t.triangles, t.components.size(), t.totalGenus(),
+                t.area, t.volume);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, RealMap,
+                         ::testing::Values("emd_1832.map", "emd_3197.map",
+                                           "betaGal_cryoEM_3.54A_vox.mrc", "3PQR_xray_density.ccp4.gz"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace isocurate
