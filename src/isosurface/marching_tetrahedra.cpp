@@ -46,9 +46,37 @@ struct TetCase {
 
 Vec3 cornerPoint(int mask) { return Vec3{double(mask & 1), double((mask >> 1) & 1), double((mask >> 2) & 1)}; }
 
+/// The 19 Freudenthal edges of a cube (pairs of corners m1 ⊂ m2), numbered: a cube case
+/// resolves each edge it uses to a vertex id once, though up to six tetrahedra share it.
+struct CubeEdges {
+  std::array<std::uint8_t, 19> from{}, dir{};
+  std::array<std::array<std::uint8_t, 8>, 8> index{};  // [from][dir]
+  constexpr CubeEdges() {
+    int n = 0;
+    for (int m = 0; m < 8; ++m)
+      for (int d = 1; d < 8; ++d)
+        if ((m & d) == 0) {
+          from[n] = std::uint8_t(m);
+          dir[n] = std::uint8_t(d);
+          index[m][d] = std::uint8_t(n++);
+        }
+  }
+};
+constexpr CubeEdges kCubeEdges{};
+
+/// The pieces of surface in one cube for one corner mask: one triangle or quad per crossed
+/// tetrahedron, in kFreudenthalTetrahedra order, with corners as cube-edge numbers.
+struct CubeCase {
+  int pieces = 0;
+  std::uint32_t usedEdges = 0;  // bit e: cube edge e carries a vertex
+  std::array<std::uint8_t, 6> count{};  // 3 or 4
+  std::array<std::array<std::uint8_t, 4>, 6> edge{};
+};
+
 struct Tables {
   std::array<std::array<TetCase, 16>, 6> cases{};
   std::array<std::uint8_t, 256> trianglesPerCube{};
+  std::array<CubeCase, 256> cube{};
 
   Tables() {
     for (int t = 0; t < 6; ++t) {
@@ -103,6 +131,18 @@ struct Tables {
         n += e == 3 ? 1 : (e == 4 ? 2 : 0);
       }
       trianglesPerCube[m] = std::uint8_t(n);
+      CubeCase& cc = cube[m];
+      for (int t = 0; t < 6; ++t) {
+        const TetCase& c = cases[t][tetPattern(t, m)];
+        if (c.edgeCount == 0) continue;
+        cc.count[cc.pieces] = std::uint8_t(c.edgeCount);
+        for (int e = 0; e < c.edgeCount; ++e) {
+          const int ce = kCubeEdges.index[c.edges[e].from][c.edges[e].dir];
+          cc.edge[cc.pieces][e] = std::uint8_t(ce);
+          cc.usedEdges |= 1u << ce;
+        }
+        ++cc.pieces;
+      }
     }
   }
 
@@ -236,46 +276,51 @@ std::pair<std::int64_t, std::int64_t> countLayer(const Grid& g, const std::uint8
   return {edges, triangles};
 }
 
-/// Emits the triangles of cube layer k (between edge layers e0 = k and e1 = k+1) into
-/// `out`, starting at index `firstTriangle`.
+/// Emits the triangles of cube layer k (between edge layers e0 = k and e1 = k+1) into `out`.
 void emitCubeLayer(const Grid& g, const std::uint8_t* lo, const std::uint8_t* hi,
                    const EdgeLayer& e0, const EdgeLayer& e1, bool flip,
                    std::array<int, 3>* out) {
   const Tables& tab = tables();
   const EdgeLayer* layers[2] = {&e0, &e1};
   std::size_t written = 0;
+  int ids[19];
   for (int j = 0; j + 1 < g.ny; ++j) {
     for (int i = 0; i + 1 < g.nx; ++i) {
-      const unsigned m = cornerMask(g, lo, hi, i, j);
+      const std::size_t p = std::size_t(j) * g.nx + i;
+      // Interior cube: all eight corners exist.
+      const unsigned m = unsigned(lo[p]) | unsigned(lo[p + 1]) << 1 | unsigned(lo[p + g.nx]) << 2 |
+                         unsigned(lo[p + g.nx + 1]) << 3 | unsigned(hi[p]) << 4 |
+                         unsigned(hi[p + 1]) << 5 | unsigned(hi[p + g.nx]) << 6 |
+                         unsigned(hi[p + g.nx + 1]) << 7;
       if (m == 0 || m == 255) continue;
-      for (int t = 0; t < 6; ++t) {
-        const TetCase& c = tab.cases[t][Tables::tetPattern(t, m)];
-        if (c.edgeCount == 0) continue;
-        int ids[4];
-        const EdgeLayer* owner[4];
-        for (int e = 0; e < c.edgeCount; ++e) {
-          const int from = c.edges[e].from;
-          const EdgeLayer& L = *layers[(from >> 2) & 1];
-          const std::size_t p = std::size_t(j + ((from >> 1) & 1)) * g.nx + (i + (from & 1));
-          ids[e] = L.id(p, c.edges[e].dir);
-          owner[e] = &L;
-        }
-        auto emit = [&](int a, int b, int cc) {
-          out[written++] = flip ? std::array<int, 3>{ids[a], ids[cc], ids[b]}
-                                : std::array<int, 3>{ids[a], ids[b], ids[cc]};
-        };
-        if (c.edgeCount == 3) {
-          emit(0, 1, 2);
+      const CubeCase& cc = tab.cube[m];
+      for (std::uint32_t used = cc.usedEdges; used != 0; used &= used - 1) {
+        const int e = std::countr_zero(used);
+        const int from = kCubeEdges.from[e];
+        const std::size_t q = p + std::size_t((from >> 1) & 1) * g.nx + (from & 1);
+        ids[e] = layers[(from >> 2) & 1]->id(q, kCubeEdges.dir[e]);
+      }
+      auto pos = [&](int e) -> const Vec3& {
+        return layers[(kCubeEdges.from[e] >> 2) & 1]->pos(ids[e]);
+      };
+      auto emit = [&](int a, int b, int c) {
+        out[written++] = flip ? std::array<int, 3>{ids[a], ids[c], ids[b]}
+                              : std::array<int, 3>{ids[a], ids[b], ids[c]};
+      };
+      for (int piece = 0; piece < cc.pieces; ++piece) {
+        const auto& E = cc.edge[piece];
+        if (cc.count[piece] == 3) {
+          emit(E[0], E[1], E[2]);
         } else {
           // Cut the quad along its shorter diagonal (better-shaped triangles); ties: 0-2.
-          const double d02 = squaredNorm(owner[0]->pos(ids[0]) - owner[2]->pos(ids[2]));
-          const double d13 = squaredNorm(owner[1]->pos(ids[1]) - owner[3]->pos(ids[3]));
+          const double d02 = squaredNorm(pos(E[0]) - pos(E[2]));
+          const double d13 = squaredNorm(pos(E[1]) - pos(E[3]));
           if (d02 <= d13) {
-            emit(0, 1, 2);
-            emit(0, 2, 3);
+            emit(E[0], E[1], E[2]);
+            emit(E[0], E[2], E[3]);
           } else {
-            emit(1, 2, 3);
-            emit(1, 3, 0);
+            emit(E[1], E[2], E[3]);
+            emit(E[1], E[3], E[0]);
           }
         }
       }
