@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <numbers>
 #include <string>
 
 #include "isosurface/isosurface.hpp"
@@ -36,7 +37,7 @@ constexpr double kIso = 0.1;
 const Volume& benchVolume() {
   static const Volume v = [] {
     Volume vol = makeVolume({kN, kN, kN}, {1, 1, 1});
-    const double w = 2 * M_PI / 32.0;
+    const double w = 2 * std::numbers::pi / 32.0;
     for (int k = 0; k < kN; ++k)
       for (int j = 0; j < kN; ++j)
         for (int i = 0; i < kN; ++i) {

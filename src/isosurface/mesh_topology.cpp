@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -184,7 +185,7 @@ int componentNearPoint(const Mesh& mesh, const std::vector<int>& labels, Vec3 po
   }
   int best = -1;
   for (int c = 0; c < nc; ++c) {
-    if (std::abs(winding[c]) / (4.0 * M_PI) <= 0.5) continue;
+    if (std::abs(winding[c]) / (4.0 * std::numbers::pi) <= 0.5) continue;
     if (best < 0 || std::abs(volume[c]) < std::abs(volume[best])) best = c;
   }
   if (best >= 0) return best;
