@@ -696,3 +696,70 @@ INSTANTIATE_TEST_SUITE_P(SharedData, RealMap,
 
 }  // namespace
 }  // namespace isocurate
+
+// ------------------------------------------------------------------------------ synth shapes
+
+#include "synth/synth.hpp"
+
+namespace isocurate {
+namespace {
+
+/// Every generator shape (DESIGN.md §8): component count and genus exact, a closed oriented
+/// manifold, and area/volume near the generator's analytic truth, over two spacings, a rotation
+/// with a sub-voxel offset, and with surface bumps (topology only: the truth has no closed-form
+/// area then).
+class SynthShape : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SynthShape, TopologyExactGeometryNearTruth) {
+  const ShapeKind kind = *parseShapeKind(GetParam());
+  struct Case {
+    double spacing;
+    Vec3 rotation, offset;
+    double noise;
+  };
+  for (const Case& c : {Case{1.0, {0, 0, 0}, {0, 0, 0}, 0}, Case{0.7, {0, 0, 0}, {0, 0, 0}, 0},
+                        Case{1.0, {17, -31, 53}, {0.37, 0.11, 0.73}, 0},
+                        Case{1.0, {0, 0, 0}, {0.25, 0.5, 0.1}, 1}}) {
+    ShapeOptions opt;
+    opt.kind = kind;
+    opt.spacing = c.spacing;
+    opt.rotationDeg = c.rotation;
+    opt.offset = c.offset;
+    if (c.noise > 0) opt.noise = maxNoiseAmplitude(opt);  // the strongest bumps allowed
+    SCOPED_TRACE(GetParam() + " spacing " + std::to_string(c.spacing) + " rotation.x " +
+                 std::to_string(c.rotation.x) + " noise " + std::to_string(c.noise));
+    const Shape shape = makeShape(opt);
+    const Volume v = padVolume(shape.volume);
+    const Mesh m = extractIsosurface(v, shape.isovalue);
+    const MeshTopology t = analyzeMesh(m);
+    expectClosedManifold(t);
+    EXPECT_EQ(int(t.components.size()), shape.truth.components);
+    EXPECT_EQ(t.totalGenus(), shape.truth.genus);
+    EXPECT_GT(t.volume, 0.0);
+    if (shape.truth.volume > 0) {
+      // The generator's fields are exact distances combined by min/max (1-Lipschitz): the
+      // solid moves by at most the interpolation error, second order in h away from creases,
+      // chamfered by O(h²) per unit length along them. On top of that the isovalue nudge
+      // (effectiveIsovalue: samples exactly at 0 occur where faces lie on grid planes) moves the
+      // whole level set by |Δiso| (|∇f| = 1): |ΔV| <= A |Δiso| more. Measured at h = 1 without
+      // the nudge term: |ΔV| <= 0.5 %, |ΔA| <= 0.8 %; tolerances 2 % at h = 1, scaled by h²,
+      // plus the nudge term.
+      const double nudge = std::abs(effectiveIsovalue(v, shape.isovalue) - shape.isovalue);
+      const double tolV = 0.02 * c.spacing * c.spacing + shape.truth.area * nudge / shape.truth.volume;
+      const double tolA = 0.02 * c.spacing * c.spacing;
+      EXPECT_NEAR(t.volume / shape.truth.volume, 1.0, tolV);
+      EXPECT_NEAR(t.area / shape.truth.area, 1.0, tolA);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Generator, SynthShape, ::testing::ValuesIn(shapeNames()),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace isocurate
