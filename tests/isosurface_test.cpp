@@ -763,3 +763,24 @@ INSTANTIATE_TEST_SUITE_P(Generator, SynthShape, ::testing::ValuesIn(shapeNames()
 
 }  // namespace
 }  // namespace isocurate
+
+namespace isocurate {
+namespace {
+
+TEST(Isosurface, ProgressIsMonotoneAndEndsAtOne) {
+  const Volume v = padVolume(randomVolume({30, 30, 60}, 11));
+  std::vector<double> seen;
+  IsosurfaceOptions opt;
+  opt.progress = [&](std::string_view stage, double f) {
+    EXPECT_EQ(stage, "isosurface");
+    seen.push_back(f);
+  };
+  const Mesh m = extractIsosurface(v, 0.0, opt);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+  EXPECT_FALSE(m.triangles.empty());
+}
+
+}  // namespace
+}  // namespace isocurate

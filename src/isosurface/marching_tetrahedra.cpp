@@ -388,6 +388,7 @@ Mesh extractIsosurface(const Volume& volume, double iso, const IsosurfaceOptions
   const bool flip = det < 0;
   std::mutex progressMutex;
   std::atomic<int> layersDone{0};
+  int reported = 0;
 
   // Pass 2: slabs of cube layers [k0, k1). A slab owns vertex layers [k0, k1) and, for the last
   // slab, the final layer nz - 1 as well.
@@ -415,8 +416,12 @@ Mesh extractIsosurface(const Volume& volume, double iso, const IsosurfaceOptions
     }
     const int done = layersDone += (k1 - k0);
     if (opt.progress) {
+      // Serialised (the callback need not be thread-safe) and monotone.
       std::lock_guard lock(progressMutex);
-      opt.progress("isosurface", double(done) / double(cubeLayers));
+      if (done > reported) {
+        reported = done;
+        opt.progress("isosurface", double(done) / double(cubeLayers));
+      }
     }
   });
   return mesh;
