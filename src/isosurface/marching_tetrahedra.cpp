@@ -207,17 +207,46 @@ inline unsigned cornerMask(const Grid& g, const std::uint8_t* lo, const std::uin
 /// Directions d (bit d of the result, d = 1..7) whose edge from the cube's corner 0 is crossed.
 inline unsigned crossingMask(unsigned cube) { return (cube ^ (0u - (cube & 1u))) & 0xFEu; }
 
-/// The crossed edges starting in one vertex layer: for vertex p = j * nx + i, mask[p] has bit
-/// d set when edge (p, d) is crossed; its vertex id is first[p] + popcount(mask[p] below d).
+/// cornerMask for every vertex of a layer. Interior rows take the fast way: a column code
+/// (corners 0, 2, 4, 6 of the cube based there) shifted by one gives corners 1, 3, 5, 7 of the
+/// cube to its left, so each cube costs four loads and no bounds tests.
+void cubeMasks(const Grid& g, const std::uint8_t* lo, const std::uint8_t* hi, std::uint8_t* out) {
+  const int nx = g.nx;
+  for (int j = 0; j < g.ny; ++j) {
+    std::uint8_t* row = out + std::size_t(j) * nx;
+    if (hi == nullptr || j + 1 == g.ny || nx < 2) {
+      for (int i = 0; i < nx; ++i) row[i] = std::uint8_t(cornerMask(g, lo, hi, i, j));
+      continue;
+    }
+    const std::uint8_t* l0 = lo + std::size_t(j) * nx;
+    const std::uint8_t* l1 = l0 + nx;
+    const std::uint8_t* h0 = hi + std::size_t(j) * nx;
+    const std::uint8_t* h1 = h0 + nx;
+    auto column = [&](int i) {
+      return unsigned(l0[i]) | unsigned(l1[i]) << 2 | unsigned(h0[i]) << 4 | unsigned(h1[i]) << 6;
+    };
+    unsigned left = column(0);
+    for (int i = 0; i + 1 < nx; ++i) {
+      const unsigned right = column(i + 1);
+      row[i] = std::uint8_t(left | right << 1);
+      left = right;
+    }
+    row[nx - 1] = std::uint8_t(cornerMask(g, lo, hi, nx - 1, j));
+  }
+}
+
+/// The crossed edges starting in one vertex layer: for vertex p = j * nx + i, cube[p] is the
+/// cornerMask of the cube based at p and crossingMask(cube[p]) has bit d set when edge (p, d) is
+/// crossed; that edge's vertex id is first[p] + popcount(crossing mask below d).
 struct EdgeLayer {
   int k = -1;
   int layerFirst = 0;  // global id of the layer's first vertex
-  std::vector<std::uint8_t> mask;
+  std::vector<std::uint8_t> cube;
   std::vector<int> first;
   std::vector<Vec3> position;  // by id - layerFirst
 
   int id(std::size_t p, int d) const {
-    return first[p] + kBitCount[mask[p] & ((1u << d) - 1u)];
+    return first[p] + kBitCount[crossingMask(cube[p]) & ((1u << d) - 1u)];
   }
   const Vec3& pos(int vertexId) const { return position[std::size_t(vertexId - layerFirst)]; }
 };
@@ -229,16 +258,16 @@ void buildEdgeLayer(const Grid& g, int k, const std::uint8_t* lo, const std::uin
   const std::size_t n = std::size_t(g.nx) * g.ny;
   layer.k = k;
   layer.layerFirst = layerFirst;
-  layer.mask.resize(n);
+  layer.cube.resize(n);
   layer.first.resize(n);
   layer.position.clear();
+  cubeMasks(g, lo, hi, layer.cube.data());
   const Volume& v = *g.volume;
   int next = layerFirst;
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       const std::size_t p = std::size_t(j) * g.nx + i;
-      const unsigned cross = crossingMask(cornerMask(g, lo, hi, i, j));
-      layer.mask[p] = std::uint8_t(cross);
+      const unsigned cross = crossingMask(layer.cube[p]);
       layer.first[p] = next;
       if (cross == 0) continue;
       next += kBitCount[cross];
@@ -263,22 +292,23 @@ void buildEdgeLayer(const Grid& g, int k, const std::uint8_t* lo, const std::uin
 
 /// Number of crossed edges starting in vertex layer k and of triangles in cube layer k.
 std::pair<std::int64_t, std::int64_t> countLayer(const Grid& g, const std::uint8_t* lo,
-                                                 const std::uint8_t* hi) {
+                                                 const std::uint8_t* hi,
+                                                 std::vector<std::uint8_t>& masks) {
   const Tables& tab = tables();
+  masks.resize(std::size_t(g.nx) * g.ny);
+  cubeMasks(g, lo, hi, masks.data());
   std::int64_t edges = 0, triangles = 0;
   for (int j = 0; j < g.ny; ++j) {
-    for (int i = 0; i < g.nx; ++i) {
-      const unsigned m = cornerMask(g, lo, hi, i, j);
-      edges += kBitCount[crossingMask(m)];
-      if (hi && i + 1 < g.nx && j + 1 < g.ny) triangles += tab.trianglesPerCube[m];
-    }
+    const std::uint8_t* row = masks.data() + std::size_t(j) * g.nx;
+    for (int i = 0; i < g.nx; ++i) edges += kBitCount[crossingMask(row[i])];
+    if (hi && j + 1 < g.ny)
+      for (int i = 0; i + 1 < g.nx; ++i) triangles += tab.trianglesPerCube[row[i]];
   }
   return {edges, triangles};
 }
 
 /// Emits the triangles of cube layer k (between edge layers e0 = k and e1 = k+1) into `out`.
-void emitCubeLayer(const Grid& g, const std::uint8_t* lo, const std::uint8_t* hi,
-                   const EdgeLayer& e0, const EdgeLayer& e1, bool flip,
+void emitCubeLayer(const Grid& g, const EdgeLayer& e0, const EdgeLayer& e1, bool flip,
                    std::array<int, 3>* out) {
   const Tables& tab = tables();
   const EdgeLayer* layers[2] = {&e0, &e1};
@@ -287,11 +317,7 @@ void emitCubeLayer(const Grid& g, const std::uint8_t* lo, const std::uint8_t* hi
   for (int j = 0; j + 1 < g.ny; ++j) {
     for (int i = 0; i + 1 < g.nx; ++i) {
       const std::size_t p = std::size_t(j) * g.nx + i;
-      // Interior cube: all eight corners exist.
-      const unsigned m = unsigned(lo[p]) | unsigned(lo[p + 1]) << 1 | unsigned(lo[p + g.nx]) << 2 |
-                         unsigned(lo[p + g.nx + 1]) << 3 | unsigned(hi[p]) << 4 |
-                         unsigned(hi[p + 1]) << 5 | unsigned(hi[p + g.nx]) << 6 |
-                         unsigned(hi[p + g.nx + 1]) << 7;
+      const unsigned m = e0.cube[p];  // an interior cube: the mask is the true corner mask
       if (m == 0 || m == 255) continue;
       const CubeCase& cc = tab.cube[m];
       for (std::uint32_t used = cc.usedEdges; used != 0; used &= used - 1) {
@@ -355,11 +381,11 @@ Mesh extractIsosurface(const Volume& volume, double iso, const IsosurfaceOptions
   // Pass 1: counts per layer.
   std::vector<std::int64_t> edgeCount(nz), triCount(nz);
   tbb::parallel_for(tbb::blocked_range<int>(0, nz), [&](const tbb::blocked_range<int>& r) {
-    std::vector<std::uint8_t> lo, hi;
+    std::vector<std::uint8_t> lo, hi, masks;
     for (int k = r.begin(); k < r.end(); ++k) {
       insideFlags(g, k, lo);
       if (k + 1 < nz) insideFlags(g, k + 1, hi);
-      const auto [e, t] = countLayer(g, lo.data(), k + 1 < nz ? hi.data() : nullptr);
+      const auto [e, t] = countLayer(g, lo.data(), k + 1 < nz ? hi.data() : nullptr, masks);
       edgeCount[k] = e;
       triCount[k] = t;
     }
@@ -411,7 +437,7 @@ Mesh extractIsosurface(const Volume& volume, double iso, const IsosurfaceOptions
     for (int k = k0; k < k1; ++k) {
       if (k + 2 < nz) insideFlags(g, k + 2, flagsOf(k + 2));
       build(k + 1);
-      emitCubeLayer(g, flagsOf(k).data(), flagsOf(k + 1).data(), edges[k & 1], edges[(k + 1) & 1],
+      emitCubeLayer(g, edges[k & 1], edges[(k + 1) & 1],
                     flip, mesh.triangles.data() + triangleFirst[k]);
     }
     const int done = layersDone += (k1 - k0);
