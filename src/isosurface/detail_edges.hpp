@@ -11,8 +11,12 @@ namespace isocurate::detail {
 /// One use of an undirected edge {lo, hi} (lo < hi) by a triangle.
 struct EdgeUse {
   int hi = 0;
-  int triangle = 0;
-  bool forward = false;  // the triangle runs lo -> hi
+  std::uint32_t packed = 0;  // triangle << 1 | forward: 8 bytes a use (3 uses per triangle)
+  EdgeUse() = default;
+  EdgeUse(int hi_, int triangle, bool forward)
+      : hi(hi_), packed(std::uint32_t(triangle) << 1 | std::uint32_t(forward)) {}
+  int triangle() const { return int(packed >> 1); }
+  bool forward() const { return packed & 1u; }  // the triangle runs lo -> hi
 };
 
 /// Edge uses bucketed by their lower vertex (CSR), each bucket sorted by (hi, triangle): the

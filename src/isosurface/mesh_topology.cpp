@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -25,6 +26,9 @@ namespace detail {
 EdgeTable buildEdgeTable(const Mesh& mesh) {
   const int nv = int(mesh.vertices.size());
   const std::size_t nt = mesh.triangles.size();
+  // Edge uses are counted in int (3 per triangle).
+  if (nt > std::size_t(INT_MAX / 3))
+    throw std::invalid_argument("mesh: more than " + std::to_string(INT_MAX / 3) + " triangles");
   EdgeTable table;
   table.degenerate.assign(nt, 0);
   table.start.assign(std::size_t(nv) + 1, 0);
@@ -106,7 +110,7 @@ std::vector<int> componentsFromTable(const Mesh& mesh, const detail::EdgeTable& 
   UnionFind uf(mesh.triangles.size());
   table.forEachEdge([&](int, int, int first, int count) {
     for (int u = first + 1; u < first + count; ++u)
-      uf.unite(table.uses[first].triangle, table.uses[u].triangle);
+      uf.unite(table.uses[first].triangle(), table.uses[u].triangle());
   });
   return labelComponents(uf, mesh.triangles.size());
 }
@@ -344,11 +348,11 @@ MeshTopology analyzeMesh(const Mesh& mesh) {
     table.forEachEdge(b * kBlock, std::min(nv, (b + 1) * kBlock), [&](int lo, int hi, int first, int count) {
       out.edges++;
       if (count == 2) {
-        if (table.uses[first].forward == table.uses[first + 1].forward) out.inconsistent++;
+        if (table.uses[first].forward() == table.uses[first + 1].forward()) out.inconsistent++;
         return;
       }
       (count == 1 ? out.boundary : out.nonManifold)++;
-      out.irregular.push_back({lo, hi, count, labels[table.uses[first].triangle]});
+      out.irregular.push_back({lo, hi, count, labels[table.uses[first].triangle()]});
     });
   });
   std::vector<int> twiceEdges(nc, 0);  // 2 E_c
