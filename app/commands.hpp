@@ -4,4 +4,5 @@
 
 namespace isocurate::cli {
 // (commands are added here as their stages land)
+void addSynthCommand(CLI::App& app);  // app/cmd_synth.cpp
 }  // namespace isocurate::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
       "and atomic models"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "isocurate 0.1.0");
+  isocurate::cli::addSynthCommand(app);
 
   try {
     app.parse(argc, argv);

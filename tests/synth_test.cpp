@@ -7,6 +7,8 @@
 #include <numbers>
 #include <random>
 
+#include "synth/detail_sdf.hpp"
+
 using namespace isocurate;
 
 namespace {
@@ -119,6 +121,34 @@ TEST(Synth, NamesRoundTrip) {
   }
   EXPECT_EQ(parseShapeKind("Through_Hole_Block"), ShapeKind::ThroughHoleBlock);
   EXPECT_FALSE(parseShapeKind("cube"));
+}
+
+TEST(Synth, HexagonDistanceMatchesBruteForce) {
+  // Folded into one symmetry sector vs. the distance to each of the six edge segments, signed
+  // by the half-plane test.
+  const double A = 7.5;
+  std::array<std::array<double, 2>, 6> vert;
+  for (int k = 0; k < 6; ++k) {
+    const double t = kPi / 6 + kPi * k / 3;  // vertices at 30° + 60° k
+    vert[k] = {2 * A / std::sqrt(3.0) * std::cos(t), 2 * A / std::sqrt(3.0) * std::sin(t)};
+  }
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-15, 15);
+  for (int n = 0; n < 20000; ++n) {
+    const double x = u(rng), y = u(rng);
+    double best = INFINITY;
+    bool inside = true;
+    for (int k = 0; k < 6; ++k) {
+      const auto& a = vert[k];
+      const auto& b = vert[(k + 1) % 6];
+      const double ex = b[0] - a[0], ey = b[1] - a[1];
+      const double t =
+          std::clamp(((x - a[0]) * ex + (y - a[1]) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+      best = std::min(best, std::hypot(x - a[0] - t * ex, y - a[1] - t * ey));
+      inside &= ex * (y - a[1]) - ey * (x - a[0]) >= 0;  // counter-clockwise: left of every edge
+    }
+    EXPECT_NEAR(synth_detail::sdHexagon(x, y, A), inside ? -best : best, 1e-9) << x << " " << y;
+  }
 }
 
 TEST(Synth, FieldSignMatchesIndependentGeometry) {

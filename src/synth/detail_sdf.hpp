@@ -56,26 +56,31 @@ inline double sdCappedCylinder(Vec3 q, Vec3 a, Vec3 u, double len, double r) {
 }
 
 /// Regular hexagon in the xy plane, centred at the origin, apothem A, edge normals at
-/// 0°, 60°, ..., 300° (flat faces at x = ±A). Exact: inside, the distance to the nearest edge
-/// line; outside, the distance to the nearest edge segment.
+/// 0°, 60°, ..., 300° (flat faces at x = ±A). Exact. The hexagon's mirror lines are at multiples
+/// of 30°: folding p into the sector [0°, 30°] (between the normal of the face x = A and its
+/// vertex) leaves that face as the nearest edge, at distance x - A inside.
 inline double sdHexagon(double x, double y, double A) {
-  constexpr double s3 = std::numbers::sqrt3;
-  // Edge normals n_k = (cos 60k°, sin 60k°); vertices at 30° + 60k°, circumradius 2A/√3.
-  static constexpr std::array<std::array<double, 2>, 6> n{
-      {{1, 0}, {0.5, s3 / 2}, {-0.5, s3 / 2}, {-1, 0}, {-0.5, -s3 / 2}, {0.5, -s3 / 2}}};
-  double m = -INFINITY;
-  for (const auto& nk : n) m = std::max(m, nk[0] * x + nk[1] * y - A);
-  if (m <= 0) return m;
-  const double halfEdge = A / s3;
-  double best = INFINITY;
-  for (const auto& nk : n) {
-    // Edge k: the points A n_k + s t_k, |s| <= halfEdge, t_k = n_k rotated by +90°.
-    const double tx = -nk[1], ty = nk[0];
-    const double px = x - A * nk[0], py = y - A * nk[1];
-    const double s = std::clamp(px * tx + py * ty, -halfEdge, halfEdge);
-    best = std::min(best, hypot2(px - s * tx, py - s * ty));
+  constexpr double c60 = 0.5, s60 = std::numbers::sqrt3 / 2;  // mirror at 60°: angle 120°
+  constexpr double c30 = std::numbers::sqrt3 / 2, s30 = 0.5;  // mirror at 30°: angle 60°
+  x = std::abs(x);
+  y = std::abs(y);
+  // Reflect across the line at angle θ when p lies beyond it: p' = (x cos 2θ + y sin 2θ,
+  // x sin 2θ - y cos 2θ).
+  if (y * c60 > x * s60) {             // beyond 60°
+    const double cx = -0.5, sx = s60;  // cos 120°, sin 120°
+    const double nx = x * cx + y * sx, ny = x * sx - y * cx;
+    x = nx;
+    y = ny;
   }
-  return best;
+  if (y * c30 > x * s30) {            // beyond 30°
+    const double cx = 0.5, sx = s60;  // cos 60°, sin 60°
+    const double nx = x * cx + y * sx, ny = x * sx - y * cx;
+    x = nx;
+    y = ny;
+  }
+  const double halfEdge = A / std::numbers::sqrt3;
+  const double dx = x - A, dy = y - std::min(y, halfEdge);
+  return dx <= 0 ? dx : hypot2(dx, dy);
 }
 
 /// Hexagonal prism: hexagon of apothem A (see sdHexagon) extruded over |z| <= h.

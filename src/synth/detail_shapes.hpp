@@ -10,6 +10,7 @@ namespace isocurate::synth_detail {
 struct LocalShape {
   std::function<double(Vec3)> sd;  // exact-distance-like, negative inside, 1-Lipschitz
   Vec3 halfExtent;                 // the solid lies in [-halfExtent, halfExtent]
+  double boundingRadius = 0;       // ... and in the ball of this radius around the origin
   ShapeTruth truth;                // centres and axes in the local frame
 };
 

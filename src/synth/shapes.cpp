@@ -47,6 +47,7 @@ LocalShape sphere(double s) {
   LocalShape shape;
   shape.sd = [s](Vec3 q) { return norm(q) - s; };
   shape.halfExtent = {s, s, s};
+  shape.boundingRadius = s;
   shape.truth.area = 4 * kPi * s * s;
   shape.truth.volume = 4.0 / 3.0 * kPi * s * s * s;
   shape.truth.minFeatureSize = s;
@@ -58,6 +59,7 @@ LocalShape torus(double s) {
   LocalShape shape;
   shape.sd = [R, r](Vec3 q) { return sdTorus(q, {}, R, r); };
   shape.halfExtent = {R + r, R + r, r};
+  shape.boundingRadius = R + r;
   shape.truth.genus = 1;
   shape.truth.area = 4 * kPi * kPi * R * r;
   shape.truth.volume = 2 * kPi * kPi * R * r * r;
@@ -76,6 +78,7 @@ LocalShape doubleTorus(double s) {
     return smoothUnion(sdTorus(q, {-R, 0, 0}, R, r), sdTorus(q, {R, 0, 0}, R, r), k);
   };
   shape.halfExtent = {2 * R + r, R + r, r};
+  shape.boundingRadius = 2 * R + r;
   shape.truth.genus = 2;
   shape.truth.features = {ringHole(R - r, {-R, 0, 0}), ringHole(R - r, {R, 0, 0})};
   shape.truth.minFeatureSize = std::min(r, R - r);
@@ -105,6 +108,7 @@ LocalShape throughHoleBlock(double s) {
     return std::max(sdRoundBox(q, blk.b, blk.rho), -hole);
   };
   shape.halfExtent = blk.b;
+  shape.boundingRadius = norm(blk.b);
   shape.truth.genus = 1;
   // The hole crosses the two flat faces (flat for |x|, |y| <= b - rho > r).
   shape.truth.area = blk.m.area - 2 * kPi * r * r + 2 * kPi * r * L;
@@ -125,6 +129,7 @@ LocalShape blindHoleBlock(double s) {
     return std::max(sdRoundBox(q, blk.b, blk.rho), -hole);
   };
   shape.halfExtent = blk.b;
+  shape.boundingRadius = norm(blk.b);
   // Top disc removed, wall and floor added.
   shape.truth.area = blk.m.area + 2 * kPi * r * d;
   shape.truth.volume = blk.m.volume - kPi * r * r * d;
@@ -142,6 +147,7 @@ LocalShape hollowBall(double s) {
     return std::max(d - R, r - d);
   };
   shape.halfExtent = {R, R, R};
+  shape.boundingRadius = R;
   shape.truth.components = 2;
   shape.truth.voids = 1;
   shape.truth.area = 4 * kPi * (R * R + r * r);
@@ -176,6 +182,7 @@ LocalShape yChannelBlock(double s) {
     return std::max(sdHexPrism(q, A - rho, h - rho) - rho, -channel);
   };
   shape.halfExtent = {A, 2 * A / std::numbers::sqrt3, h};
+  shape.boundingRadius = norm(shape.halfExtent);
   shape.truth.genus = 2;
   shape.truth.area = prism.area - 3 * kPi * r * r + channel.wallArea;
   shape.truth.volume = prism.volume - channel.volume;
@@ -201,6 +208,7 @@ LocalShape ballWithBlindHoles(double s) {
     return f;
   };
   shape.halfExtent = {R, R, R};
+  shape.boundingRadius = R;
   double area = 4 * kPi * R * R, volume = 4.0 / 3.0 * kPi * R * R * R;
   for (const Hole& h : holes) {
     const double floor = R - h.d, rim = std::sqrt(R * R - h.r * h.r);

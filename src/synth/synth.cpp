@@ -51,13 +51,15 @@ double uniform01(std::mt19937& rng) {
 }
 
 /// Gaussian bumps centred on the (local) surface, found through a uniform grid of cells of the
-/// cut-off radius 4σ.
+/// cut-off radius 3σ (where the Gaussian has fallen to 1%).
 class Bumps {
  public:
   Bumps() = default;
   Bumps(const LocalShape& shape, const ShapeOptions& opt);
   double operator()(Vec3 q) const;
   int count() const { return int(centers_.size()); }
+  /// Distance beyond which a bump contributes nothing (0 without bumps).
+  double reach() const { return centers_.empty() ? 0.0 : cutoff_; }
 
  private:
   std::vector<Vec3> centers_;
@@ -76,7 +78,7 @@ class Bumps {
 };
 
 Bumps::Bumps(const LocalShape& shape, const ShapeOptions& opt)
-    : sigma_(opt.noiseWidth), cutoff_(4 * opt.noiseWidth) {
+    : sigma_(opt.noiseWidth), cutoff_(3 * opt.noiseWidth) {
   const Vec3 ext = shape.halfExtent + Vec3{1, 1, 1};
   lo_ = -ext;
   for (int a = 0; a < 3; ++a) cells_[a] = std::max(1, int(std::ceil(2 * ext[a] / cutoff_)));
@@ -134,8 +136,8 @@ Bumps::Bumps(const LocalShape& shape, const ShapeOptions& opt)
 
 double Bumps::operator()(Vec3 q) const {
   if (centers_.empty()) return 0;
-  // Truncated at 4σ and shifted so the profile reaches 0 there continuously.
-  const double floor = std::exp(-8.0), scale = 1.0 / (1.0 - floor);
+  // Truncated at 3σ and shifted so the profile reaches 0 there continuously.
+  const double floor = std::exp(-4.5), scale = 1.0 / (1.0 - floor);
   const double inv2s2 = 1.0 / (2 * sigma_ * sigma_), cut2 = cutoff_ * cutoff_;
   const auto c = cellOf(q);
   double sum = 0;
@@ -164,7 +166,10 @@ struct Model {
 
   double field(Vec3 world) const {
     const Vec3 q = inverseRotation * (world - offset);
-    return -local.sd(q) + bumps(q);
+    const double sd = local.sd(q);
+    // Bump centres lie on the surface and sd is 1-Lipschitz, so no centre is nearer to q than
+    // |sd|: beyond the cut-off no bump reaches q.
+    return std::abs(sd) >= bumps.reach() ? -sd : -sd + bumps(q);
   }
 };
 
@@ -260,8 +265,10 @@ Shape makeShape(const ShapeOptions& opt) {
   Vec3 origin;
   std::uint64_t total = 1;
   for (int a = 0; a < 3; ++a) {
+    // The tighter of the rotated box and the bounding ball.
     const double reach =
-        std::abs(R(a, 0)) * e.x + std::abs(R(a, 1)) * e.y + std::abs(R(a, 2)) * e.z;
+        std::min(std::abs(R(a, 0)) * e.x + std::abs(R(a, 1)) * e.y + std::abs(R(a, 2)) * e.z,
+                 model->local.boundingRadius + 1.1 * opt.noise);
     const double lo = opt.offset[a] - reach - opt.margin, hi = opt.offset[a] + reach + opt.margin;
     const double first = std::floor(lo / opt.spacing), last = std::ceil(hi / opt.spacing);
     if (last - first + 1 > 4096)
