@@ -167,7 +167,9 @@ LocalShape yChannelBlock(double s) {
   // edges, π/2 on the 12 edges of the top and bottom hexagons).
   const SteinerMeasures prism =
       roundedConvex(hexArea * H, 2 * hexArea + perimeter * H, kPi * H + 0.5 * kPi * perimeter, rho);
-  const YChannelMeasures channel = yChannelMeasures(r, A);
+  // The channel is self-similar in s: integrate once at s = 1 and scale (volume s³, area s²).
+  static const YChannelMeasures unit = yChannelMeasures(0.25, 1.0);
+  const YChannelMeasures channel{unit.volume * s * s * s, unit.wallArea * s * s};
   std::array<Vec3, 3> arm;
   for (int i = 0; i < 3; ++i) {
     const double t = 2 * kPi * i / 3;

@@ -23,6 +23,15 @@
 // At the default s = 20 Å the holes have radii 3–5 Å, sized for molecular-scale grids of
 // 0.5–1 Å. Rotations and offsets move the shape, not the grid: the grid lattice is always the
 // multiples of the spacing, so an offset is a genuine sub-voxel translation.
+//
+// Accuracy of the truth. Areas and volumes are exact for the shape as defined (rounded block
+// edges by Steiner's formula; the Y channel's junction by quadrature, relative error < 1e-5);
+// the double torus has none (its blend moves the surface by at most 0.05 s / 4 near the
+// junction). What a grid recovers, measured at s = 20 over three rotations: counting samples in
+// {f >= 0} is within 0.3% of the volume; the marching-tetrahedra surface is within 1% (area)
+// and 0.6% (volume) at 1 Å, half that at 0.5 Å (tests/synth_surface_test.cpp). Feature volumes
+// follow the definitions in shapes.cpp (πr²L for a straight tunnel, πr²d for a blind hole
+// below its face); a pipeline's jagged regions should land within the 30% later stages allow.
 #include <functional>
 #include <optional>
 #include <string>
@@ -85,9 +94,11 @@ struct ShapeOptions {
   /// dents). Limited to maxNoiseAmplitude() so that the bumped surface stays a normal graph over
   /// the smooth one and the named features survive.
   double noise = 0.0;
-  unsigned seed = 1;        // seed of the bumps (same seed, same shape, on every platform)
+  unsigned seed = 1;  // seed of the bumps (the standard mt19937 stream: same seed, same bumps)
   double noiseWidth = 2.0;  // Gaussian σ of a bump (Å); at least the grid spacing
-  int noiseBumps = 0;       // at most this many bumps; 0: as many as fit 3σ apart
+  /// At most this many bumps; 0: as many as fit 3σ apart (about one per 13σ² of surface: 94
+  /// on the default sphere at σ = 2 Å).
+  int noiseBumps = 0;
   double margin = 4.0;      // empty space around the shape (Å), at least one spacing
 };
 
