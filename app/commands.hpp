@@ -4,5 +4,6 @@
 
 namespace isocurate::cli {
 // (commands are added here as their stages land)
+void addInfoCommand(CLI::App& app);  // app/cmd_info.cpp
 void addSynthCommand(CLI::App& app);  // app/cmd_synth.cpp
 }  // namespace isocurate::cli
