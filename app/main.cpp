@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "isocurate 0.1.0");
   isocurate::cli::addInfoCommand(app);
   isocurate::cli::addSurfaceCommand(app);
+  isocurate::cli::addSynthCommand(app);
 
   try {
     app.parse(argc, argv);
