@@ -7,9 +7,13 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <numeric>
 #include <random>
 #include <vector>
+
+#include <gemmi/dencalc.hpp>
+#include <gemmi/it92.hpp>
 
 #include "density/density.hpp"
 #include "volume/volume.hpp"
@@ -231,6 +235,44 @@ inline UnionComparison compareGridWithUnion(const std::vector<Atom>& atoms, cons
   c.blobVolume = double(nb) * v.voxelVolume();
   c.symmetricDifference = double(nd) * v.voxelVolume();
   return c;
+}
+
+/// The same density computed by gemmi's DensityCalculator (the per-atom cut-off splatting that
+/// gemmi uses for X-ray model maps), as an independent implementation. Both modes are single
+/// Gaussians per atom, which gemmi's "c contribution" (a form factor constant c smeared by an
+/// isotropic B) computes: c (4π/b)^{3/2} exp(-4π² d²/b).
+///   Blurred:     b = 8π²σ², c = Z          ->  Z exp(-d²/2σ²) / ((2π)^{3/2} σ³)
+///   VanDerWaals: b = 4π² r²/B, c = e^B (b/4π)^{3/2}  ->  e^B exp(-B d²/r²)
+/// gemmi's cut-off is an absolute density level: cutoffLevel × default isovalue, as ours. Its
+/// grid is periodic (a P1 cell as large as our grid); with padding beyond the cut-off radius
+/// nothing wraps.
+inline Volume gemmiDensity(const Model& m, const DensityOptions& o) {
+  Volume v = densityGrid(m, o);
+  const double s = o.spacing, pi = std::numbers::pi;
+  gemmi::DensityCalculator<gemmi::IT92<double>, float> dc;
+  dc.grid.set_unit_cell(v.dims[0] * s, v.dims[1] * s, v.dims[2] * s, 90, 90, 90);
+  dc.grid.set_size_without_checking(v.dims[0], v.dims[1], v.dims[2]);
+  dc.grid.fill(0.0f);
+  dc.cutoff = float(o.cutoffLevel * defaultIsovalue(o));
+  for (const Atom& a : m.atoms) {
+    gemmi::Atom ga;
+    const Vec3 p = a.position - v.origin;
+    ga.pos = gemmi::Position(p.x, p.y, p.z);
+    ga.occ = 1;
+    double b, c;
+    if (o.mode == DensityMode::Blurred) {
+      const double sigma = 0.225 * o.resolution;
+      b = 8 * pi * pi * sigma * sigma;
+      c = a.electrons;
+    } else {
+      b = 4 * pi * pi * a.radius * a.radius / o.blobbiness;
+      c = std::exp(o.blobbiness) * std::pow(b / (4 * pi), 1.5);
+    }
+    ga.b_iso = float(b);
+    dc.add_c_contribution_to_grid(ga, float(c));
+  }
+  v.values.assign(dc.grid.data.begin(), dc.grid.data.end());
+  return v;
 }
 
 }  // namespace isocurate::testsupport

@@ -586,6 +586,29 @@ TEST(Density, SuperpositionWithCutoffMatchesBruteForceSumOverAllAtoms) {
   }
 }
 
+TEST(Density, AgreesWithGemmiDensityCalculator) {
+  // gemmi splats the same kernels with its own loops (periodic grid, float b_iso); the maps
+  // agree to float rounding except where a sample sits on an atom's cut-off sphere, where one
+  // side may include a term of at most cutoffLevel × iso (and b_iso is rounded to float).
+  const Model m = readModel(k1EVE);
+  for (const DensityMode mode : {DensityMode::VanDerWaals, DensityMode::Blurred}) {
+    DensityOptions o;
+    o.mode = mode;
+    const double iso = defaultIsovalue(o);
+    const Volume ours = synthesizeDensity(m, o);
+    const Volume theirs = testsupport::gemmiDensity(m, o);
+    ASSERT_EQ(ours.dims, theirs.dims);
+    double maxDiff = 0, peak = 0;
+    for (std::size_t i = 0; i < ours.size(); ++i) {
+      maxDiff = std::max(maxDiff, double(std::abs(ours.values[i] - theirs.values[i])));
+      peak = std::max(peak, double(ours.values[i]));
+    }
+    EXPECT_LT(maxDiff, 1e-5 * peak + 2 * o.cutoffLevel * iso);
+    RecordProperty(mode == DensityMode::VanDerWaals ? "vdw_max_diff_over_iso" : "blurred_max_diff_over_iso", std::to_string(maxDiff / iso));
+    EXPECT_GT(peak, iso);
+  }
+}
+
 TEST(Density, BitIdenticalAcrossRunsAndThreadCounts) {
   const Model m = readModel(k1EVE);
   for (const DensityMode mode : {DensityMode::VanDerWaals, DensityMode::Blurred}) {

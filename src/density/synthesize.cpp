@@ -119,7 +119,7 @@ Volume synthesizeDensity(const Model& model, const DensityOptions& opt) {
   // z-slabs of a fixed thickness (independent of the thread count). Each slab lists the atoms
   // whose ball reaches it, in model order, and adds them plane by plane: every sample gets its
   // contributions in model order whatever the partition, hence bit-identical results.
-  constexpr int kSlab = 2;
+  constexpr int kSlab = 8;
   const int nSlabs = (nz + kSlab - 1) / kSlab;
   std::vector<std::vector<int>> buckets(nSlabs);
   for (int i = 0; i < int(splats.size()); ++i)
@@ -127,34 +127,45 @@ Volume synthesizeDensity(const Model& model, const DensityOptions& opt) {
       buckets[b].push_back(i);
 
   v.values.assign(v.size(), 0.0f);
-  const auto splatSlab = [&](int b, std::vector<double>& ex) {
+  // Separable Gaussian: exp(-α(dx²+dy²+dz²)) = ex·ey·ez, so an atom needs one exp per grid
+  // line along each axis, not one per sample.
+  struct Axis {
+    std::vector<double> e, d2;  // exp(-α d²) and d² for the samples lo..hi along one axis
+    void fill(int lo, int hi, double centre, double s, double alpha) {
+      e.resize(std::size_t(hi - lo + 1));
+      d2.resize(e.size());
+      for (int i = lo; i <= hi; ++i) {
+        const double d = (i - centre) * s;
+        d2[i - lo] = d * d;
+        e[i - lo] = std::exp(-alpha * d * d);
+      }
+    }
+  };
+  const auto splatSlab = [&](int b, Axis& ax, Axis& ay) {
     const int k0 = b * kSlab, k1 = std::min(nz, k0 + kSlab);
     for (const int ai : buckets[b]) {
       const Splat& sp = splats[ai];
       const double r2 = sp.k.cutoffRadius * sp.k.cutoffRadius;
       const double alpha = sp.k.alpha;
-      // Separable Gaussian: exp(-α(dx²+dy²+dz²)) = ex·ey·ez, one exp per grid line, not per
-      // sample.
+      ax.fill(sp.lo[0], sp.hi[0], sp.g.x, s, alpha);
+      ay.fill(sp.lo[1], sp.hi[1], sp.g.y, s, alpha);
       const int nxr = sp.hi[0] - sp.lo[0] + 1;
-      ex.resize(std::size_t(nxr));
-      for (int i = 0; i < nxr; ++i) {
-        const double dx = (sp.lo[0] + i - sp.g.x) * s;
-        ex[i] = std::exp(-alpha * dx * dx);
-      }
+      const int centre = std::clamp(int(std::lround(sp.g.x)), sp.lo[0], sp.hi[0]) - sp.lo[0];
       for (int k = std::max(k0, sp.lo[2]); k <= std::min(k1 - 1, sp.hi[2]); ++k) {
         const double dz = (k - sp.g.z) * s;
         const double ez = sp.k.weight * std::exp(-alpha * dz * dz);
         for (int j = sp.lo[1]; j <= sp.hi[1]; ++j) {
-          const double dy = (j - sp.g.y) * s;
-          const double rem = r2 - dz * dz - dy * dy;
+          const double rem = r2 - dz * dz - ay.d2[j - sp.lo[1]];
           if (rem < 0) continue;
-          const double eyz = ez * std::exp(-alpha * dy * dy);
-          float* row = &v.values[v.index(0, j, k)];
-          for (int i = 0; i < nxr; ++i) {
-            const double dx = (sp.lo[0] + i - sp.g.x) * s;
-            if (dx * dx > rem) continue;  // the cut-off is a ball: d² <= R²
-            row[sp.lo[0] + i] += float(eyz * ex[i]);
-          }
+          // The cut-off is a ball (d² <= R²): the samples of this row inside it are a run
+          // around the centre, found by the same test a brute-force sum would make.
+          int i0 = centre, i1 = centre;
+          while (i0 > 0 && ax.d2[i0 - 1] <= rem) --i0;
+          while (i1 + 1 < nxr && ax.d2[i1 + 1] <= rem) ++i1;
+          if (ax.d2[centre] > rem) continue;  // the row only grazes the ball between samples
+          const double eyz = ez * ay.e[j - sp.lo[1]];
+          float* row = &v.values[v.index(sp.lo[0], j, k)];
+          for (int i = i0; i <= i1; ++i) row[i] += float(eyz * ax.e[i]);
         }
       }
     }
@@ -166,8 +177,8 @@ Volume synthesizeDensity(const Model& model, const DensityOptions& opt) {
     const int b0 = int(std::int64_t(nSlabs) * c / chunks);
     const int b1 = int(std::int64_t(nSlabs) * (c + 1) / chunks);
     tbb::parallel_for(tbb::blocked_range<int>(b0, b1, 1), [&](const tbb::blocked_range<int>& r) {
-      std::vector<double> ex;
-      for (int b = r.begin(); b != r.end(); ++b) splatSlab(b, ex);
+      Axis ax, ay;
+      for (int b = r.begin(); b != r.end(); ++b) splatSlab(b, ax, ay);
     });
     report(opt.progress, "density", double(c + 1) / chunks);
   }
