@@ -4,5 +4,6 @@
 
 namespace isocurate::cli {
 // (commands are added here as their stages land)
-void addInfoCommand(CLI::App& app);  // app/cmd_info.cpp
+void addInfoCommand(CLI::App& app);     // app/cmd_info.cpp
+void addDensityCommand(CLI::App& app);  // app/cmd_density.cpp
 }  // namespace isocurate::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "isocurate 0.1.0");
   isocurate::cli::addInfoCommand(app);
+  isocurate::cli::addDensityCommand(app);
 
   try {
     app.parse(argc, argv);

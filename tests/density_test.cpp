@@ -16,6 +16,8 @@
 #include <string>
 
 #include <gemmi/pdb.hpp>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
 
 #include "common/error.hpp"
 #include "density/density.hpp"
@@ -727,4 +729,91 @@ TEST(Density, GramicidinChannelAndDonepezilGorgeStayOpenAtTheDefaults) {
     for (const Vec3& p : donepezil) outside += af(p) < iso;
     EXPECT_EQ(outside, 28) << "donepezil atoms inside the protein density";
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The CLI: isocurate density.
+
+namespace {
+
+struct RunResult {
+  int status = -1;
+  std::string out, err;
+};
+
+RunResult runCli(const std::string& args, const fs::path& dir) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = std::string(ISOCURATE_BINARY) + " " + args + " > " + out.string() +
+                          " 2> " + err.string();
+  RunResult r;
+  const int raw = std::system(cmd.c_str());
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = readText(out);
+  r.err = readText(err);
+  return r;
+}
+
+}  // namespace
+
+TEST(DensityCommand, WritesTheMapItSummarizes) {
+  const fs::path dir = tempDir();
+  const fs::path map = dir / "1grm.mrc";
+  const RunResult r = runCli("density " + k1GRM.string() + " -o " + map.string() +
+                                 " --mode blurred --resolution 5 --spacing 0.8 --json",
+                             dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);  // nothing but JSON on stdout
+  EXPECT_EQ(j["atoms"], 272);
+  EXPECT_EQ(j["repaired_lines"], 272);
+  EXPECT_EQ(j["mode"], "blurred");
+  EXPECT_DOUBLE_EQ(j["default_isovalue"].get<double>(), 0.2);
+  DensityOptions o;
+  o.mode = DensityMode::Blurred;
+  o.resolution = 5;
+  o.spacing = 0.8;
+  const Volume expected = synthesizeDensity(readModel(k1GRM), o);
+  EXPECT_EQ(j["dims"], expected.dims);
+  const Volume back = readMap(map);
+  ASSERT_EQ(back.dims, expected.dims);
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(back.origin[a], expected.origin[a], 1e-4);
+    EXPECT_NEAR(back.spacing()[a], 0.8, 1e-6);
+  }
+  EXPECT_EQ(back.values, expected.values);
+
+  // Human summary names what was kept, dropped and the isovalue.
+  const RunResult h = runCli("density " + k1EVE.string() + " -o " + (dir / "e.map").string(), dir);
+  ASSERT_EQ(h.status, 0) << h.err;
+  EXPECT_NE(h.out.find("4254 atoms used (protein)"), std::string::npos) << h.out;
+  EXPECT_NE(h.out.find("1188 water atoms (396 molecules), 905 hydrogens, 117 ligand atoms (6 groups: E20, NAG)"),
+            std::string::npos) << h.out;
+  EXPECT_NE(h.out.find("isovalue  1 "), std::string::npos) << h.out;
+  fs::remove_all(dir);
+}
+
+TEST(DensityCommand, BadInputGivesOneErrorLineAndNoOutput) {
+  const fs::path dir = tempDir();
+  writeText(dir / "empty.pdb", "");
+  const fs::path map = dir / "out.mrc";
+  for (const std::string flags : {"", " --json"}) {
+    const RunResult r = runCli("density " + (dir / "empty.pdb").string() + " -o " + map.string() + flags, dir);
+    EXPECT_NE(r.status, 0);
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find((dir / "empty.pdb").string() + ": empty file"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(map));
+  }
+  // A grid over the memory limit is refused before anything is written.
+  const RunResult big = runCli("density " + k1EVE.string() + " -o " + map.string() + " --spacing 0.002", dir);
+  EXPECT_NE(big.status, 0);
+  EXPECT_NE(big.err.find("coarser spacing"), std::string::npos) << big.err;
+  EXPECT_FALSE(fs::exists(map));
+  const RunResult ext = runCli("density " + k1GRM.string() + " -o " + (dir / "out.pdb").string(), dir);
+  EXPECT_NE(ext.status, 0);
+  EXPECT_NE(ext.err.find(".mrc"), std::string::npos) << ext.err;
+  EXPECT_FALSE(fs::exists(dir / "out.pdb"));
+  const RunResult mode = runCli("density " + k1GRM.string() + " -o " + map.string() + " --mode sharp", dir);
+  EXPECT_NE(mode.status, 0);
+  EXPECT_FALSE(fs::exists(map));
+  fs::remove_all(dir);
 }
