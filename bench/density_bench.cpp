@@ -61,19 +61,18 @@ std::string key(const char* what, double spacing, DensityMode mode, int threads 
   return buf;
 }
 
-void setCounters(benchmark::State& state, const DensityOptions& o, bool rate = true) {
+/// Counters of a run; `seconds` > 0 adds the cost per touched sample.
+void setCounters(benchmark::State& state, const DensityOptions& o, double seconds) {
   const Model& m = model1EVE();
   const Volume g = densityGrid(m, o);
+  const double touched = touchedSamples(m, o);
   state.counters["atoms"] = double(m.atoms.size());
   state.counters["grid_points"] = double(g.size());
   state.counters["nx"] = g.dims[0];
   state.counters["ny"] = g.dims[1];
   state.counters["nz"] = g.dims[2];
-  state.counters["touched_points"] = touchedSamples(m, o);
-  if (!rate) return;
-  state.counters["ns_per_touched"] = benchmark::Counter(
-      touchedSamples(m, o) * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
-                                       benchmark::Counter::kInvert);
+  state.counters["touched_points"] = touched;
+  if (seconds > 0) state.counters["ns_per_touched"] = seconds * 1e9 / touched;
 }
 
 void BM_Ours(benchmark::State& state, double spacing, DensityMode mode, int threads) {
@@ -88,7 +87,7 @@ void BM_Ours(benchmark::State& state, double spacing, DensityMode mode, int thre
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   timings()[key("ours", spacing, mode, threads)] = seconds / double(state.iterations());
-  setCounters(state, o);
+  setCounters(state, o, seconds / double(state.iterations()));
 }
 
 void BM_Gemmi(benchmark::State& state, double spacing, DensityMode mode) {
@@ -101,7 +100,7 @@ void BM_Gemmi(benchmark::State& state, double spacing, DensityMode mode) {
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   timings()[key("gemmi", spacing, mode)] = seconds / double(state.iterations());
-  setCounters(state, o);
+  setCounters(state, o, seconds / double(state.iterations()));
 }
 
 /// Brute force: every atom at every sample, the cost a method without a cut-off pays. Timed on
@@ -133,7 +132,7 @@ void BM_BruteForceEstimate(benchmark::State& state, double spacing, DensityMode 
   timings()[key("brute force (estimated)", spacing, mode)] = full;
   state.counters["estimated_full_s"] = full;
   state.counters["planes_timed"] = planes;
-  setCounters(state, o, false);
+  setCounters(state, o, 0);
 }
 
 void registerAll() {
@@ -184,8 +183,11 @@ void printFidelity() {
               "the union, so the symmetric difference is the excess.\n");
   std::printf("topology: components of {f>=1} / isosurface components / total genus of the PL "
               "level set, at 1.0 and 0.5 A spacing\n");
-  std::printf("%-6s %4s %9s %8s %8s %8s | %-18s | %-18s\n", "model", "B", "union A3",
-              "MC vol", "MC sym", "grid1", "topology 1.0 A", "topology 0.5 A");
+  std::printf("MC vol, MC sym: volume of {blobby >= 1} and symmetric difference over the union "
+              "volume; mean d, max d: distance (A) of the excess from the union (max over the "
+              "samples); grid1: voxel volume ratio at 1 A\n");
+  std::printf("%-6s %4s %9s %8s %8s %7s %7s %8s | %-18s | %-18s\n", "model", "B", "union A3",
+              "MC vol", "MC sym", "mean d", "max d", "grid1", "topology 1.0 A", "topology 0.5 A");
   for (const char* file : {"1GRM_gramicidinA_model1.pdb", "1EVE_TcAChE_donepezil_withH.pdb"}) {
     const Model m = readModel(kData / file);
     for (const double B : {1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 8.0}) {
@@ -197,9 +199,10 @@ void printFidelity() {
       const auto t1 = testsupport::superlevelTopology(v1, 1.0);
       o.spacing = 0.5;
       const auto t5 = testsupport::superlevelTopology(synthesizeDensity(m, o), 1.0);
-      std::printf("%-6.4s %4.1f %9.0f %8.3f %8.3f %8.3f | %2d %4d %6lld     | %2d %4d %6lld\n",
+      std::printf("%-6.4s %4.1f %9.0f %8.3f %8.3f %7.2f %7.2f %8.3f | %2d %4d %6lld     | %2d %4d %6lld\n",
                   m.name.c_str(), B, mc.unionVolume, mc.blobVolume / mc.unionVolume,
-                  mc.symmetricDifference / mc.unionVolume, g1.blobVolume / g1.unionVolume,
+                  mc.symmetricDifference / mc.unionVolume, mc.meanExcessDistance,
+                  mc.maxExcessDistance, g1.blobVolume / g1.unionVolume,
                   t1.components, t1.surfaceComponents(), t1.genus(), t5.components,
                   t5.surfaceComponents(), t5.genus());
     }

@@ -172,15 +172,20 @@ inline double blobbyField(const std::vector<Atom>& atoms, const AtomCells& cells
   return f;
 }
 
-/// Monte-Carlo comparison of {blobby >= 1} with the union of balls, inside the atoms' box grown
-/// by `margin`: volumes of both and of their symmetric difference (Å³). Fixed seed.
-struct UnionComparison {
-  double unionVolume = 0, blobVolume = 0, symmetricDifference = 0;
-  double standardError = 0;  // of unionVolume, Å³
-};
 /// Distance beyond which a blobby term is below 1e-6: exp(-B((d/r)² - 1)) = e^{-13.8}.
 inline double blobbyReach(double rmax, double B) { return rmax * std::sqrt(1 + 13.8 / B); }
 
+/// Monte-Carlo comparison of {blobby >= 1} with the union of balls, inside the atoms' box grown
+/// by `margin`: volumes of both and of their symmetric difference (Å³), and how far the excess
+/// reaches: the distance from each sample in {blobby >= 1} outside the union to the union
+/// (min over atoms of |x - c| - r), its mean and maximum (a one-sided Hausdorff distance; the
+/// other side is 0 because the blobby set contains the union). Fixed seed.
+struct UnionComparison {
+  double unionVolume = 0, blobVolume = 0, symmetricDifference = 0;
+  double unionOutsideBlob = 0;  // Å³ of the union not in {blobby >= 1}
+  double standardError = 0;     // of unionVolume, Å³
+  double meanExcessDistance = 0, maxExcessDistance = 0;  // Å
+};
 inline UnionComparison compareBlobbyWithUnion(const std::vector<Atom>& atoms, double B,
                                               int samples, double margin = 3.0) {
   double rmax = 0;
@@ -190,26 +195,41 @@ inline UnionComparison compareBlobbyWithUnion(const std::vector<Atom>& atoms, do
     box.add(a.position);
   }
   const AtomCells cells(atoms, blobbyReach(rmax, B));
+  const AtomCells near(atoms, 2 * rmax + 1.0);
   std::mt19937_64 rng(12345);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const Vec3 lo = box.lo - Vec3{margin, margin, margin}, hi = box.hi + Vec3{margin, margin, margin};
   const Vec3 ext = hi - lo;
   const double boxVolume = ext.x * ext.y * ext.z;
-  long long nu = 0, nb = 0, nd = 0;
+  long long nu = 0, nb = 0, nd = 0, nuOut = 0;
+  double sumDist = 0, maxDist = 0;
   for (int s = 0; s < samples; ++s) {
     const Vec3 x{lo.x + ext.x * u(rng), lo.y + ext.y * u(rng), lo.z + ext.z * u(rng)};
-    const bool inU = inSphereUnion(atoms, cells, x);
+    const bool inU = inSphereUnion(atoms, near, x);
     const bool inB = blobbyField(atoms, cells, x, B) >= 1.0;
     nu += inU;
     nb += inB;
     nd += inU != inB;
+    nuOut += inU && !inB;
+    if (inB && !inU) {
+      // The excess lies within 1 Å of some ball for any B >= 1 (checked: the maximum found
+      // stays well below the search reach of the cell list).
+      double d = INFINITY;
+      near.forNear(x, [&](int i) { d = std::min(d, distance(x, atoms[i].position) - atoms[i].radius); });
+      sumDist += d;
+      maxDist = std::max(maxDist, d);
+    }
   }
   UnionComparison c;
   c.unionVolume = boxVolume * double(nu) / samples;
   c.blobVolume = boxVolume * double(nb) / samples;
   c.symmetricDifference = boxVolume * double(nd) / samples;
+  c.unionOutsideBlob = boxVolume * double(nuOut) / samples;
   const double p = double(nu) / samples;
   c.standardError = boxVolume * std::sqrt(p * (1 - p) / samples);
+  const long long excess = nb - (nu - nuOut);
+  c.meanExcessDistance = excess > 0 ? sumDist / double(excess) : 0;
+  c.maxExcessDistance = maxDist;
   return c;
 }
 
@@ -220,7 +240,7 @@ inline UnionComparison compareGridWithUnion(const std::vector<Atom>& atoms, cons
   double rmax = 0;
   for (const Atom& a : atoms) rmax = std::max(rmax, a.radius);
   const AtomCells cells(atoms, rmax);
-  long long nu = 0, nb = 0, nd = 0;
+  long long nu = 0, nb = 0, nd = 0, nuOut = 0;
   for (int k = 0; k < v.dims[2]; ++k)
     for (int j = 0; j < v.dims[1]; ++j)
       for (int i = 0; i < v.dims[0]; ++i) {
@@ -229,8 +249,10 @@ inline UnionComparison compareGridWithUnion(const std::vector<Atom>& atoms, cons
         nu += inU;
         nb += inB;
         nd += inU != inB;
+        nuOut += inU && !inB;
       }
   UnionComparison c;
+  c.unionOutsideBlob = double(nuOut) * v.voxelVolume();
   c.unionVolume = double(nu) * v.voxelVolume();
   c.blobVolume = double(nb) * v.voxelVolume();
   c.symmetricDifference = double(nd) * v.voxelVolume();

@@ -22,6 +22,7 @@
 #include "common/error.hpp"
 #include "density/density.hpp"
 #include "density_support.hpp"
+#include "isosurface/isosurface.hpp"
 #include "volume/volume.hpp"
 
 namespace fs = std::filesystem;
@@ -588,6 +589,36 @@ TEST(Density, SuperpositionWithCutoffMatchesBruteForceSumOverAllAtoms) {
   }
 }
 
+TEST(Density, VanDerWaalsModeContainsTheSphereUnionAndStaysWithinHalfAVoxelOfIt) {
+  // The default B was chosen from this measurement (bench/density_bench prints the sweep):
+  // at B = 2 the excess over the union of van der Waals balls reaches 0.56 Å (1GRM) and 0.65 Å
+  // (1EVE) from it, about half the default spacing, mean 0.14 Å, +24-26% volume filling the
+  // crevices; B = 1.5 is smoother but reaches 0.8 Å, B = 1 1.2 Å. Monte-Carlo, 200 000
+  // samples, fixed seed (the sampled maximum is a lower bound of the true one).
+  for (const fs::path& file : {k1GRM, k1EVE}) {
+    const Model m = readModel(file);
+    const DensityOptions o;
+    const auto c = testsupport::compareBlobbyWithUnion(m.atoms, o.blobbiness, 200000);
+    EXPECT_EQ(c.unionOutsideBlob, 0.0);  // exp(-B(d²/r²-1)) >= 1 inside every ball
+    EXPECT_GT(c.blobVolume, 1.15 * c.unionVolume);
+    EXPECT_LT(c.blobVolume, 1.35 * c.unionVolume);
+    EXPECT_LT(c.maxExcessDistance, 0.75);
+    EXPECT_LT(c.meanExcessDistance, 0.2);
+    // A sharper kernel is closer: the same measurement at B = 4.
+    const auto sharp = testsupport::compareBlobbyWithUnion(m.atoms, 4.0, 200000);
+    EXPECT_LT(sharp.symmetricDifference, 0.5 * c.symmetricDifference);
+    EXPECT_LT(sharp.maxExcessDistance, c.maxExcessDistance);
+    // On the default grid the samples inside the union are all >= 1 as well, and the superlevel
+    // voxel volume matches the continuous measurement within a few percent.
+    const Volume v = synthesizeDensity(m, o);
+    const auto g = testsupport::compareGridWithUnion(m.atoms, v, 1.0);
+    EXPECT_EQ(g.unionOutsideBlob, 0.0);
+    EXPECT_NEAR(g.blobVolume / g.unionVolume, c.blobVolume / c.unionVolume, 0.03);
+    RecordProperty(m.name + "_volume_ratio", std::to_string(c.blobVolume / c.unionVolume));
+    RecordProperty(m.name + "_max_excess_distance", std::to_string(c.maxExcessDistance));
+  }
+}
+
 TEST(Density, AgreesWithGemmiDensityCalculator) {
   // gemmi splats the same kernels with its own loops (periodic grid, float b_iso); the maps
   // agree to float rounding except where a sample sits on an atom's cut-off sphere, where one
@@ -654,6 +685,12 @@ TEST_P(DefaultsOneComponent, SuperlevelSetIsConnected) {
     const Volume v = synthesizeDensity(m, o);
     const auto t = testsupport::superlevelTopology(v, defaultIsovalue(o));
     EXPECT_EQ(t.components, 1) << (mode == DensityMode::VanDerWaals ? "vdw" : "blurred");
+    // The marching-tetrahedra surface of the same PL interpolant (stage isosurface) agrees with
+    // the count from the grid: closed, with as many components and the same total genus.
+    const MeshTopology mt = analyzeMesh(extractIsosurface(padVolume(v), defaultIsovalue(o)));
+    EXPECT_TRUE(mt.closedManifold());
+    EXPECT_EQ(int(mt.components.size()), t.surfaceComponents());
+    EXPECT_EQ(mt.totalGenus(), t.genus());
     const std::string tag = mode == DensityMode::VanDerWaals ? "vdw_" : "blurred_";
     RecordProperty(tag + "surface_components", t.surfaceComponents());
     RecordProperty(tag + "genus", int(t.genus()));
