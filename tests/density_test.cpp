@@ -303,6 +303,42 @@ TEST(ReadModel, Acetylcholinesterase1EVEDropsWatersHydrogensAndLigands) {
   EXPECT_EQ(all.droppedWaters + all.droppedHydrogens + all.droppedLigands, 0);
 }
 
+TEST(ReadModel, FirstModelOnlyAndColumnRepairOnlyWhereNeeded) {
+  const fs::path dir = tempDir();
+  // Two NMR models; the second is shifted by 100 Å.
+  const std::string model1 =
+      "ATOM      1  N   ALA A   1       1.000   2.000   3.000  1.00 10.00           N\n"
+      "ATOM      2  CA  ALA A   1       2.400   2.000   3.000  1.00 10.00           C\n";
+  const std::string model2 =
+      "ATOM      1  N   ALA A   1     101.000   2.000   3.000  1.00 10.00           N\n"
+      "ATOM      2  CA  ALA A   1     102.400   2.000   3.000  1.00 10.00           C\n";
+  writeText(dir / "nmr.pdb", "MODEL        1\n" + model1 + "ENDMDL\nMODEL        2\n" + model2 +
+                                 "ENDMDL\nEND\n");
+  const Model nmr = readModel(dir / "nmr.pdb");
+  ASSERT_EQ(nmr.atoms.size(), 2u);
+  EXPECT_EQ(nmr.otherModels, 1);
+  EXPECT_EQ(nmr.atoms[1].position, (Vec3{2.4, 2.0, 3.0}));
+  EXPECT_EQ(nmr.repairedLines, 0);
+  // Old-style columns 73-80 (ID + line number): cut off, element from the name (here "SE",
+  // left-justified, is selenium). A real element with a garbled charge keeps its element.
+  writeText(dir / "old.pdb",
+            "ATOM      1  N   MSE A   1       1.000   2.000   3.000  1.00 10.00      1ABC 123\n"
+            "ATOM      2 SE   MSE A   1       2.400   2.000   3.000  1.00 10.00      1ABC 124\n"
+            "ATOM      3  CA  MSE A   1       3.000   2.000   3.000  1.00 10.00       C  9x\n"
+            "ATOM      4  CB  MSE A   1       3.000   3.000   3.000  1.00 10.00           C1-\n");
+  const Model old = readModel(dir / "old.pdb");
+  ASSERT_EQ(old.atoms.size(), 4u);
+  EXPECT_EQ(old.repairedLines, 3);
+  EXPECT_EQ(old.atoms[0].element, "N");
+  EXPECT_EQ(old.atoms[1].element, "SE");
+  EXPECT_DOUBLE_EQ(old.atoms[1].radius, double(1.90f));
+  EXPECT_EQ(old.atoms[1].electrons, 34);
+  EXPECT_EQ(old.atoms[2].element, "C");
+  EXPECT_EQ(old.atoms[3].element, "C");
+  EXPECT_EQ(readModel(k1EVE).repairedLines, 0);  // modern files are left alone
+  fs::remove_all(dir);
+}
+
 TEST(ReadModel, FirstAltlocOnly) {
   const auto lines = parsePdbAtoms(k3PQR);
   int altB = 0;

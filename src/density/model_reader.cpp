@@ -158,8 +158,7 @@ int repairOldPdbColumns(std::string& data) {
     if (!hasNewline) end = data.size();
     std::string_view line(data.data() + start, end - start);
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    const bool atomRecord = line.substr(0, 6) == "ATOM  " || line.substr(0, 6) == "HETATM" ||
-                            line.substr(0, 4) == "ATOM";
+    const bool atomRecord = line.substr(0, 4) == "ATOM" || line.substr(0, 6) == "HETATM";
     if (atomRecord && line.size() > 76) {
       const auto col = [&](std::size_t i) { return i < line.size() ? line[i] : ' '; };
       const bool elementOk = validElementField(col(76), col(77));
