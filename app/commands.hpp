@@ -5,7 +5,6 @@
 namespace isocurate::cli {
 // (commands are added here as their stages land)
 void addInfoCommand(CLI::App& app);     // app/cmd_info.cpp
-void addInfoCommand(CLI::App& app);     // app/cmd_info.cpp
 void addSurfaceCommand(CLI::App& app);  // app/cmd_surface.cpp
 void addSynthCommand(CLI::App& app);    // app/cmd_synth.cpp
 void addDensityCommand(CLI::App& app);  // app/cmd_density.cpp
