@@ -46,9 +46,37 @@ struct TetCase {
 
 Vec3 cornerPoint(int mask) { return Vec3{double(mask & 1), double((mask >> 1) & 1), double((mask >> 2) & 1)}; }
 
+/// The 19 Freudenthal edges of a cube (pairs of corners m1 ⊂ m2), numbered: a cube case
+/// resolves each edge it uses to a vertex id once, though up to six tetrahedra share it.
+struct CubeEdges {
+  std::array<std::uint8_t, 19> from{}, dir{};
+  std::array<std::array<std::uint8_t, 8>, 8> index{};  // [from][dir]
+  constexpr CubeEdges() {
+    int n = 0;
+    for (int m = 0; m < 8; ++m)
+      for (int d = 1; d < 8; ++d)
+        if ((m & d) == 0) {
+          from[n] = std::uint8_t(m);
+          dir[n] = std::uint8_t(d);
+          index[m][d] = std::uint8_t(n++);
+        }
+  }
+};
+constexpr CubeEdges kCubeEdges{};
+
+/// The pieces of surface in one cube for one corner mask: one triangle or quad per crossed
+/// tetrahedron, in kFreudenthalTetrahedra order, with corners as cube-edge numbers.
+struct CubeCase {
+  int pieces = 0;
+  std::uint32_t usedEdges = 0;  // bit e: cube edge e carries a vertex
+  std::array<std::uint8_t, 6> count{};  // 3 or 4
+  std::array<std::array<std::uint8_t, 4>, 6> edge{};
+};
+
 struct Tables {
   std::array<std::array<TetCase, 16>, 6> cases{};
   std::array<std::uint8_t, 256> trianglesPerCube{};
+  std::array<CubeCase, 256> cube{};
 
   Tables() {
     for (int t = 0; t < 6; ++t) {
@@ -103,6 +131,18 @@ struct Tables {
         n += e == 3 ? 1 : (e == 4 ? 2 : 0);
       }
       trianglesPerCube[m] = std::uint8_t(n);
+      CubeCase& cc = cube[m];
+      for (int t = 0; t < 6; ++t) {
+        const TetCase& c = cases[t][tetPattern(t, m)];
+        if (c.edgeCount == 0) continue;
+        cc.count[cc.pieces] = std::uint8_t(c.edgeCount);
+        for (int e = 0; e < c.edgeCount; ++e) {
+          const int ce = kCubeEdges.index[c.edges[e].from][c.edges[e].dir];
+          cc.edge[cc.pieces][e] = std::uint8_t(ce);
+          cc.usedEdges |= 1u << ce;
+        }
+        ++cc.pieces;
+      }
     }
   }
 
@@ -122,6 +162,14 @@ const Tables& tables() {
 
 // ---------------------------------------------------------------------------------------------
 // Per-layer arrays.
+
+/// Bit counts of 8-bit masks. A table: the portable build (no -mpopcnt) would otherwise call
+/// libgcc's generic popcount in the innermost loops.
+constexpr std::array<std::uint8_t, 256> kBitCount = [] {
+  std::array<std::uint8_t, 256> t{};
+  for (int m = 0; m < 256; ++m) t[m] = std::uint8_t(std::popcount(unsigned(m)));
+  return t;
+}();
 
 struct Grid {
   const Volume* volume;
@@ -159,17 +207,46 @@ inline unsigned cornerMask(const Grid& g, const std::uint8_t* lo, const std::uin
 /// Directions d (bit d of the result, d = 1..7) whose edge from the cube's corner 0 is crossed.
 inline unsigned crossingMask(unsigned cube) { return (cube ^ (0u - (cube & 1u))) & 0xFEu; }
 
-/// The crossed edges starting in one vertex layer: for vertex p = j * nx + i, mask[p] has bit
-/// d set when edge (p, d) is crossed; its vertex id is first[p] + popcount(mask[p] below d).
+/// cornerMask for every vertex of a layer. Interior rows take the fast way: a column code
+/// (corners 0, 2, 4, 6 of the cube based there) shifted by one gives corners 1, 3, 5, 7 of the
+/// cube to its left, so each cube costs four loads and no bounds tests.
+void cubeMasks(const Grid& g, const std::uint8_t* lo, const std::uint8_t* hi, std::uint8_t* out) {
+  const int nx = g.nx;
+  for (int j = 0; j < g.ny; ++j) {
+    std::uint8_t* row = out + std::size_t(j) * nx;
+    if (hi == nullptr || j + 1 == g.ny || nx < 2) {
+      for (int i = 0; i < nx; ++i) row[i] = std::uint8_t(cornerMask(g, lo, hi, i, j));
+      continue;
+    }
+    const std::uint8_t* l0 = lo + std::size_t(j) * nx;
+    const std::uint8_t* l1 = l0 + nx;
+    const std::uint8_t* h0 = hi + std::size_t(j) * nx;
+    const std::uint8_t* h1 = h0 + nx;
+    auto column = [&](int i) {
+      return unsigned(l0[i]) | unsigned(l1[i]) << 2 | unsigned(h0[i]) << 4 | unsigned(h1[i]) << 6;
+    };
+    unsigned left = column(0);
+    for (int i = 0; i + 1 < nx; ++i) {
+      const unsigned right = column(i + 1);
+      row[i] = std::uint8_t(left | right << 1);
+      left = right;
+    }
+    row[nx - 1] = std::uint8_t(cornerMask(g, lo, hi, nx - 1, j));
+  }
+}
+
+/// The crossed edges starting in one vertex layer: for vertex p = j * nx + i, cube[p] is the
+/// cornerMask of the cube based at p and crossingMask(cube[p]) has bit d set when edge (p, d) is
+/// crossed; that edge's vertex id is first[p] + popcount(crossing mask below d).
 struct EdgeLayer {
   int k = -1;
   int layerFirst = 0;  // global id of the layer's first vertex
-  std::vector<std::uint8_t> mask;
+  std::vector<std::uint8_t> cube;
   std::vector<int> first;
   std::vector<Vec3> position;  // by id - layerFirst
 
   int id(std::size_t p, int d) const {
-    return first[p] + std::popcount(unsigned(mask[p]) & ((1u << d) - 1u));
+    return first[p] + kBitCount[crossingMask(cube[p]) & ((1u << d) - 1u)];
   }
   const Vec3& pos(int vertexId) const { return position[std::size_t(vertexId - layerFirst)]; }
 };
@@ -181,19 +258,19 @@ void buildEdgeLayer(const Grid& g, int k, const std::uint8_t* lo, const std::uin
   const std::size_t n = std::size_t(g.nx) * g.ny;
   layer.k = k;
   layer.layerFirst = layerFirst;
-  layer.mask.resize(n);
+  layer.cube.resize(n);
   layer.first.resize(n);
   layer.position.clear();
+  cubeMasks(g, lo, hi, layer.cube.data());
   const Volume& v = *g.volume;
   int next = layerFirst;
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       const std::size_t p = std::size_t(j) * g.nx + i;
-      const unsigned cross = crossingMask(cornerMask(g, lo, hi, i, j));
-      layer.mask[p] = std::uint8_t(cross);
+      const unsigned cross = crossingMask(layer.cube[p]);
       layer.first[p] = next;
       if (cross == 0) continue;
-      next += std::popcount(cross);
+      next += kBitCount[cross];
       const double fa = v.at(i, j, k);
       for (int d = 1; d < 8; ++d) {
         if (!((cross >> d) & 1u)) continue;
@@ -214,60 +291,62 @@ void buildEdgeLayer(const Grid& g, int k, const std::uint8_t* lo, const std::uin
 }
 
 /// Number of crossed edges starting in vertex layer k and of triangles in cube layer k.
-std::pair<std::int64_t, std::int64_t> countLayer(const Grid& g, int k, const std::uint8_t* lo,
-                                                 const std::uint8_t* hi) {
+std::pair<std::int64_t, std::int64_t> countLayer(const Grid& g, const std::uint8_t* lo,
+                                                 const std::uint8_t* hi,
+                                                 std::vector<std::uint8_t>& masks) {
   const Tables& tab = tables();
+  masks.resize(std::size_t(g.nx) * g.ny);
+  cubeMasks(g, lo, hi, masks.data());
   std::int64_t edges = 0, triangles = 0;
   for (int j = 0; j < g.ny; ++j) {
-    for (int i = 0; i < g.nx; ++i) {
-      const unsigned m = cornerMask(g, lo, hi, i, j);
-      edges += std::popcount(crossingMask(m));
-      if (hi && i + 1 < g.nx && j + 1 < g.ny) triangles += tab.trianglesPerCube[m];
-    }
+    const std::uint8_t* row = masks.data() + std::size_t(j) * g.nx;
+    for (int i = 0; i < g.nx; ++i) edges += kBitCount[crossingMask(row[i])];
+    if (hi && j + 1 < g.ny)
+      for (int i = 0; i + 1 < g.nx; ++i) triangles += tab.trianglesPerCube[row[i]];
   }
   return {edges, triangles};
 }
 
-/// Emits the triangles of cube layer k (between edge layers e0 = k and e1 = k+1) into
-/// `out`, starting at index `firstTriangle`.
-void emitCubeLayer(const Grid& g, const std::uint8_t* lo, const std::uint8_t* hi,
-                   const EdgeLayer& e0, const EdgeLayer& e1, bool flip,
+/// Emits the triangles of cube layer k (between edge layers e0 = k and e1 = k+1) into `out`.
+void emitCubeLayer(const Grid& g, const EdgeLayer& e0, const EdgeLayer& e1, bool flip,
                    std::array<int, 3>* out) {
   const Tables& tab = tables();
   const EdgeLayer* layers[2] = {&e0, &e1};
   std::size_t written = 0;
+  int ids[19];
   for (int j = 0; j + 1 < g.ny; ++j) {
     for (int i = 0; i + 1 < g.nx; ++i) {
-      const unsigned m = cornerMask(g, lo, hi, i, j);
+      const std::size_t p = std::size_t(j) * g.nx + i;
+      const unsigned m = e0.cube[p];  // an interior cube: the mask is the true corner mask
       if (m == 0 || m == 255) continue;
-      for (int t = 0; t < 6; ++t) {
-        const TetCase& c = tab.cases[t][Tables::tetPattern(t, m)];
-        if (c.edgeCount == 0) continue;
-        int ids[4];
-        const EdgeLayer* owner[4];
-        for (int e = 0; e < c.edgeCount; ++e) {
-          const int from = c.edges[e].from;
-          const EdgeLayer& L = *layers[(from >> 2) & 1];
-          const std::size_t p = std::size_t(j + ((from >> 1) & 1)) * g.nx + (i + (from & 1));
-          ids[e] = L.id(p, c.edges[e].dir);
-          owner[e] = &L;
-        }
-        auto emit = [&](int a, int b, int cc) {
-          out[written++] = flip ? std::array<int, 3>{ids[a], ids[cc], ids[b]}
-                                : std::array<int, 3>{ids[a], ids[b], ids[cc]};
-        };
-        if (c.edgeCount == 3) {
-          emit(0, 1, 2);
+      const CubeCase& cc = tab.cube[m];
+      for (std::uint32_t used = cc.usedEdges; used != 0; used &= used - 1) {
+        const int e = std::countr_zero(used);
+        const int from = kCubeEdges.from[e];
+        const std::size_t q = p + std::size_t((from >> 1) & 1) * g.nx + (from & 1);
+        ids[e] = layers[(from >> 2) & 1]->id(q, kCubeEdges.dir[e]);
+      }
+      auto pos = [&](int e) -> const Vec3& {
+        return layers[(kCubeEdges.from[e] >> 2) & 1]->pos(ids[e]);
+      };
+      auto emit = [&](int a, int b, int c) {
+        out[written++] = flip ? std::array<int, 3>{ids[a], ids[c], ids[b]}
+                              : std::array<int, 3>{ids[a], ids[b], ids[c]};
+      };
+      for (int piece = 0; piece < cc.pieces; ++piece) {
+        const auto& E = cc.edge[piece];
+        if (cc.count[piece] == 3) {
+          emit(E[0], E[1], E[2]);
         } else {
           // Cut the quad along its shorter diagonal (better-shaped triangles); ties: 0-2.
-          const double d02 = squaredNorm(owner[0]->pos(ids[0]) - owner[2]->pos(ids[2]));
-          const double d13 = squaredNorm(owner[1]->pos(ids[1]) - owner[3]->pos(ids[3]));
+          const double d02 = squaredNorm(pos(E[0]) - pos(E[2]));
+          const double d13 = squaredNorm(pos(E[1]) - pos(E[3]));
           if (d02 <= d13) {
-            emit(0, 1, 2);
-            emit(0, 2, 3);
+            emit(E[0], E[1], E[2]);
+            emit(E[0], E[2], E[3]);
           } else {
-            emit(1, 2, 3);
-            emit(1, 3, 0);
+            emit(E[1], E[2], E[3]);
+            emit(E[1], E[3], E[0]);
           }
         }
       }
@@ -302,11 +381,11 @@ Mesh extractIsosurface(const Volume& volume, double iso, const IsosurfaceOptions
   // Pass 1: counts per layer.
   std::vector<std::int64_t> edgeCount(nz), triCount(nz);
   tbb::parallel_for(tbb::blocked_range<int>(0, nz), [&](const tbb::blocked_range<int>& r) {
-    std::vector<std::uint8_t> lo, hi;
+    std::vector<std::uint8_t> lo, hi, masks;
     for (int k = r.begin(); k < r.end(); ++k) {
       insideFlags(g, k, lo);
       if (k + 1 < nz) insideFlags(g, k + 1, hi);
-      const auto [e, t] = countLayer(g, k, lo.data(), k + 1 < nz ? hi.data() : nullptr);
+      const auto [e, t] = countLayer(g, lo.data(), k + 1 < nz ? hi.data() : nullptr, masks);
       edgeCount[k] = e;
       triCount[k] = t;
     }
@@ -335,6 +414,7 @@ Mesh extractIsosurface(const Volume& volume, double iso, const IsosurfaceOptions
   const bool flip = det < 0;
   std::mutex progressMutex;
   std::atomic<int> layersDone{0};
+  int reported = 0;
 
   // Pass 2: slabs of cube layers [k0, k1). A slab owns vertex layers [k0, k1) and, for the last
   // slab, the final layer nz - 1 as well.
@@ -357,13 +437,17 @@ Mesh extractIsosurface(const Volume& volume, double iso, const IsosurfaceOptions
     for (int k = k0; k < k1; ++k) {
       if (k + 2 < nz) insideFlags(g, k + 2, flagsOf(k + 2));
       build(k + 1);
-      emitCubeLayer(g, flagsOf(k).data(), flagsOf(k + 1).data(), edges[k & 1], edges[(k + 1) & 1],
+      emitCubeLayer(g, edges[k & 1], edges[(k + 1) & 1],
                     flip, mesh.triangles.data() + triangleFirst[k]);
     }
     const int done = layersDone += (k1 - k0);
     if (opt.progress) {
+      // Serialised (the callback need not be thread-safe) and monotone.
       std::lock_guard lock(progressMutex);
-      opt.progress("isosurface", double(done) / double(cubeLayers));
+      if (done > reported) {
+        reported = done;
+        opt.progress("isosurface", double(done) / double(cubeLayers));
+      }
     }
   });
   return mesh;
