@@ -168,6 +168,12 @@ ManifoldCheck checkManifold(const RestrictedDelaunay& rd) {
       ++check.badVertices;
       check.badPoint[rd.surfaceSample[v]] = 1;
     }
+  // Refine around the trouble, not only at it: one ring of Σ_P around every bad vertex.
+  for (const auto& t : m.triangles) {
+    const bool touches = badSurfaceVertex[t[0]] == 1 || badSurfaceVertex[t[1]] == 1 || badSurfaceVertex[t[2]] == 1;
+    if (touches)
+      for (int v : t) check.badPoint[rd.surfaceSample[v]] = 1;
+  }
   return check;
 }
 
@@ -205,8 +211,8 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, const Volume& p
       if (tooBig || nonManifold) candidate[k] = x;
     }
   });
-  // Several facets around one bad vertex propose nearly the same point: keep one per 0.25 voxel.
-  PoissonFilter spread(0.25 * voxel);
+  // Several facets around one bad vertex propose nearly the same point: keep one per 0.1 voxel.
+  PoissonFilter spread(0.1 * voxel);
   std::vector<Vec3> out;
   for (const auto& c : candidate)
     if (c && spread.tryKeep(*c)) out.push_back(*c);

@@ -85,16 +85,17 @@ struct PathResult {
   double length = 0;
 };
 
-/// Widest (max–min) path between mouths a and b through the region: a ball moving from cell to
+/// Widest (max–min) path between two mouths through the region: a ball moving from cell to
 /// cell along the Voronoi edge of their shared triangle shrinks to the triangle's circumradius
 /// where the edge crosses it (an index-2 saddle) and otherwise stays above the smaller
-/// circumradius of the two cells. Maximum spanning tree by Kruskal; path read off the tree.
-PathResult widestPath(const RestrictedDelaunay& rd, const FlowComplex& fc, const SaddleIndex& si, const Feature& f,
-                      int a, int b) {
+/// circumradius of the two cells. Kruskal on the region's cells plus one node per mouth, edges by
+/// decreasing width: the first edge that joins two different mouths gives the pair with the
+/// widest passage and its bottleneck; the path is read off the spanning forest built so far.
+PathResult widestPath(const RestrictedDelaunay& rd, const FlowComplex& fc, const SaddleIndex& si, const Feature& f) {
   const Tetrahedralization& t = rd.del;
   std::unordered_map<int, int> local;  // cell -> node; mouth nodes after the cells
   for (int c : f.cells) local.emplace(c, int(local.size()));
-  const int nodes = int(f.cells.size()) + 2, mouthA = nodes - 2, mouthB = nodes - 1;
+  const int firstMouth = int(f.cells.size()), nodes = firstMouth + int(f.mouths.size());
   struct Edge {
     double w;
     int u, v;
@@ -121,30 +122,33 @@ PathResult widestPath(const RestrictedDelaunay& rd, const FlowComplex& fc, const
         edges.push_back(e);
       }
     }
-  for (int k : {a, b})
+  for (int k = 0; k < int(f.mouths.size()); ++k)
     for (const auto& [c, i] : f.mouths[k].triangles) {
-      Edge e{0, local[c], k == a ? mouthA : mouthB, {}};
+      Edge e{0, local[c], firstMouth + k, {}};
       e.w = stepWeight(c, i, e.at);
       edges.push_back(e);
     }
   std::stable_sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) { return x.w > y.w; });
   UnionFind uf(nodes);
+  std::vector<int> mouthOfRoot(nodes, -1);  // a mouth node in the component, if any
+  for (int k = 0; k < int(f.mouths.size()); ++k) mouthOfRoot[firstMouth + k] = firstMouth + k;
   std::vector<std::vector<std::pair<int, int>>> tree(nodes);  // (neighbour, edge)
   PathResult r;
-  for (int e = 0; e < int(edges.size()); ++e) {
-    if (!uf.unite(edges[e].u, edges[e].v)) continue;
+  int from = -1, to = -1;
+  for (int e = 0; e < int(edges.size()) && from < 0; ++e) {
+    const int ru = uf.find(edges[e].u), rv = uf.find(edges[e].v);
+    if (ru == rv) continue;
+    const int mu = mouthOfRoot[ru], mv = mouthOfRoot[rv];
+    uf.unite(ru, rv);
+    mouthOfRoot[uf.find(ru)] = mu >= 0 ? mu : mv;
     tree[edges[e].u].push_back({edges[e].v, e});
     tree[edges[e].v].push_back({edges[e].u, e});
-    if (uf.find(mouthA) == uf.find(mouthB)) {
-      r.bottleneck = edges[e].w;
-      break;
-    }
+    if (mu >= 0 && mv >= 0) from = mu, to = mv, r.bottleneck = edges[e].w;
   }
-  if (uf.find(mouthA) != uf.find(mouthB)) return r;
-  // Path mouthA -> mouthB in the tree.
+  if (from < 0) return r;
   std::vector<int> prevNode(nodes, -1), prevEdge(nodes, -1);
-  std::deque<int> q{mouthA};
-  prevNode[mouthA] = mouthA;
+  std::deque<int> q{from};
+  prevNode[from] = from;
   while (!q.empty()) {
     const int u = q.front();
     q.pop_front();
@@ -152,9 +156,9 @@ PathResult widestPath(const RestrictedDelaunay& rd, const FlowComplex& fc, const
       if (prevNode[v] < 0) prevNode[v] = u, prevEdge[v] = e, q.push_back(v);
   }
   std::vector<ProfilePoint> rev;
-  for (int v = mouthB; v != mouthA; v = prevNode[v]) {
+  for (int v = to; v != from; v = prevNode[v]) {
     const Edge& e = edges[prevEdge[v]];
-    if (v != mouthB) {
+    if (v < firstMouth) {
       const int c = f.cells[v];
       rev.push_back({0, circumradius(t, c), circumcenter(t, c)});
     }
@@ -181,15 +185,8 @@ void measureFeature(const RestrictedDelaunay& rd, const FlowComplex& fc, const S
     f.depth = std::max(f.depth, nearest);
   }
   if (f.type == FeatureType::Tunnel) {
-    // The pair of mouths with the widest passage between them.
-    PathResult best;
-    best.bottleneck = -1;
-    for (int a = 0; a < int(f.mouths.size()); ++a)
-      for (int b = a + 1; b < int(f.mouths.size()); ++b) {
-        PathResult r = widestPath(rd, fc, si, f, a, b);
-        if (r.bottleneck > best.bottleneck) best = std::move(r);
-      }
-    f.bottleneckRadius = std::max(0.0, best.bottleneck);
+    PathResult best = widestPath(rd, fc, si, f);
+    f.bottleneckRadius = best.bottleneck;
     f.profile = std::move(best.profile);
     f.length = best.length;
   } else {

@@ -29,7 +29,7 @@ class SaddleIndex {
   int find(int cell, int facet) const;  // -1 when the triangle is not a saddle
 
  private:
-  std::map<std::pair<int, int>, int> bySide_;
+  std::vector<int> byFacet_;  // 4 × cell + facet -> saddle or -1
 };
 
 /// Vertices of facet i of cell c, outward from c.

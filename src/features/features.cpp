@@ -11,19 +11,16 @@
 namespace isocurate {
 namespace detail {
 
-SaddleIndex::SaddleIndex(const Tetrahedralization& t, const FlowComplex& fc) {
+SaddleIndex::SaddleIndex(const Tetrahedralization& t, const FlowComplex& fc) : byFacet_(4 * t.cells.size(), -1) {
   for (int s = 0; s < int(fc.saddles.size()); ++s) {
     const IndexTwoSaddle& sd = fc.saddles[s];
-    bySide_[{sd.cell, sd.facet}] = s;
+    byFacet_[4 * std::size_t(sd.cell) + sd.facet] = s;
     const int n = t.neighbors[sd.cell][sd.facet];
-    bySide_[{n, t.mirrorIndex(sd.cell, sd.facet)}] = s;
+    byFacet_[4 * std::size_t(n) + t.mirrorIndex(sd.cell, sd.facet)] = s;
   }
 }
 
-int SaddleIndex::find(int cell, int facet) const {
-  auto it = bySide_.find({cell, facet});
-  return it == bySide_.end() ? -1 : it->second;
-}
+int SaddleIndex::find(int cell, int facet) const { return byFacet_[4 * std::size_t(cell) + facet]; }
 
 double cellVolume(const Tetrahedralization& t, int c) {
   if (t.isInfinite(c)) return 0;

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <deque>
-#include <map>
 
 #include "delaunay/detail_cgal.hpp"
 #include "flow/detail_manifolds.hpp"
@@ -87,8 +86,8 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
   const std::vector<InterfaceTriangle> tris = interfaceTriangles(t, fc.basin);
   const std::vector<std::vector<int>> adj = interfaceAdjacency(t, fc.basin, tris);
   // Index of each interface triangle by (cell, facet) of either side.
-  std::map<std::pair<int, int>, int> byFacet;
-  for (int k = 0; k < int(tris.size()); ++k) byFacet[{tris[k].cell, tris[k].facet}] = k;
+  std::vector<int> byFacet(4 * t.cells.size(), -1);  // 4 × cell + facet -> interface triangle
+  for (int k = 0; k < int(tris.size()); ++k) byFacet[4 * std::size_t(tris[k].cell) + tris[k].facet] = k;
   std::vector<int> owner(tris.size(), -1);
   std::deque<int> queue;
   fc.patches.assign(fc.saddles.size(), {});
@@ -99,14 +98,14 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
     int c = sd.cell, f = sd.facet;
     const int n = t.neighbors[c][f];
     if (fc.basin[c] > fc.basin[n]) f = t.mirrorIndex(c, f), c = n;
-    auto it = byFacet.find({c, f});
-    if (it == byFacet.end() || owner[it->second] >= 0) {
+    const int k = byFacet[4 * std::size_t(c) + f];
+    if (k < 0 || owner[k] >= 0) {
       // Both sides in one basin (or a shared triangle): the patch is the saddle's triangle.
       fc.patches[s].triangles.push_back({c, f});
       continue;
     }
-    owner[it->second] = s;
-    queue.push_back(it->second);
+    owner[k] = s;
+    queue.push_back(k);
   }
   // Breadth-first growth from all saddles at once: each triangle joins the first saddle to reach it.
   while (!queue.empty()) {

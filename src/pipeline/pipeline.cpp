@@ -18,16 +18,18 @@ auto timed(std::vector<StepTime>& times, const char* step, F&& f) {
 
 SurfaceAnalysis analyzeSurface(const Volume& padded, double iso, const PipelineOptions& opt) {
   SurfaceAnalysis a;
-  a.isovalue = effectiveIsovalue(padded, iso);
+  a.volume = padded;
+  if (opt.regularize > 0) regularizeNearIsovalue(a.volume, iso, opt.regularize);
+  a.isovalue = effectiveIsovalue(a.volume, iso);
   IsosurfaceOptions io;
   io.progress = opt.progress;
-  a.isosurface = timed(a.times, "isosurface", [&] { return extractIsosurface(padded, a.isovalue, io); });
+  a.isosurface = timed(a.times, "isosurface", [&] { return extractIsosurface(a.volume, a.isovalue, io); });
   if (a.isosurface.triangles.empty())
     throw std::runtime_error("the level set at isovalue " + std::to_string(iso) + " is empty");
   a.isosurfaceTopology = analyzeMesh(a.isosurface);
   SamplingOptions so = opt.sampling;
   if (!so.progress) so.progress = opt.progress;
-  a.restricted = timed(a.times, "delaunay", [&] { return buildRestrictedDelaunay(padded, a.isovalue, a.isosurface, so); });
+  a.restricted = timed(a.times, "delaunay", [&] { return buildRestrictedDelaunay(a.volume, a.isovalue, a.isosurface, so); });
   a.flow = timed(a.times, "flow", [&] { return computeFlow(a.restricted, opt.flow); });
   FeatureOptions fo = opt.features;
   a.features = timed(a.times, "features", [&] { return detectFeatures(a.restricted, a.flow, fo); });

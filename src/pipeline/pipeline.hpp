@@ -18,6 +18,9 @@ struct StepTime {
 };
 
 struct PipelineOptions {
+  /// regularizeNearIsovalue fraction applied to a copy of the volume before extraction (0: off).
+  /// The level set's topology is unchanged; Σ_P then converges on molecular surfaces.
+  double regularize = 0.2;
   SamplingOptions sampling;
   FlowOptions flow;
   FeatureOptions features;
@@ -26,6 +29,7 @@ struct PipelineOptions {
 
 struct SurfaceAnalysis {
   double isovalue = 0;  // the effective isovalue used (effectiveIsovalue)
+  Volume volume;        // the (regularized) padded volume every step used
   Mesh isosurface;
   MeshTopology isosurfaceTopology;
   RestrictedDelaunay restricted;

@@ -74,6 +74,34 @@ double effectiveIsovalue(const Volume& v, double iso) {
   return 0.5 * (below + iso);
 }
 
+std::size_t regularizeNearIsovalue(Volume& v, double iso, double fraction) {
+  // Median |Δf| over crossed edges, from the 7 positive Freudenthal edges of every sample.
+  static constexpr int kPositive[7][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0},
+                                          {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
+  std::vector<float> jumps;
+  for (int k = 0; k < v.dims[2]; ++k)
+    for (int j = 0; j < v.dims[1]; ++j)
+      for (int i = 0; i < v.dims[0]; ++i) {
+        const float a = v.at(i, j, k);
+        for (const auto& d : kPositive) {
+          const int x = i + d[0], y = j + d[1], z = k + d[2];
+          if (x >= v.dims[0] || y >= v.dims[1] || z >= v.dims[2]) continue;
+          const float b = v.at(x, y, z);
+          if ((a >= iso) != (b >= iso)) jumps.push_back(std::abs(a - b));
+        }
+      }
+  if (jumps.empty()) return 0;
+  std::nth_element(jumps.begin(), jumps.begin() + jumps.size() / 2, jumps.end());
+  const double delta = fraction * jumps[jumps.size() / 2];
+  const float up = float(iso + delta), down = float(iso - delta);
+  std::size_t moved = 0;
+  for (float& f : v.values) {
+    if (f >= iso && f < up) f = up, ++moved;
+    else if (f < iso && f > down) f = down, ++moved;
+  }
+  return moved;
+}
+
 Interpolant::Interpolant(const Volume& v) : volume_(&v), inverseAxes_(inverse(v.axes)) {
   if (v.dims[0] < 2 || v.dims[1] < 2 || v.dims[2] < 2)
     throw std::invalid_argument("Interpolant: the grid needs at least 2 samples per axis");

@@ -56,6 +56,15 @@ Volume padVolume(const Volume& v, std::optional<float> padValue = std::nullopt);
 /// largest sample value below it; no sample lies in between, so {f >= iso} is unchanged.
 double effectiveIsovalue(const Volume& v, double iso);
 
+/// Moves every sample within δ of the isovalue to iso ± δ, keeping its side ({f >= iso} or not),
+/// with δ = fraction × the median |Δf| over the grid edges the level set crosses. Marching
+/// tetrahedra's combinatorics depend only on the sides of the samples, so the level set keeps its
+/// topology exactly (as do the contour tree's counts at iso); what changes is geometry within a
+/// small fraction of a voxel around near-critical samples, where the PL level set otherwise has
+/// slivers and necks far thinner than any sampling can resolve (DESIGN.md §4: molecular
+/// surfaces are the hard case). Returns the number of samples moved.
+std::size_t regularizeNearIsovalue(Volume& v, double iso, double fraction = 0.1);
+
 /// The piecewise-linear interpolant on the Freudenthal subdivision of the grid: each cube split
 /// into 6 tetrahedra around its main diagonal (0,0,0)-(1,1,1). Inside a cube with local
 /// coordinates u, the tetrahedron is picked by the order of u's components and the value is
