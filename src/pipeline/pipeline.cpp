@@ -16,10 +16,13 @@ auto timed(std::vector<StepTime>& times, const char* step, F&& f) {
 
 }  // namespace
 
-SurfaceAnalysis analyzeSurface(const Volume& padded, double iso, const PipelineOptions& opt) {
+namespace {
+
+SurfaceAnalysis analyzeOnce(const Volume& padded, double iso, const PipelineOptions& opt, double regularize) {
   SurfaceAnalysis a;
   a.volume = padded;
-  if (opt.regularize > 0) regularizeNearIsovalue(a.volume, iso, opt.regularize);
+  a.regularized = regularize;
+  if (regularize > 0) regularizeNearIsovalue(a.volume, iso, regularize);
   a.isovalue = effectiveIsovalue(a.volume, iso);
   IsosurfaceOptions io;
   io.progress = opt.progress;
@@ -30,9 +33,21 @@ SurfaceAnalysis analyzeSurface(const Volume& padded, double iso, const PipelineO
   SamplingOptions so = opt.sampling;
   if (!so.progress) so.progress = opt.progress;
   a.restricted = timed(a.times, "delaunay", [&] { return buildRestrictedDelaunay(a.volume, a.isovalue, a.isosurface, so); });
+  return a;
+}
+
+}  // namespace
+
+SurfaceAnalysis analyzeSurface(const Volume& padded, double iso, const PipelineOptions& opt) {
+  SurfaceAnalysis a = analyzeOnce(padded, iso, opt, std::max(0.0, opt.regularize));
+  if (opt.regularize < 0 && !a.restricted.report.ok()) {
+    std::vector<StepTime> first = a.times;
+    a = analyzeOnce(padded, iso, opt, PipelineOptions::kAutoRegularize);
+    for (StepTime& t : first) t.step += " (unregularized attempt)";
+    a.times.insert(a.times.begin(), first.begin(), first.end());
+  }
   a.flow = timed(a.times, "flow", [&] { return computeFlow(a.restricted, opt.flow); });
-  FeatureOptions fo = opt.features;
-  a.features = timed(a.times, "features", [&] { return detectFeatures(a.restricted, a.flow, fo); });
+  a.features = timed(a.times, "features", [&] { return detectFeatures(a.restricted, a.flow, opt.features); });
   return a;
 }
 

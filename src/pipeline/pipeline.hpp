@@ -18,9 +18,11 @@ struct StepTime {
 };
 
 struct PipelineOptions {
-  /// regularizeNearIsovalue fraction applied to a copy of the volume before extraction (0: off).
-  /// The level set's topology is unchanged; Σ_P then converges on molecular surfaces.
-  double regularize = 0.2;
+  /// regularizeNearIsovalue fraction applied to a copy of the volume before extraction: 0 off,
+  /// negative "auto" (first without; if Σ_P fails its guard, again with kAutoRegularize). The
+  /// level set's topology is unchanged; Σ_P then converges on rough molecular surfaces.
+  double regularize = -1;
+  static constexpr double kAutoRegularize = 0.2;
   SamplingOptions sampling;
   FlowOptions flow;
   FeatureOptions features;
@@ -30,6 +32,7 @@ struct PipelineOptions {
 struct SurfaceAnalysis {
   double isovalue = 0;  // the effective isovalue used (effectiveIsovalue)
   Volume volume;        // the (regularized) padded volume every step used
+  double regularized = 0;  // the regularizeNearIsovalue fraction used (0: none)
   Mesh isosurface;
   MeshTopology isosurfaceTopology;
   RestrictedDelaunay restricted;
