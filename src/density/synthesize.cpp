@@ -158,11 +158,11 @@ Volume synthesizeDensity(const Model& model, const DensityOptions& opt) {
           const double rem = r2 - dz * dz - ay.d2[j - sp.lo[1]];
           if (rem < 0) continue;
           // The cut-off is a ball (d² <= R²): the samples of this row inside it are a run
-          // around the centre, found by the same test a brute-force sum would make.
+          // around the one nearest the centre, found by the test a brute-force sum would make.
+          if (ax.d2[centre] > rem) continue;  // the row only grazes the ball between samples
           int i0 = centre, i1 = centre;
           while (i0 > 0 && ax.d2[i0 - 1] <= rem) --i0;
           while (i1 + 1 < nxr && ax.d2[i1 + 1] <= rem) ++i1;
-          if (ax.d2[centre] > rem) continue;  // the row only grazes the ball between samples
           const double eyz = ez * ay.e[j - sp.lo[1]];
           float* row = &v.values[v.index(sp.lo[0], j, k)];
           for (int i = i0; i <= i1; ++i) row[i] += float(eyz * ax.e[i]);
