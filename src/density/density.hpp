@@ -76,7 +76,13 @@ struct DensityOptions {
   DensityMode mode = DensityMode::VanDerWaals;
   double spacing = 1.0;      // grid spacing (Å)
   double padding = 5.0;      // empty margin around the atom centres (Å)
-  double blobbiness = 2.0;   // B of the VanDerWaals mode (larger: closer to the sphere union)
+  /// B of the VanDerWaals mode: larger is closer to the union of spheres, smaller is smoother.
+  /// The default 2 keeps {f >= 1} within ~0.6 Å of the union everywhere (mean 0.14 Å, about
+  /// half the default spacing; +24-26% volume, filling crevices) on 1GRM and 1EVE. B = 1.5
+  /// halves the number of tiny tunnels (genus of 1EVE at 1 Å: 198 against 555) but moves the
+  /// surface up to 0.8 Å out, B = 1 up to 1.2 Å; B = 4 is within 0.3 Å but twice as tunnelled.
+  /// (DESIGN.md §4: a too sharp van der Waals density defeats the Delaunay stage.)
+  double blobbiness = 2.0;
   double resolution = 4.0;   // Blurred mode (Å)
   /// Each atom's kernel is cut off at the radius where it falls to cutoffLevel × the default
   /// isovalue; beyond it the atom contributes nothing. (A cut-off in kernel widths would not
@@ -98,9 +104,10 @@ inline constexpr double kProteinHeavyElectronDensity = 0.40;
 /// Blurred: kProteinHeavyElectronDensity / 2 = 0.2 e/Å³. Blurring a flat protein/solvent
 /// interface by any Gaussian leaves it at the level halfway between the two densities, so this
 /// level follows the molecular boundary once the blur exceeds the atomic spacing: at 4 Å it
-/// encloses 1.00-1.06 × the van der Waals volume of 1GRM, 1EVE and 3PQR, growing to 1.3-1.6 ×
-/// at 8-10 Å as crevices fill. Below ~3 Å the map resolves atoms and this level cuts inside
-/// them (half the van der Waals volume at 2 Å); use the VanDerWaals mode for atomic detail.
+/// encloses 0.97-1.03 × the van der Waals volume of 1GRM, 1EVE and 3PQR, 1.2-1.5 × at 6-10 Å
+/// as crevices fill. Below ~3 Å the map resolves atoms and this level cuts inside them (0.47 ×
+/// the van der Waals volume at 2 Å, and 1GRM and 3PQR fall apart into two pieces); use the
+/// VanDerWaals mode for atomic detail.
 double defaultIsovalue(const DensityOptions& opt);
 
 /// The grid synthesizeDensity samples: orthogonal, cubic voxels of opt.spacing, origin at a
