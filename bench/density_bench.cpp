@@ -6,13 +6,17 @@
 //
 // Run: build/bench/density_bench [--no-fidelity] [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
+#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <algorithm>
+#include <cmath>
 #include <map>
+#include <vector>
 #include <string>
 
 #include "../tests/density_support.hpp"
@@ -155,10 +159,34 @@ void registerAll() {
     }
 }
 
+/// Speed-up of an embarrassingly parallel loop on 2 threads: what this machine gives right now
+/// (on a shared, loaded machine it can be ~1, and the threads column below means nothing).
+double parallelCalibration() {
+  std::vector<double> out(64);
+  double best[3] = {1e9, 1e9, 1e9};
+  for (int rep = 0; rep < 2; ++rep)
+    for (int th : {1, 2}) {
+      tbb::task_arena arena(th);
+      const auto t0 = std::chrono::steady_clock::now();
+      arena.execute([&] {
+        tbb::parallel_for(0, 64, [&](int i) {
+          double sum = 0;
+          for (int k = 0; k < 300000; ++k) sum += std::sqrt(double(k + i));
+          out[i] = sum;
+        });
+      });
+      best[th] = std::min(best[th], std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+  benchmark::DoNotOptimize(out.data());
+  return best[1] / best[2];
+}
+
 void printRatios() {
   const auto& t = timings();
   std::printf("\nDensity synthesis, 1EVE (%zu atoms): time and ratio to ours\n",
               model1EVE().atoms.size());
+  std::printf("(a trivially parallel loop runs %.2fx faster on 2 threads on this machine now)\n",
+              parallelCalibration());
   std::printf("%-34s %12s %14s %14s\n", "", "seconds", "/ ours 1 thr", "/ ours 2 thr");
   for (const DensityMode mode : {DensityMode::VanDerWaals, DensityMode::Blurred})
     for (const double s : {1.0, 0.5}) {
