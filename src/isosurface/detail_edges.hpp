@@ -11,8 +11,12 @@ namespace isocurate::detail {
 /// One use of an undirected edge {lo, hi} (lo < hi) by a triangle.
 struct EdgeUse {
   int hi = 0;
-  int triangle = 0;
-  bool forward = false;  // the triangle runs lo -> hi
+  std::uint32_t packed = 0;  // triangle << 1 | forward: 8 bytes a use (3 uses per triangle)
+  EdgeUse() = default;
+  EdgeUse(int hi_, int triangle, bool forward)
+      : hi(hi_), packed(std::uint32_t(triangle) << 1 | std::uint32_t(forward)) {}
+  int triangle() const { return int(packed >> 1); }
+  bool forward() const { return packed & 1u; }  // the triangle runs lo -> hi
 };
 
 /// Edge uses bucketed by their lower vertex (CSR), each bucket sorted by (hi, triangle): the
@@ -22,11 +26,11 @@ struct EdgeTable {
   std::vector<EdgeUse> uses;
   std::vector<std::uint8_t> degenerate;  // per triangle
 
-  /// Calls fn(lo, hi, first, count) for every edge: uses[first .. first+count) are its uses.
+  /// Calls fn(lo, hi, first, count) for every edge with lo in [loBegin, loEnd): uses[first ..
+  /// first+count) are its uses.
   template <class Fn>
-  void forEachEdge(Fn&& fn) const {
-    const int nv = int(start.size()) - 1;
-    for (int lo = 0; lo < nv; ++lo) {
+  void forEachEdge(int loBegin, int loEnd, Fn&& fn) const {
+    for (int lo = loBegin; lo < loEnd; ++lo) {
       int u = start[lo];
       const int end = start[lo + 1];
       while (u < end) {
@@ -36,6 +40,10 @@ struct EdgeTable {
         u = w;
       }
     }
+  }
+  template <class Fn>
+  void forEachEdge(Fn&& fn) const {
+    forEachEdge(0, int(start.size()) - 1, fn);
   }
 };
 
