@@ -885,6 +885,10 @@ TEST(DensityCommand, BadInputGivesOneErrorLineAndNoOutput) {
   EXPECT_NE(ext.status, 0);
   EXPECT_NE(ext.err.find(".mrc"), std::string::npos) << ext.err;
   EXPECT_FALSE(fs::exists(dir / "out.pdb"));
+  const RunResult notModel = runCli("density " + (kData / "emd_3197.map").string() + " -o " + map.string(), dir);
+  EXPECT_NE(notModel.status, 0);
+  EXPECT_NE(notModel.err.find("not a model file"), std::string::npos) << notModel.err;
+  EXPECT_FALSE(fs::exists(map));
   const RunResult mode = runCli("density " + k1GRM.string() + " -o " + map.string() + " --mode sharp", dir);
   EXPECT_NE(mode.status, 0);
   EXPECT_FALSE(fs::exists(map));
