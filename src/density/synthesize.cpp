@@ -1,5 +1,6 @@
 // Density maps synthesized from atomic models: per-atom kernels splatted within a cut-off
 // radius onto an orthogonal grid (issue 2, "Density from atomic models").
+#include <fmt/format.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -79,11 +80,11 @@ Volume densityGrid(const Model& model, const DensityOptions& opt) {
   }
   const double bytes = samples * sizeof(float);
   if (bytes > double(opt.maxBytes))
-    throw std::invalid_argument(
-        "density: grid of " + std::to_string(v.dims[0]) + "x" + std::to_string(v.dims[1]) + "x" +
-        std::to_string(v.dims[2]) + " samples needs " + std::to_string(bytes / (1 << 30)) +
-        " GiB, over the limit of " + std::to_string(double(opt.maxBytes) / (1 << 30)) +
-        " GiB; use a coarser spacing");
+    throw std::invalid_argument(fmt::format(
+        "density: a grid of {}x{}x{} samples needs {:.1f} GiB, over the limit of {:.1f} GiB (the "
+        "atoms span {:.1f} x {:.1f} x {:.1f} A); use a coarser spacing",
+        v.dims[0], v.dims[1], v.dims[2], bytes / double(1 << 30), double(opt.maxBytes) / (1 << 30),
+        box.hi.x - box.lo.x, box.hi.y - box.lo.y, box.hi.z - box.lo.z));
   v.axes = Mat3::diagonal({s, s, s});
   return v;
 }
