@@ -253,38 +253,50 @@ struct EdgeLayer {
 
 /// Builds the edge layer k from the inside flags of layers k and k+1 (hi = nullptr on the last
 /// layer), numbering its vertices from `layerFirst`.
+[[noreturn]] void throwNonFinite(int i, int j, int k) {
+  throw std::invalid_argument("extractIsosurface: non-finite sample next to the level set at grid (" +
+                              std::to_string(i) + ", " + std::to_string(j) + ", " +
+                              std::to_string(k) + ")");
+}
+
 void buildEdgeLayer(const Grid& g, int k, const std::uint8_t* lo, const std::uint8_t* hi,
-                    int layerFirst, EdgeLayer& layer) {
+                    int layerFirst, int layerCount, EdgeLayer& layer) {
   const std::size_t n = std::size_t(g.nx) * g.ny;
   layer.k = k;
   layer.layerFirst = layerFirst;
   layer.cube.resize(n);
   layer.first.resize(n);
-  layer.position.clear();
+  layer.position.resize(std::size_t(layerCount));
   cubeMasks(g, lo, hi, layer.cube.data());
   const Volume& v = *g.volume;
-  int next = layerFirst;
+  // Per direction: the sample offset and the world step of the edge.
+  std::ptrdiff_t sampleStep[8];
+  Vec3 worldStep[8];
+  for (int d = 1; d < 8; ++d) {
+    const int di = d & 1, dj = (d >> 1) & 1, dk = (d >> 2) & 1;
+    sampleStep[d] = std::ptrdiff_t(di) + std::ptrdiff_t(g.nx) * (dj + std::ptrdiff_t(g.ny) * dk);
+    worldStep[d] = v.axes * Vec3{double(di), double(dj), double(dk)};
+  }
+  const float* samples = v.values.data();
+  int next = 0;  // layer-local
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       const std::size_t p = std::size_t(j) * g.nx + i;
       const unsigned cross = crossingMask(layer.cube[p]);
-      layer.first[p] = next;
+      layer.first[p] = layerFirst + next;
       if (cross == 0) continue;
-      next += kBitCount[cross];
-      const double fa = v.at(i, j, k);
-      for (int d = 1; d < 8; ++d) {
-        if (!((cross >> d) & 1u)) continue;
-        const int di = d & 1, dj = (d >> 1) & 1, dk = (d >> 2) & 1;
-        const double fb = v.at(i + di, j + dj, k + dk);
-        if (!std::isfinite(fa) || !std::isfinite(fb))
-          throw std::invalid_argument("extractIsosurface: non-finite sample next to the level set "
-                                      "at grid (" + std::to_string(i) + ", " + std::to_string(j) +
-                                      ", " + std::to_string(k) + ")");
+      const std::size_t a = v.index(i, j, k);
+      const double fa = samples[a];
+      const Vec3 base = v.position(i, j, k);
+      for (unsigned bits = cross; bits != 0; bits &= bits - 1) {
+        const int d = std::countr_zero(bits);
+        const double fb = samples[std::ptrdiff_t(a) + sampleStep[d]];
+        if (!std::isfinite(fa) || !std::isfinite(fb)) throwNonFinite(i, j, k);
         // Linear along the edge: the PL interpolant restricted to a Freudenthal edge, so the
         // vertex is exactly where Interpolant crosses the isovalue. Always measured from the
         // edge's lower end, so every tetrahedron sharing the edge gets the same point.
         const double t = (g.isoD - fa) / (fb - fa);
-        layer.position.push_back(v.toWorld(Vec3{i + t * di, j + t * dj, k + t * dk}));
+        layer.position[std::size_t(next++)] = base + t * worldStep[d];
       }
     }
   }
@@ -427,7 +439,7 @@ Mesh extractIsosurface(const Volume& volume, double iso, const IsosurfaceOptions
     auto build = [&](int k) {
       const std::uint8_t* hi = k + 1 < nz ? flagsOf(k + 1).data() : nullptr;
       EdgeLayer& L = edges[k & 1];
-      buildEdgeLayer(g, k, flagsOf(k).data(), hi, vertexFirst[k], L);
+      buildEdgeLayer(g, k, flagsOf(k).data(), hi, vertexFirst[k], vertexFirst[k + 1] - vertexFirst[k], L);
       const bool owned = k < k1 || k == nz - 1;
       if (owned) std::copy(L.position.begin(), L.position.end(), mesh.vertices.begin() + vertexFirst[k]);
     };
