@@ -28,6 +28,16 @@ struct IsosurfaceOptions {
 /// Marching tetrahedra on the 6-tetrahedra Freudenthal split of every grid cube. Vertices are
 /// welded (one per crossed grid edge), triangles consistently oriented outward. Pass a padded
 /// volume (padVolume) for closed surfaces. Deterministic; parallel over slabs.
+///
+/// Inside is f >= iso (decided on the float samples). A vertex lies on the Freudenthal edge
+/// from grid vertex v along direction d (bit a: +1 along axis a) where the linear interpolation
+/// from v reaches iso, so it is on the level set of Interpolant, and each triangle lies in one
+/// tetrahedron, on that level set too. Vertices are ordered by (k, j, i, d) of their edge,
+/// triangles by (cube k, j, i, tetrahedron in kFreudenthalTetrahedra order); a quad is cut
+/// along its shorter diagonal. Oblique and left-handed axes are handled (positions through
+/// Volume::toWorld). Throws std::invalid_argument for a non-finite isovalue, a sample count
+/// that does not match dims, singular axes, or a non-finite sample at a crossed edge (NaN is
+/// outside; it only matters where it touches the surface).
 Mesh extractIsosurface(const Volume& volume, double iso, const IsosurfaceOptions& opt = {});
 
 /// Connected components through shared edges. label[t] for each triangle, components numbered
