@@ -1,11 +1,12 @@
-// isocurate surface: extract the isosurface of a map (marching tetrahedra after padVolume, so it
-// is closed), optionally keep one component, write it as a mesh and print its topology report.
+// isocurate surface: extract the isosurface of a map or of the density of an atomic model
+// (marching tetrahedra after padVolume, so it is closed), optionally keep one component, write
+// it as a mesh and print its topology report.
 //
-// Input: maps through readVolume. Atomic models are refused with a clear message until the
-// shared cli::loadInput (map or model → volume + default isovalue) lands; then it replaces
-// loadMap below. The default isovalue for a map is mean + 1.5σ (no map in shared/data states a
-// recommended contour; 1.5σ is NGL's X-ray default, see data/PROVENANCE.md).
-#include <algorithm>
+// Input: maps through readVolume; models (readModel) through synthesizeDensity with the default
+// DensityOptions (van der Waals mode) and --spacing, at defaultIsovalue unless --iso is given.
+// When the shared cli::loadInput (map or model → volume + default isovalue) lands it replaces
+// loadInput below. The default isovalue of a map is mean + 1.5σ (no map in shared/data states
+// a recommended contour; 1.5σ is NGL's X-ray default, see data/PROVENANCE.md).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include "cli.hpp"
 #include "commands.hpp"
 #include "common/error.hpp"
+#include "density/density.hpp"
 #include "isosurface/isosurface.hpp"
 #include "output/output.hpp"
 #include "volume/volume.hpp"
@@ -33,6 +35,7 @@ struct SurfaceArgs {
   bool largest = false;
   std::vector<double> at;  // X,Y,Z
   bool ascii = false;
+  double spacing = 1.0;  // models only
   CommonOptions common;
 };
 
@@ -91,11 +94,23 @@ void printReport(std::FILE* out, const MeshTopology& t) {
   }
 }
 
-Volume loadMap(const std::string& path) {
-  if (!isVolumeFile(path))
-    throw InputError(path, "not a volume file (.mrc .map .ccp4 [.gz], .vti); atomic models are "
-                           "not read by 'surface' yet");
-  return readVolume(path);
+struct Input {
+  Volume volume;
+  std::optional<double> defaultIso;  // set for models: the density's documented level
+  std::string kind;                  // "map" or "model"
+};
+
+Input loadInput(const SurfaceArgs& a, const ProgressFn& progress) {
+  if (isVolumeFile(a.input)) return {readVolume(a.input), std::nullopt, "map"};
+  if (isModelFile(a.input)) {
+    DensityOptions opt;
+    opt.spacing = a.spacing;
+    opt.progress = progress;
+    const Model model = readModel(a.input);
+    return {synthesizeDensity(model, opt), defaultIsovalue(opt), "model"};
+  }
+  throw InputError(a.input, "neither a map (.mrc .map .ccp4 [.gz], .vti) nor a model (.pdb .ent "
+                            ".cif .mmcif [.gz])");
 }
 
 void run(const SurfaceArgs& a) {
@@ -109,10 +124,14 @@ void run(const SurfaceArgs& a) {
   if (a.iso && !std::isfinite(*a.iso)) throw InputError("", "--iso must be a finite number");
   if (!std::isfinite(a.sigma)) throw InputError("", "--sigma must be a finite number");
 
+  if (!(a.spacing > 0) || !std::isfinite(a.spacing))
+    throw InputError("", "--spacing must be a positive number");
+
   const ProgressFn progress = terminalProgress(a.common);
-  const Volume map = loadMap(a.input);
+  const Input input = loadInput(a, progress);
+  const Volume& map = input.volume;
   const ValueStats stats = computeStats(map);
-  const double iso = a.iso ? *a.iso : stats.mean + a.sigma * stats.rms;
+  const double iso = a.iso ? *a.iso : input.defaultIso ? *input.defaultIso : stats.mean + a.sigma * stats.rms;
   if (!(iso > stats.min && iso <= stats.max)) {
     std::ostringstream msg;
     msg << "no surface at isovalue " << iso << ": the values span [" << stats.min << ", "
@@ -145,6 +164,7 @@ void run(const SurfaceArgs& a) {
   if (format) writeMesh(mesh, a.output, *format);
 
   nlohmann::json j = {{"input", a.input},
+                      {"input_kind", input.kind},
                       {"isovalue", iso},
                       {"effective_isovalue", effective},
                       {"surface_components", surfaceComponents},
@@ -158,8 +178,9 @@ void run(const SurfaceArgs& a) {
   if (a.common.quiet) return;
   std::FILE* out = humanStream(a.common);
   std::fprintf(out, "%s\n", a.input.c_str());
-  std::fprintf(out, "  isovalue    %.6g%s (values %.5g .. %.5g, mean %.5g, rms %.5g)\n", iso,
-               a.iso ? "" : " (mean + sigma x rms)", stats.min, stats.max, stats.mean, stats.rms);
+  const char* how = a.iso ? "" : input.defaultIso ? " (the density's default level)" : " (mean + sigma x rms)";
+  std::fprintf(out, "  isovalue    %.6g%s (values %.5g .. %.5g, mean %.5g, rms %.5g)\n", iso, how,
+               stats.min, stats.max, stats.mean, stats.rms);
   if (selection["mode"] != "all")
     std::fprintf(out, "  selection   component %d of %d (%s)\n", selection["component"].get<int>(),
                  surfaceComponents, selection["mode"] == "largest" ? "largest" : "at the point");
@@ -175,12 +196,19 @@ void addSurfaceCommand(CLI::App& app) {
       "Extract the isosurface of a map (closed: the volume is padded), report its topology and "
       "write it as a mesh");
   auto args = std::make_shared<SurfaceArgs>();
-  cmd->add_option("input", args->input, "Map file (.mrc .map .ccp4 [.gz], .vti)")->required();
+  cmd->add_option("input", args->input,
+                  "Map (.mrc .map .ccp4 [.gz], .vti) or atomic model (.pdb .ent .cif .mmcif [.gz]; "
+                  "its van der Waals-like density is synthesized, protein atoms only)")
+      ->required();
   cmd->add_option("-o,--output", args->output,
                   "Mesh to write: .ply (binary; --ascii for text), .obj, .off or .stl. Without "
                   "it only the report is printed");
-  cmd->add_option("--iso", args->iso, "Isovalue (default: mean + SIGMA x rms of the map)");
-  cmd->add_option("--sigma", args->sigma, "Default isovalue in rms above the mean")
+  cmd->add_option("--iso", args->iso,
+                  "Isovalue (default: mean + SIGMA x rms for a map, the density's documented "
+                  "level for a model)");
+  cmd->add_option("--sigma", args->sigma, "Default isovalue of a map, in rms above the mean")
+      ->capture_default_str();
+  cmd->add_option("--spacing", args->spacing, "Grid spacing of a model's density (A)")
       ->capture_default_str();
   auto* largest = cmd->add_flag("--largest", args->largest, "Keep only the largest component");
   auto* at = cmd->add_option("--component-at", args->at,

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "density/density.hpp"
 #include "isosurface/isosurface.hpp"
 #include "output/output.hpp"
 #include "volume/volume.hpp"
@@ -125,6 +126,24 @@ TEST(SurfaceCommand, ComponentSelection) {
   EXPECT_NE(runCli("surface " + map.string() + " --largest --component-at 1,2,3", dir).status, 0);
 }
 
+TEST(SurfaceCommand, AtomicModelThroughItsDensity) {
+  TempDir dir;
+  const fs::path pdb = kData / "1GRM_gramicidinA_model1.pdb";
+  const RunResult r = runCli("surface " + pdb.string() + " --json -o " + (dir / "g.obj").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["input_kind"], "model");
+  // The same pipeline in the library: default density, its documented level.
+  const DensityOptions opt;
+  const Volume v = padVolume(synthesizeDensity(readModel(pdb), opt));
+  const MeshTopology t = analyzeMesh(extractIsosurface(v, defaultIsovalue(opt)));
+  EXPECT_EQ(j["isovalue"].get<double>(), defaultIsovalue(opt));
+  EXPECT_EQ(j["triangles"], t.triangles);
+  EXPECT_EQ(j["euler"], t.euler);
+  EXPECT_EQ(j["closed_manifold"], true);
+  EXPECT_TRUE(fs::exists(dir / "g.obj"));
+}
+
 TEST(SurfaceCommand, HumanReport) {
   TempDir dir;
   const RunResult r = runCli("surface " + (kData / "betaGal_cryoEM_3.54A_vox.mrc").string(), dir);
@@ -142,6 +161,7 @@ TEST(SurfaceCommand, BadInputFailsWithOneLineAndNoOutput) {
     std::ofstream out(dir / "cut.map", std::ios::binary);
     out.write(bytes.data(), std::streamsize(bytes.size() / 2));
   }
+  { std::ofstream(dir / "notes.txt") << "not a structure\n"; }
   struct Bad {
     std::string args, output, mention;
   };
@@ -150,7 +170,8 @@ TEST(SurfaceCommand, BadInputFailsWithOneLineAndNoOutput) {
                        Bad{good + " --iso 1e6", "b.ply", "no surface"},
                        Bad{good, "c.xyz", "unknown mesh format"},
                        Bad{(dir / "missing.map").string(), "d.ply", "missing.map"},
-                       Bad{(kData / "1GRM_gramicidinA_model1.pdb").string(), "e.ply", "1GRM"}}) {
+                       Bad{(dir / "notes.txt").string(), "e.ply", "neither a map"},
+                       Bad{good + " --spacing 0", "f.ply", "--spacing"}}) {
     const fs::path out = dir / b.output;
     const RunResult r = runCli("surface " + b.args + " -o " + out.string(), dir);
     EXPECT_NE(r.status, 0) << b.args;
