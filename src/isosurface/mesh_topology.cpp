@@ -246,7 +246,40 @@ struct Geometry {
 
 /// Whether the fan of v is one disc (interior vertex) or one half-disc (boundary vertex): its
 /// link, the edges (a, b) of the triangles (v, a, b), is a single cycle or a single path.
-bool fanIsDisc(const Mesh& mesh, int v, const int* fan, int count) {
+bool fanIsDiscGeneral(const Mesh& mesh, int v, const int* fan, int count);
+
+/// Fast path for the common case, an interior vertex of a consistently oriented manifold: the
+/// link edges a -> b (in each triangle's own orientation) form one directed cycle. True only if
+/// they do (every a distinct, following b -> next a visits all edges once and closes); false
+/// means "not this case", not "not a disc".
+bool fanIsOrientedCycle(const Mesh& mesh, int v, const int* fan, int count) {
+  constexpr int kMax = 32;
+  if (count < 3 || count > kMax) return false;
+  int from[kMax], to[kMax];
+  for (int f = 0; f < count; ++f) {
+    const auto& t = mesh.triangles[fan[f]];
+    const int c = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+    from[f] = t[(c + 1) % 3];
+    to[f] = t[(c + 2) % 3];
+    for (int g = 0; g < f; ++g)
+      if (from[g] == from[f]) return false;
+  }
+  // Distinct `from` nodes: the successor of each edge is unique if it exists.
+  int q = 0;
+  for (int step = 1; step < count; ++step) {
+    int next = -1;
+    for (int g = 0; g < count; ++g)
+      if (from[g] == to[q]) {
+        next = g;
+        break;
+      }
+    if (next <= 0) return false;  // a dead end, or back at the start too early
+    q = next;
+  }
+  return to[q] == from[0];
+}
+
+bool fanIsDiscGeneral(const Mesh& mesh, int v, const int* fan, int count) {
   // Links are small (the vertex degree): fixed arrays and linear search, no allocation.
   constexpr int kMax = 64;
   int node[kMax], degree[kMax], parent[kMax];
@@ -408,14 +441,20 @@ MeshTopology analyzeMesh(const Mesh& mesh) {
         continue;
       }
       out.vertices++;
+      const int* vfan = fan.data() + first;
+      if (fanIsOrientedCycle(mesh, v, vfan, count)) {
+        // One cycle of triangles joined by edges: all in one component.
+        out.perComponent.at(labels[vfan[0]])++;
+        continue;
+      }
       // Distinct components around v (one, except at a pinch between components).
       comps.clear();
-      for (int f = first; f < first + count; ++f) {
-        const int c = labels[fan[f]];
+      for (int f = 0; f < count; ++f) {
+        const int c = labels[vfan[f]];
         if (std::find(comps.begin(), comps.end(), c) == comps.end()) comps.push_back(c);
       }
       for (int c : comps) out.perComponent.at(c)++;
-      if (!fanIsDisc(mesh, v, fan.data() + first, count)) out.nonManifold++;
+      if (!fanIsDiscGeneral(mesh, v, vfan, count)) out.nonManifold++;
     }
   });
   for (const VertexBlock& b : vb) {
