@@ -13,6 +13,7 @@
 // crossing masks, first vertex id, positions): nothing per voxel for the whole volume.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <atomic>
@@ -419,8 +420,10 @@ Mesh extractIsosurface(const Volume& volume, double iso, const IsosurfaceOptions
     report(opt.progress, "isosurface", 1.0);
     return mesh;
   }
-  mesh.vertices.resize(std::size_t(nv));
-  mesh.triangles.resize(std::size_t(nt));
+  // Zero-filling and page-faulting the two outputs (hundreds of MB on a 256³ map) is the one
+  // serial step left; doing the two at once halves it on two cores.
+  tbb::parallel_invoke([&] { mesh.vertices.resize(std::size_t(nv)); },
+                       [&] { mesh.triangles.resize(std::size_t(nt)); });
 
   // A left-handed axes matrix mirrors the grid: flip every triangle to keep normals outward.
   const bool flip = det < 0;
