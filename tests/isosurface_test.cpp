@@ -99,6 +99,36 @@ void expectOnLevelSetAndOutward(const Volume& v, const Mesh& m, double iso, doub
   EXPECT_LE(inward, 0) << "triangles not oriented outward";
 }
 
+/// χ of the solid {I f >= iso} computed from the grid alone, without marching tetrahedra: the
+/// superlevel set of a PL function at a value no vertex takes deformation retracts onto the full
+/// subcomplex of the Freudenthal triangulation on the inside vertices, whose χ is V - E + F - T.
+/// Each Freudenthal simplex is a chain of corner masks 0 ⊊ a ⊊ b ⊊ ... anchored at its lowest
+/// vertex (7 edges, 12 triangles, 6 tetrahedra per vertex). The boundary of a compact 3-manifold
+/// has χ(∂M) = 2 χ(M), so a closed extracted surface must have χ = 2 χ(solid).
+long solidEuler(const Volume& v, double iso) {
+  const double level = effectiveIsovalue(v, iso);
+  auto in = [&](int i, int j, int k, int m) {
+    const int a = i + (m & 1), b = j + ((m >> 1) & 1), c = k + ((m >> 2) & 1);
+    return a < v.dims[0] && b < v.dims[1] && c < v.dims[2] && v.at(a, b, c) >= level;
+  };
+  long V = 0, E = 0, F = 0, T = 0;
+  for (int k = 0; k < v.dims[2]; ++k)
+    for (int j = 0; j < v.dims[1]; ++j)
+      for (int i = 0; i < v.dims[0]; ++i) {
+        if (!in(i, j, k, 0)) continue;
+        ++V;
+        for (int b = 1; b < 8; ++b) {
+          if (!in(i, j, k, b)) continue;
+          ++E;
+          for (int a = 1; a < 8; ++a)  // a ⊊ b, a ≠ 0
+            if ((a & b) == a && a != b && in(i, j, k, a)) ++F;
+        }
+        for (const auto& tet : kFreudenthalTetrahedra)
+          if (in(i, j, k, tet[1]) && in(i, j, k, tet[2]) && in(i, j, k, tet[3])) ++T;
+      }
+  return V - E + F - T;
+}
+
 void expectClosedManifold(const MeshTopology& t) {
   EXPECT_EQ(t.boundaryEdges, 0);
   EXPECT_EQ(t.nonManifoldEdges, 0);
@@ -133,6 +163,7 @@ TEST(Isosurface, SphereVolumeWithinInterpolationShellAndOrientedOutward) {
       ASSERT_EQ(t.components.size(), 1u);
       EXPECT_EQ(t.components[0].genus, 0);
       EXPECT_EQ(t.euler, 2);
+      EXPECT_EQ(t.euler, 2 * solidEuler(v, 0.0));
       // f = R - |x| is concave, so I f <= f and I f >= f - δ: the PL solid lies between the
       // balls of radius R - δ and R. M = 1 / (R - √3 h).
       const double delta = deltaCubic(1.0 / (R - std::sqrt(3.0) * h), h);
@@ -170,6 +201,7 @@ TEST(Isosurface, TorusGenusOneAcrossSpacingsAndOffsets) {
       ASSERT_EQ(t.components.size(), 1u);
       EXPECT_EQ(t.components[0].genus, 1);
       EXPECT_EQ(t.euler, 0);
+      EXPECT_EQ(t.euler, 2 * solidEuler(v, 0.0));
       // f = r - d, d the distance to the core circle. The level tori at tube distance d have
       // principal curvatures 1/d (around the tube) and cos φ/(R + d cos φ) ∈ [-1/(R - d), 1/d]:
       // so I d - d ∈ [-3/8 h²/(R - r - √3h), 3/8 h²/(r - √3h)] near the surface and the PL
@@ -208,6 +240,7 @@ TEST(Isosurface, DoubleTorusGenusTwo) {
     ASSERT_EQ(t.components.size(), 1u);
     EXPECT_EQ(t.components[0].genus, 2);
     EXPECT_EQ(t.euler, -2);
+    EXPECT_EQ(t.euler, 2 * solidEuler(v, 0.0));
     // Volume: the union of the tori has less volume than the two together but more than one.
     const double Vtorus = 2 * kPi * kPi * 6.0 * 2.5 * 2.5;
     EXPECT_GT(t.volume, Vtorus);
@@ -234,6 +267,7 @@ TEST(Isosurface, BlockWithThroughHoleGenusOne) {
       expectClosedManifold(t);
       ASSERT_EQ(t.components.size(), 1u);
       EXPECT_EQ(t.components[0].genus, 1);
+      EXPECT_EQ(t.euler, 2 * solidEuler(v, 0.0));
       // f is a min of functions: concave pieces meet in kinks. I f <= f near the convex box
       // edges (the solid is chamfered there, by at most a cube's cross-section h²/2 per unit
       // of edge length); on the hole wall f is smooth with M = 1/(rh - √3 h).
@@ -266,6 +300,7 @@ TEST(Isosurface, HollowBallTwoComponentsInnerOrientedIntoCavity) {
     expectClosedManifold(t);
     ASSERT_EQ(t.components.size(), 2u);
     EXPECT_EQ(t.euler, 4);
+    EXPECT_EQ(t.euler, 2 * solidEuler(v, 0.0));
     // Components are numbered by size: the outer sphere first.
     const auto& outer = t.components[0];
     const auto& inner = t.components[1];
@@ -329,6 +364,7 @@ TEST(Isosurface, ObliqueAndLeftHandedGrids) {
     expectClosedManifold(t);
     ASSERT_EQ(t.components.size(), 1u);
     EXPECT_EQ(t.components[0].genus, 0);
+    EXPECT_EQ(t.euler, 2 * solidEuler(v, 0.0));
     double L2 = 0;
     for (int d = 1; d < 8; ++d)
       L2 = std::max(L2, squaredNorm(axes * Vec3{double(d & 1), double((d >> 1) & 1), double(d >> 2)}));
@@ -464,6 +500,7 @@ TEST(Isosurface, AgreesWithNaiveImplementationOnRandomField) {
     EXPECT_EQ(t.inconsistentEdges, 0);
     const MeshTopology closed = analyzeMesh(extractIsosurface(padVolume(v), iso));
     expectClosedManifold(closed);
+    EXPECT_EQ(closed.euler, 2 * solidEuler(padVolume(v), iso));
     // Vertices on the grid's faces: check against the padded grid, whose interpolant is the
     // same inside the original box and defined (not -inf) on its faces.
     expectOnLevelSetAndOutward(padVolume(v), m, iso, 1.0);
@@ -484,6 +521,7 @@ TEST(Isosurface, DeterministicAcrossThreadCounts) {
   EXPECT_TRUE(std::equal(many.vertices.begin(), many.vertices.end(), one.vertices.begin()));
   const MeshTopology a = analyzeMesh(many), b = analyzeMesh(one);
   expectClosedManifold(a);
+  EXPECT_EQ(a.euler, 2 * solidEuler(v, -0.2));
   EXPECT_EQ(a.euler, b.euler);
   EXPECT_EQ(a.components.size(), b.components.size());
 }
@@ -497,6 +535,7 @@ TEST(Isosurface, IsovalueOnGridValuesIsNudged) {
   const Volume p = padVolume(v);
   const Mesh m = extractIsosurface(p, 2.0);
   expectClosedManifold(analyzeMesh(m));
+  EXPECT_EQ(analyzeMesh(m).euler, 2 * solidEuler(p, 2.0));
   // No vertex at a grid vertex, and the inside set is exactly {f >= 2}.
   for (const Vec3& x : m.vertices) {
     const Vec3 g = x - p.origin;
@@ -674,6 +713,7 @@ TEST_P(RealMap, ClosedOrientedManifoldAtOneAndAHalfAndTwoSigma) {
     int chi = 0;
     for (const auto& c : t.components) chi += c.euler;
     EXPECT_EQ(chi, t.euler);
+    EXPECT_EQ(t.euler, 2 * solidEuler(v, iso));
     EXPECT_GT(t.volume, 0.0);  // outer surfaces dominate; cavity walls count negative
     EXPECT_GT(t.components[0].volume, 0.0);  // the largest component is an outer surface
     expectOnLevelSetAndOutward(v, m, iso, std::max(std::abs(s.min), std::abs(s.max)));
@@ -735,6 +775,7 @@ TEST_P(SynthShape, TopologyExactGeometryNearTruth) {
     expectClosedManifold(t);
     EXPECT_EQ(int(t.components.size()), shape.truth.components);
     EXPECT_EQ(t.totalGenus(), shape.truth.genus);
+    EXPECT_EQ(t.euler, 2 * solidEuler(v, shape.isovalue));
     EXPECT_GT(t.volume, 0.0);
     if (shape.truth.volume > 0) {
       // The generator's fields are exact distances combined by min/max (1-Lipschitz): the
