@@ -10,7 +10,8 @@
 // (sign tests only), prefix sums give every layer's first vertex and first triangle; (2) slabs
 // of cube layers are processed in parallel, each writing its owned vertices and its triangles
 // straight into the final arrays. A slab keeps only rolling per-layer arrays (inside flags,
-// crossing masks, first vertex id, positions): nothing per voxel for the whole volume.
+// cube masks, first vertex id, positions): nothing per voxel for the whole volume. The one
+// serial step is zero-filling the outputs (std::vector), done for both arrays at once.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
@@ -39,7 +40,8 @@ struct TetEdge {
   std::uint8_t from = 0, dir = 0;
 };
 
-/// Triangles of one (tetrahedron, inside pattern) case, as indices into the case's edge list.
+/// The surface piece of one (tetrahedron, inside pattern) case: its crossed edges in cyclic,
+/// outward-oriented order (3: one triangle; 4: a quad, cut when emitted).
 struct TetCase {
   int edgeCount = 0;  // 0, 3 (one triangle) or 4 (a quad, cut along its shorter diagonal)
   std::array<TetEdge, 4> edges{};
