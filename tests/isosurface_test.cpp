@@ -11,6 +11,7 @@
 // the largest principal curvature of the level sets of f within √3 h of the surface.
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -519,6 +520,24 @@ TEST(Isosurface, DeterministicAcrossThreadCounts) {
   EXPECT_EQ(many.triangles, one.triangles);
   ASSERT_EQ(many.vertices.size(), one.vertices.size());
   EXPECT_TRUE(std::equal(many.vertices.begin(), many.vertices.end(), one.vertices.begin()));
+  // Oversubscribed arenas split the work differently again; output and report stay identical,
+  // floating-point sums included (analyzeMesh merges fixed blocks in order).
+  const MeshTopology ref = analyzeMesh(one);
+  for (int threads : {3, 5}) {
+    tbb::task_arena arena(threads);
+    Mesh m;
+    MeshTopology t;
+    arena.execute([&] {
+      m = extractIsosurface(v, -0.2);
+      t = analyzeMesh(m);
+    });
+    EXPECT_EQ(m.triangles, one.triangles);
+    EXPECT_TRUE(m.vertices == one.vertices);
+    EXPECT_EQ(t.area, ref.area);
+    EXPECT_EQ(t.volume, ref.volume);
+    ASSERT_EQ(t.components.size(), ref.components.size());
+    for (std::size_t c = 0; c < t.components.size(); ++c) EXPECT_EQ(t.components[c].volume, ref.components[c].volume);
+  }
   const MeshTopology a = analyzeMesh(many), b = analyzeMesh(one);
   expectClosedManifold(a);
   EXPECT_EQ(a.euler, 2 * solidEuler(v, -0.2));
