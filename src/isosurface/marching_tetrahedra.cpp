@@ -184,9 +184,12 @@ struct Grid {
 /// inside[j * nx + i] = f(i, j, k) >= iso. NaN compares false: outside.
 void insideFlags(const Grid& g, int k, std::vector<std::uint8_t>& flags) {
   flags.resize(std::size_t(g.nx) * g.ny);
-  const float* src = &g.volume->values[g.volume->index(0, 0, k)];
+  // Locals and __restrict: byte stores may alias anything, which would stop vectorization.
+  const float* __restrict src = &g.volume->values[g.volume->index(0, 0, k)];
+  std::uint8_t* __restrict dst = flags.data();
+  const float iso = g.iso;
   const std::size_t n = flags.size();
-  for (std::size_t p = 0; p < n; ++p) flags[p] = src[p] >= g.iso ? 1 : 0;
+  for (std::size_t p = 0; p < n; ++p) dst[p] = src[p] >= iso ? 1 : 0;
 }
 
 /// Corner mask of the cube with base (i, j) between layers `lo` and `hi` (bit m = corner m
@@ -210,9 +213,17 @@ inline unsigned cornerMask(const Grid& g, const std::uint8_t* lo, const std::uin
 /// Directions d (bit d of the result, d = 1..7) whose edge from the cube's corner 0 is crossed.
 inline unsigned crossingMask(unsigned cube) { return (cube ^ (0u - (cube & 1u))) & 0xFEu; }
 
-/// cornerMask for every vertex of a layer. Interior rows take the fast way: a column code
-/// (corners 0, 2, 4, 6 of the cube based there) shifted by one gives corners 1, 3, 5, 7 of the
-/// cube to its left, so each cube costs four loads and no bounds tests.
+/// cornerMask for every vertex of a layer. Interior rows take the fast way: no bounds tests
+/// and independent iterations over __restrict rows, which the compiler vectorizes.
+void interiorMasks(const std::uint8_t* __restrict l0, const std::uint8_t* __restrict h0, int nx,
+                   std::uint8_t* __restrict row) {
+  const std::uint8_t* __restrict l1 = l0 + nx;
+  const std::uint8_t* __restrict h1 = h0 + nx;
+  for (int i = 0; i + 1 < nx; ++i)
+    row[i] = std::uint8_t(l0[i] | l0[i + 1] << 1 | l1[i] << 2 | l1[i + 1] << 3 | h0[i] << 4 |
+                          h0[i + 1] << 5 | h1[i] << 6 | h1[i + 1] << 7);
+}
+
 void cubeMasks(const Grid& g, const std::uint8_t* lo, const std::uint8_t* hi, std::uint8_t* out) {
   const int nx = g.nx;
   for (int j = 0; j < g.ny; ++j) {
@@ -221,19 +232,7 @@ void cubeMasks(const Grid& g, const std::uint8_t* lo, const std::uint8_t* hi, st
       for (int i = 0; i < nx; ++i) row[i] = std::uint8_t(cornerMask(g, lo, hi, i, j));
       continue;
     }
-    const std::uint8_t* l0 = lo + std::size_t(j) * nx;
-    const std::uint8_t* l1 = l0 + nx;
-    const std::uint8_t* h0 = hi + std::size_t(j) * nx;
-    const std::uint8_t* h1 = h0 + nx;
-    auto column = [&](int i) {
-      return unsigned(l0[i]) | unsigned(l1[i]) << 2 | unsigned(h0[i]) << 4 | unsigned(h1[i]) << 6;
-    };
-    unsigned left = column(0);
-    for (int i = 0; i + 1 < nx; ++i) {
-      const unsigned right = column(i + 1);
-      row[i] = std::uint8_t(left | right << 1);
-      left = right;
-    }
+    interiorMasks(lo + std::size_t(j) * nx, hi + std::size_t(j) * nx, nx, row);
     row[nx - 1] = std::uint8_t(cornerMask(g, lo, hi, nx - 1, j));
   }
 }
