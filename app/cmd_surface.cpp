@@ -193,8 +193,8 @@ void run(const SurfaceArgs& a) {
 void addSurfaceCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "surface",
-      "Extract the isosurface of a map (closed: the volume is padded), report its topology and "
-      "write it as a mesh");
+      "Extract the isosurface of a map or of an atomic model's density (closed: the volume is "
+      "padded), report its topology and write it as a mesh");
   auto args = std::make_shared<SurfaceArgs>();
   cmd->add_option("input", args->input,
                   "Map (.mrc .map .ccp4 [.gz], .vti) or atomic model (.pdb .ent .cif .mmcif [.gz]; "
