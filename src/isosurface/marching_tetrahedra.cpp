@@ -10,9 +10,11 @@
 // (sign tests only), prefix sums give every layer's first vertex and first triangle; (2) slabs
 // of cube layers are processed in parallel, each writing its owned vertices and its triangles
 // straight into the final arrays. A slab keeps only rolling per-layer arrays (inside flags,
-// crossing masks, first vertex id, positions): nothing per voxel for the whole volume.
+// cube masks, first vertex id, positions): nothing per voxel for the whole volume. The one
+// serial step is zero-filling the outputs (std::vector), done for both arrays at once.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <atomic>
@@ -38,7 +40,8 @@ struct TetEdge {
   std::uint8_t from = 0, dir = 0;
 };
 
-/// Triangles of one (tetrahedron, inside pattern) case, as indices into the case's edge list.
+/// The surface piece of one (tetrahedron, inside pattern) case: its crossed edges in cyclic,
+/// outward-oriented order (3: one triangle; 4: a quad, cut when emitted).
 struct TetCase {
   int edgeCount = 0;  // 0, 3 (one triangle) or 4 (a quad, cut along its shorter diagonal)
   std::array<TetEdge, 4> edges{};
@@ -181,9 +184,12 @@ struct Grid {
 /// inside[j * nx + i] = f(i, j, k) >= iso. NaN compares false: outside.
 void insideFlags(const Grid& g, int k, std::vector<std::uint8_t>& flags) {
   flags.resize(std::size_t(g.nx) * g.ny);
-  const float* src = &g.volume->values[g.volume->index(0, 0, k)];
+  // Locals and __restrict: byte stores may alias anything, which would stop vectorization.
+  const float* __restrict src = &g.volume->values[g.volume->index(0, 0, k)];
+  std::uint8_t* __restrict dst = flags.data();
+  const float iso = g.iso;
   const std::size_t n = flags.size();
-  for (std::size_t p = 0; p < n; ++p) flags[p] = src[p] >= g.iso ? 1 : 0;
+  for (std::size_t p = 0; p < n; ++p) dst[p] = src[p] >= iso ? 1 : 0;
 }
 
 /// Corner mask of the cube with base (i, j) between layers `lo` and `hi` (bit m = corner m
@@ -207,9 +213,17 @@ inline unsigned cornerMask(const Grid& g, const std::uint8_t* lo, const std::uin
 /// Directions d (bit d of the result, d = 1..7) whose edge from the cube's corner 0 is crossed.
 inline unsigned crossingMask(unsigned cube) { return (cube ^ (0u - (cube & 1u))) & 0xFEu; }
 
-/// cornerMask for every vertex of a layer. Interior rows take the fast way: a column code
-/// (corners 0, 2, 4, 6 of the cube based there) shifted by one gives corners 1, 3, 5, 7 of the
-/// cube to its left, so each cube costs four loads and no bounds tests.
+/// cornerMask for every vertex of a layer. Interior rows take the fast way: no bounds tests
+/// and independent iterations over __restrict rows, which the compiler vectorizes.
+void interiorMasks(const std::uint8_t* __restrict l0, const std::uint8_t* __restrict h0, int nx,
+                   std::uint8_t* __restrict row) {
+  const std::uint8_t* __restrict l1 = l0 + nx;
+  const std::uint8_t* __restrict h1 = h0 + nx;
+  for (int i = 0; i + 1 < nx; ++i)
+    row[i] = std::uint8_t(l0[i] | l0[i + 1] << 1 | l1[i] << 2 | l1[i + 1] << 3 | h0[i] << 4 |
+                          h0[i + 1] << 5 | h1[i] << 6 | h1[i + 1] << 7);
+}
+
 void cubeMasks(const Grid& g, const std::uint8_t* lo, const std::uint8_t* hi, std::uint8_t* out) {
   const int nx = g.nx;
   for (int j = 0; j < g.ny; ++j) {
@@ -218,19 +232,7 @@ void cubeMasks(const Grid& g, const std::uint8_t* lo, const std::uint8_t* hi, st
       for (int i = 0; i < nx; ++i) row[i] = std::uint8_t(cornerMask(g, lo, hi, i, j));
       continue;
     }
-    const std::uint8_t* l0 = lo + std::size_t(j) * nx;
-    const std::uint8_t* l1 = l0 + nx;
-    const std::uint8_t* h0 = hi + std::size_t(j) * nx;
-    const std::uint8_t* h1 = h0 + nx;
-    auto column = [&](int i) {
-      return unsigned(l0[i]) | unsigned(l1[i]) << 2 | unsigned(h0[i]) << 4 | unsigned(h1[i]) << 6;
-    };
-    unsigned left = column(0);
-    for (int i = 0; i + 1 < nx; ++i) {
-      const unsigned right = column(i + 1);
-      row[i] = std::uint8_t(left | right << 1);
-      left = right;
-    }
+    interiorMasks(lo + std::size_t(j) * nx, hi + std::size_t(j) * nx, nx, row);
     row[nx - 1] = std::uint8_t(cornerMask(g, lo, hi, nx - 1, j));
   }
 }
@@ -253,38 +255,50 @@ struct EdgeLayer {
 
 /// Builds the edge layer k from the inside flags of layers k and k+1 (hi = nullptr on the last
 /// layer), numbering its vertices from `layerFirst`.
+[[noreturn]] void throwNonFinite(int i, int j, int k) {
+  throw std::invalid_argument("extractIsosurface: non-finite sample next to the level set at grid (" +
+                              std::to_string(i) + ", " + std::to_string(j) + ", " +
+                              std::to_string(k) + ")");
+}
+
 void buildEdgeLayer(const Grid& g, int k, const std::uint8_t* lo, const std::uint8_t* hi,
-                    int layerFirst, EdgeLayer& layer) {
+                    int layerFirst, int layerCount, EdgeLayer& layer) {
   const std::size_t n = std::size_t(g.nx) * g.ny;
   layer.k = k;
   layer.layerFirst = layerFirst;
   layer.cube.resize(n);
   layer.first.resize(n);
-  layer.position.clear();
+  layer.position.resize(std::size_t(layerCount));
   cubeMasks(g, lo, hi, layer.cube.data());
   const Volume& v = *g.volume;
-  int next = layerFirst;
+  // Per direction: the sample offset and the world step of the edge.
+  std::ptrdiff_t sampleStep[8];
+  Vec3 worldStep[8];
+  for (int d = 1; d < 8; ++d) {
+    const int di = d & 1, dj = (d >> 1) & 1, dk = (d >> 2) & 1;
+    sampleStep[d] = std::ptrdiff_t(di) + std::ptrdiff_t(g.nx) * (dj + std::ptrdiff_t(g.ny) * dk);
+    worldStep[d] = v.axes * Vec3{double(di), double(dj), double(dk)};
+  }
+  const float* samples = v.values.data();
+  int next = 0;  // layer-local
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       const std::size_t p = std::size_t(j) * g.nx + i;
       const unsigned cross = crossingMask(layer.cube[p]);
-      layer.first[p] = next;
+      layer.first[p] = layerFirst + next;
       if (cross == 0) continue;
-      next += kBitCount[cross];
-      const double fa = v.at(i, j, k);
-      for (int d = 1; d < 8; ++d) {
-        if (!((cross >> d) & 1u)) continue;
-        const int di = d & 1, dj = (d >> 1) & 1, dk = (d >> 2) & 1;
-        const double fb = v.at(i + di, j + dj, k + dk);
-        if (!std::isfinite(fa) || !std::isfinite(fb))
-          throw std::invalid_argument("extractIsosurface: non-finite sample next to the level set "
-                                      "at grid (" + std::to_string(i) + ", " + std::to_string(j) +
-                                      ", " + std::to_string(k) + ")");
+      const std::size_t a = v.index(i, j, k);
+      const double fa = samples[a];
+      const Vec3 base = v.position(i, j, k);
+      for (unsigned bits = cross; bits != 0; bits &= bits - 1) {
+        const int d = std::countr_zero(bits);
+        const double fb = samples[std::ptrdiff_t(a) + sampleStep[d]];
+        if (!std::isfinite(fa) || !std::isfinite(fb)) throwNonFinite(i, j, k);
         // Linear along the edge: the PL interpolant restricted to a Freudenthal edge, so the
         // vertex is exactly where Interpolant crosses the isovalue. Always measured from the
         // edge's lower end, so every tetrahedron sharing the edge gets the same point.
         const double t = (g.isoD - fa) / (fb - fa);
-        layer.position.push_back(v.toWorld(Vec3{i + t * di, j + t * dj, k + t * dk}));
+        layer.position[std::size_t(next++)] = base + t * worldStep[d];
       }
     }
   }
@@ -407,8 +421,10 @@ Mesh extractIsosurface(const Volume& volume, double iso, const IsosurfaceOptions
     report(opt.progress, "isosurface", 1.0);
     return mesh;
   }
-  mesh.vertices.resize(std::size_t(nv));
-  mesh.triangles.resize(std::size_t(nt));
+  // Zero-filling and page-faulting the two outputs (hundreds of MB on a 256³ map) is the one
+  // serial step left; doing the two at once halves it on two cores.
+  tbb::parallel_invoke([&] { mesh.vertices.resize(std::size_t(nv)); },
+                       [&] { mesh.triangles.resize(std::size_t(nt)); });
 
   // A left-handed axes matrix mirrors the grid: flip every triangle to keep normals outward.
   const bool flip = det < 0;
@@ -427,7 +443,7 @@ Mesh extractIsosurface(const Volume& volume, double iso, const IsosurfaceOptions
     auto build = [&](int k) {
       const std::uint8_t* hi = k + 1 < nz ? flagsOf(k + 1).data() : nullptr;
       EdgeLayer& L = edges[k & 1];
-      buildEdgeLayer(g, k, flagsOf(k).data(), hi, vertexFirst[k], L);
+      buildEdgeLayer(g, k, flagsOf(k).data(), hi, vertexFirst[k], vertexFirst[k + 1] - vertexFirst[k], L);
       const bool owned = k < k1 || k == nz - 1;
       if (owned) std::copy(L.position.begin(), L.position.end(), mesh.vertices.begin() + vertexFirst[k]);
     };
