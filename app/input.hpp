@@ -1,7 +1,8 @@
 #pragma once
-// Input of every command that needs a volume: a map (read as it is) or an atomic model (turned
-// into a density on the fly), with the isovalue the user gave or the documented default.
+// Shared input loading of the command line: a map, or an atomic model turned into a density on
+// the fly (issue 2: "Input may be a map or a model"). Composition of library stages only.
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -12,35 +13,31 @@
 
 namespace isocurate::cli {
 
-struct InputOptions {
-  std::optional<double> iso;  // --iso
-  double sigma = 1.5;         // maps without --iso: mean + sigma × rms
-  std::string mode = "vdw";   // models: vdw | blurred
+/// How a model becomes a density: the selection and the density options of `isocurate density`.
+struct ModelOptions {
+  std::string mode = "vdw";  // vdw | blurred
   ModelSelection selection;
   DensityOptions density;
+  DensityOptions resolved() const;  // density with the mode applied
+};
+/// --mode --spacing --padding --resolution --blobbiness --keep-waters --keep-hydrogens
+/// --keep-ligands --assembly, with their defaults shown in --help.
+void addModelOptions(CLI::App& cmd, ModelOptions& opt);
+
+/// A loaded input. For a model, `model` is set and `defaultIsovalue` is the density's documented
+/// default (density.hpp); a map has neither.
+struct Input {
+  Volume volume;
+  std::optional<Model> model;
+  std::optional<double> defaultIsovalue;
 };
 
-/// --iso/--sigma and the model options (--mode --spacing --padding --resolution --blobbiness
-/// --keep-waters --keep-hydrogens --keep-ligands --assembly).
-void addInputOptions(CLI::App& cmd, InputOptions& opt);
-/// Only the model options (for `density`).
-void addModelOptions(CLI::App& cmd, InputOptions& opt);
+/// Reads a map (isVolumeFile) or reads a model (isModelFile) and synthesizes its density.
+/// Anything else: InputError naming the file. Progress of the synthesis goes to `progress`.
+Input loadInput(const std::string& path, const ModelOptions& opt, const ProgressFn& progress = {});
 
-struct LoadedInput {
-  std::string path;
-  Volume volume;               // unpadded
-  std::optional<Model> model;  // when the input was an atomic model
-  double isovalue = 0;
-  std::string isoSource;       // "user", "density default", "mean + 1.5 x rms"
-  ValueStats stats;
-  nlohmann::json describe() const;  // for JSON reports
-};
-
-/// Reads the input and settles the isovalue; throws InputError when the file is neither a map
-/// nor a model, or when no surface exists at the isovalue.
-LoadedInput loadInput(const std::string& path, InputOptions& opt, const ProgressFn& progress);
-
-/// One line for the human summary: "model 1GRM: 272 atoms (protein), vdw density 1 A, iso 1".
-std::string describeInputLine(const LoadedInput& in, const InputOptions& opt);
+/// What was made of a model, for --json (all counts) and for the human summary.
+nlohmann::json modelJson(const Model& m, const ModelOptions& opt, const Volume& v);
+void printModelSummary(std::FILE* out, const Model& m, const ModelOptions& opt, const Volume& v);
 
 }  // namespace isocurate::cli
