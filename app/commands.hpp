@@ -8,4 +8,7 @@ void addInfoCommand(CLI::App& app);     // app/cmd_info.cpp
 void addSurfaceCommand(CLI::App& app);  // app/cmd_surface.cpp
 void addSynthCommand(CLI::App& app);    // app/cmd_synth.cpp
 void addDensityCommand(CLI::App& app);  // app/cmd_density.cpp
+void addCriticalCommand(CLI::App& app); // app/cmd_critical.cpp
+void addFeaturesCommand(CLI::App& app); // app/cmd_features.cpp
+void addCurateCommand(CLI::App& app);   // app/cmd_curate.cpp
 }  // namespace isocurate::cli

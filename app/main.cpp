@@ -16,6 +16,9 @@ int main(int argc, char** argv) {
   isocurate::cli::addDensityCommand(app);
   isocurate::cli::addSurfaceCommand(app);
   isocurate::cli::addSynthCommand(app);
+  isocurate::cli::addCriticalCommand(app);
+  isocurate::cli::addFeaturesCommand(app);
+  isocurate::cli::addCurateCommand(app);
 
   try {
     app.parse(argc, argv);

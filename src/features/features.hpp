@@ -128,3 +128,37 @@ std::vector<std::string> attributeNames();
 double attribute(const Feature& f, const std::string& name);
 
 }  // namespace isocurate
+
+// ---------------------------------------------------------------------------------------------
+// Molecular input (features/molecular.cpp): what pocket and channel tools report.
+
+#include "density/density.hpp"
+
+namespace isocurate {
+
+struct LiningResidue {
+  std::string chain, resName;
+  int resSeq = 0;
+  char insertionCode = ' ';
+  int atoms = 0;  // lining atoms of this residue
+};
+
+struct MolecularAnnotation {
+  std::vector<int> atoms;               // indices into Model::atoms, sorted
+  std::vector<LiningResidue> residues;  // sorted by chain, number
+  /// Tunnels: HOLE-style bottleneck against the van der Waals spheres: along the feature's radius
+  /// profile, each point recentred in the plane across the path to maximize its clearance
+  /// (distance to the nearest sphere), the smallest such clearance. 0 for other features.
+  double vdwBottleneckRadius = 0;
+  std::vector<double> vdwProfile;  // clearance at each profile point after recentring
+};
+
+/// Lining atoms: for every wall sample, the atom whose van der Waals sphere is nearest. One
+/// annotation per feature, in FeatureSet order.
+std::vector<MolecularAnnotation> annotateFeatures(const RestrictedDelaunay& rd, const FeatureSet& fs,
+                                                  const Model& model);
+
+/// Whether the point lies in one of the feature's region cells.
+bool featureContains(const RestrictedDelaunay& rd, const Feature& f, Vec3 p);
+
+}  // namespace isocurate

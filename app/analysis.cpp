@@ -1,0 +1,104 @@
+#include "analysis.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "common/error.hpp"
+
+namespace isocurate::cli {
+
+void addAnalysisOptions(CLI::App& cmd, AnalysisOptions& o) {
+  o.model.density.blobbiness = 1.0;
+  cmd.add_option("input", o.input, "Map (.mrc .map .ccp4 [.gz], .vti) or model (.pdb .ent .cif .mmcif [.gz])")
+      ->required();
+  cmd.add_option("--iso", o.iso, "Isovalue (default: models their density's level, maps mean + SIGMA x rms)");
+  cmd.add_option("--sigma", o.sigma, "Maps without --iso: isovalue in rms above the mean")->capture_default_str();
+  addModelOptions(cmd, o.model);
+  cmd.add_option("--decimate", o.pipeline.sampling.decimation,
+                 "Drop marching-tetrahedra vertices closer than this many voxels to a kept one "
+                 "(0 keeps all; refinement restores what the topology needs)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd.add_option("--max-rounds", o.pipeline.sampling.maxRounds, "Refinement passes before giving up")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd.add_option("--importance", o.pipeline.features.importance,
+                 "Ranking: volume, mouth_area, opening_radius, or an expression over volume, wall_area, "
+                 "mouth_area, mouths, opening_radius, bottleneck_radius, inscribed_radius, depth, length, "
+                 "is_tunnel, is_pocket, is_void")
+      ->capture_default_str();
+  cmd.add_option("--min-volume", o.minVolume,
+                 "Noise cut-off: features below this volume (A^3; default 30 x spacing^1.5)");
+  cmd.add_option("--min-mouth-area", o.pipeline.features.cutoff.minMouthArea, "Noise cut-off: mouth area (A^2)");
+  cmd.add_option("--min-opening", o.pipeline.features.cutoff.minOpeningRadius, "Noise cut-off: opening radius (A)");
+  cmd.add_option("--keep-top", o.pipeline.features.cutoff.keepTop, "Keep only the N most important features");
+  cmd.add_option("--keep", o.pipeline.features.cutoff.keep, "Feature ids never treated as noise")->delimiter(',');
+  cmd.add_option("--noise-expression", o.pipeline.features.cutoff.expression,
+                 "Noise when this expression (attribute names as in --importance) is below --noise-min");
+  cmd.add_option("--noise-min", o.pipeline.features.cutoff.expressionMin, "Threshold of --noise-expression");
+  addCommonOptions(cmd, o.common);
+}
+
+Analysis runAnalysis(AnalysisOptions& o) {
+  const ProgressFn progress = terminalProgress(o.common);
+  Analysis a;
+  a.input = loadInput(o.input, o.model, progress);
+  const ValueStats s = computeStats(a.input.volume);
+  if (o.iso) {
+    if (!std::isfinite(*o.iso)) throw InputError("", "--iso must be a finite number");
+    a.isovalue = *o.iso, a.isoSource = "given";
+  } else if (a.input.defaultIsovalue) {
+    a.isovalue = *a.input.defaultIsovalue, a.isoSource = "density default";
+  } else {
+    std::ostringstream src;
+    src << "mean + " << o.sigma << " x rms";
+    a.isovalue = s.mean + o.sigma * s.rms, a.isoSource = src.str();
+  }
+  if (!(a.isovalue > s.min && a.isovalue <= s.max)) {
+    std::ostringstream msg;
+    msg << "no surface at isovalue " << a.isovalue << ": the values span [" << s.min << ", " << s.max << "]";
+    throw InputError(o.input, msg.str());
+  }
+  a.padded = padVolume(a.input.volume);
+  PipelineOptions po = o.pipeline;
+  po.progress = progress;
+  po.features.gridSpacing = std::min({a.input.volume.spacing().x, a.input.volume.spacing().y, a.input.volume.spacing().z});
+  po.features.cutoff.minVolume = o.minVolume;
+  // Molecular densities are rough at the isovalue: regularize at once rather than after a failure.
+  if (a.input.model && po.regularize < 0) po.regularize = PipelineOptions::kAutoRegularize;
+  a.result = analyzeSurface(a.padded, a.isovalue, po);
+  const SamplingReport& r = a.result.restricted.report;
+  if (!r.ok() && !o.common.quiet)
+    std::fprintf(stderr, "isocurate: WARNING: %s; features below are computed on a surface that is not what it "
+                         "must be (try a finer --spacing or a smoother density)\n", r.failure.c_str());
+  return a;
+}
+
+void printAnalysisHeader(std::FILE* out, const Analysis& a, const AnalysisOptions& o) {
+  const Vec3 sp = a.input.volume.spacing();
+  if (a.input.model)
+    std::fprintf(out, "%s: model, %zu atoms, %s density at %g A (blobbiness %g)\n", o.input.c_str(),
+                 a.input.model->atoms.size(), o.model.mode.c_str(), sp.x, o.model.density.blobbiness);
+  else
+    std::fprintf(out, "%s: map %d x %d x %d at %.4g A\n", o.input.c_str(), a.input.volume.dims[0],
+                 a.input.volume.dims[1], a.input.volume.dims[2], sp.x);
+  const SurfaceAnalysis& r = a.result;
+  const MeshTopology t = analyzeMesh(r.restricted.surface);
+  std::fprintf(out, "  isovalue   %.6g (%s)\n", a.isovalue, a.isoSource.c_str());
+  std::fprintf(out, "  surface    %zu components, genus %d, area %.1f A^2, volume %.1f A^3\n", t.components.size(),
+               t.totalGenus(), t.area, t.volume);
+  const SamplingReport& s = r.restricted.report;
+  std::fprintf(out, "  sampling   %zu samples (%d isosurface vertices, %d inserted in %d rounds%s): %s\n",
+               r.restricted.del.points.size(), s.isosurfaceVertices, s.insertedPoints, s.rounds,
+               r.regularized > 0 ? ", regularized" : "", s.ok() ? "closed 2-manifold, topology verified" : s.failure.c_str());
+}
+
+void printTopologyCheck(std::FILE* out, const FeatureSet& fs) {
+  const TopologyCheck& c = fs.check;
+  std::fprintf(out, "  topology   genus %d = tunnels %d + chamber-less %d + leftover %d; voids %d, enclosed cavities %d%s\n",
+               c.genus, c.tunnelTerm, c.chamberless, c.leftover, c.voidFeatures, c.enclosedCavities,
+               c.ok() ? "" : "  <-- MISMATCH");
+  if (!c.leftoverReason.empty()) std::fprintf(out, "             leftover: %s\n", c.leftoverReason.c_str());
+}
+
+}  // namespace isocurate::cli
