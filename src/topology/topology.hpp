@@ -1,0 +1,267 @@
+#pragma once
+// Stage "topology": the contour tree of a volume (paper §2.1), its simplification and branch
+// decomposition, the Betti numbers of the contour each arc carries (Pascucci & Cole-McLaughlin),
+// the topology spectrum (components, genus, voids, area, volume per isovalue: the contour
+// spectrum of Bajaj, Pascucci & Schikore) and topology-guided isovalue selection.
+//
+// Conventions (DESIGN.md §3), shared with the isosurface stage:
+//  - the function is the PL interpolant on the Freudenthal subdivision of the grid, padded with
+//    one layer below every sample (padVolume) so the outside is one region and every contour is
+//    a closed surface;
+//  - level sets are superlevel sets {f >= iso}: a sample equal to the isovalue is inside;
+//  - ties are broken by simulation of simplicity: vertices are ordered by (value, index).
+//    The contour at isovalue `iso` is therefore carried by the arcs with
+//    value(lower) < iso <= value(upper), and their number equals the number of components of
+//    the marching-tetrahedra surface at effectiveIsovalue(volume, iso), exactly.
+// "Up" means towards larger values. Lowering the isovalue grows the solid {f >= iso}.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "common/geometry.hpp"
+#include "common/progress.hpp"
+#include "volume/volume.hpp"
+
+namespace isocurate {
+
+// ---------------------------------------------------------------------------------------------
+// Contour tree
+
+enum class NodeKind : std::uint8_t {
+  Maximum,  // a contour is born (up-degree 0)
+  Minimum,  // a contour dies: a cavity of the solid closes (down-degree 0)
+  Join,     // contours merge as the isovalue decreases (up-degree >= 2, down-degree 1)
+  Split,    // a contour splits as the isovalue decreases (up-degree 1, down-degree >= 2)
+  Saddle,   // up-degree >= 2 and down-degree >= 2 (several events at one vertex)
+  Genus,    // up 1, down 1: the contour keeps its identity but its genus changes
+  Outside,  // the root: the padding outside the grid, below every sample
+};
+const char* nodeKindName(NodeKind kind);
+
+struct ContourTreeNode {
+  NodeKind kind = NodeKind::Maximum;
+  double value = 0;           // f at the vertex; for Outside the padding value (below the data)
+  std::int64_t vertex = -1;   // Volume::index of the vertex; -1 for Outside
+  std::array<int, 3> grid{};  // grid coordinates of the vertex (Outside: {-1,-1,-1})
+  Vec3 position{};            // world position of the vertex
+  int upDegree = 0, downDegree = 0;
+};
+
+struct ContourTreeArc {
+  int upper = -1, lower = -1;  // node ids; (value, vertex) of upper > that of lower
+  std::int64_t vertices = 0;   // grid samples strictly inside the arc (its regular vertices)
+  int euler = 2;               // Euler characteristic of the contour the arc carries
+  /// True when the contour bounds the part of the tree above it (the outer boundary of a solid
+  /// piece), false when it bounds a cavity below it (the side away from Outside).
+  bool enclosesUpper = true;
+  int genus() const { return (2 - euler) / 2; }
+};
+
+struct ContourTree {
+  std::array<int, 3> dims{0, 0, 0};  // of the (unpadded) volume
+  double minValue = 0, maxValue = 0;  // data range
+  /// Nodes by decreasing (value, vertex): node 0 is the global maximum, the last is Outside.
+  std::vector<ContourTreeNode> nodes;
+  /// Arcs sorted by (upper, lower). The tree has nodes.size() - 1 arcs.
+  std::vector<ContourTreeArc> arcs;
+  int outside = -1;  // id of the Outside node
+  /// Per sample (Volume::index): the arc whose interior holds it, or kNodeLabel | node id.
+  /// Empty when not requested. This is the augmented tree's segmentation.
+  std::vector<std::uint32_t> vertexLabel;
+  static constexpr std::uint32_t kNodeLabel = 0x80000000u;
+  /// Arcs incident to each node: adjacency[adjacencyStart[n] .. adjacencyStart[n + 1]).
+  std::vector<int> adjacencyStart, adjacency;
+
+  std::span<const int> arcsAt(int node) const {
+    return {adjacency.data() + adjacencyStart[node],
+            std::size_t(adjacencyStart[node + 1] - adjacencyStart[node])};
+  }
+  double upperValue(int arc) const { return nodes[arcs[arc].upper].value; }
+  double lowerValue(int arc) const { return nodes[arcs[arc].lower].value; }
+  /// The arc crosses the level set of `iso`: value(lower) < iso <= value(upper).
+  bool crosses(int arc, double iso) const {
+    return arcs[arc].lower == outside ? upperValue(arc) >= iso
+                                      : lowerValue(arc) < iso && iso <= upperValue(arc);
+  }
+  /// Arcs crossing the level set of `iso` (one per surface component), ascending.
+  std::vector<int> arcsCrossing(double iso) const;
+};
+
+/// Topology of the level set of `iso` read off the tree: contours = arcs crossing; solids =
+/// components of the part of the tree above iso (nodes above minus arcs entirely above); cavities
+/// = components below minus the one holding Outside; genus = Σ genus of the crossing arcs (exact
+/// when the tree has Genus nodes).
+struct LevelSetTopology {
+  int components = 0, solids = 0, voids = 0, genus = 0;
+};
+LevelSetTopology levelSetTopology(const ContourTree& tree, double iso);
+
+struct ContourTreeOptions {
+  /// Fill ContourTree::vertexLabel (4 bytes per sample). Needed by the spectrum, the selection's
+  /// arc seeds and `surface --arc`.
+  bool labelVertices = true;
+  /// Make every regular vertex at which the contour's genus changes a Genus node, so that each
+  /// arc carries a contour of one genus (Pascucci & Cole-McLaughlin's augmentation).
+  bool genusNodes = true;
+  ProgressFn progress;
+};
+
+/// The contour tree of the PL interpolant of `volume` (padded internally; the volume itself is
+/// not copied): join and split trees by sorting and union-find sweeps over the Freudenthal
+/// 14-neighbourhood, run concurrently, merged by Carr–Snoeyink–Axen, reduced to the critical
+/// nodes (plus Genus nodes), the padding collapsed into the Outside root. Deterministic.
+/// Peak memory about 30 bytes per sample. Throws std::invalid_argument for an empty volume, a
+/// non-finite sample, or more than 2^32 - 2 padded samples.
+ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& opt = {});
+
+// ---------------------------------------------------------------------------------------------
+// Simplification and branch decomposition (Carr, Snoeyink & van de Panne: leaf pruning)
+
+struct SimplificationOptions {
+  /// Prune leaf branches whose persistence |value(leaf) - value(saddle)| is below this.
+  double minPersistence = 0;
+  /// Then prune leaf branches that sweep fewer than this many Å³ (grid samples × voxel volume,
+  /// counting branches pruned into them).
+  double minVolume = 0;
+};
+
+/// A chain of arcs of the original tree between two nodes of the simplified tree.
+struct SimplifiedArc {
+  int upper = -1, lower = -1;  // original node ids
+  std::vector<int> chain;      // original arcs from upper to lower
+  std::int64_t vertices = 0;   // samples swept: the chain's interior and pruned branches on it
+};
+
+struct SimplifiedTree {
+  std::vector<int> nodes;  // original node ids kept, ascending
+  std::vector<SimplifiedArc> arcs;
+  /// For each original arc: the simplified arc whose chain holds it, or -1 when it was pruned.
+  std::vector<int> arcOf;
+  /// For each original arc: the simplified arc it ended up in (its own, or the one its pruned
+  /// branch hangs from).
+  std::vector<int> absorbedInto;
+  /// Simplified arcs crossing `iso` (those of the contours considered significant).
+  std::vector<int> arcsCrossing(const ContourTree& tree, double iso) const;
+};
+
+SimplifiedTree simplifyContourTree(const ContourTree& tree, double voxelVolume,
+                                   const SimplificationOptions& opt);
+
+struct Branch {
+  int extremum = -1;  // the leaf node (maximum or minimum) the branch starts from
+  int saddle = -1;    // the node where it attaches to its parent branch (Outside for the root)
+  double persistence = 0;  // |value(extremum) - value(saddle)|; data range for the root branch
+  int parent = -1;         // parent branch, -1 for the root branch
+  std::int64_t vertices = 0;  // samples swept by the branch (including its sub-branches)
+  std::vector<int> arcs;      // original arcs of the branch, from the extremum to the saddle
+};
+
+/// Persistence-ordered branch decomposition (Pascucci et al.): prune leaves in increasing
+/// persistence until one branch, from the global maximum to Outside, remains. Branches are
+/// returned by decreasing persistence; branch 0 is the root branch.
+std::vector<Branch> branchDecomposition(const ContourTree& tree);
+
+// ---------------------------------------------------------------------------------------------
+// Topology spectrum
+
+struct SpectrumRow {
+  double isovalue = 0;
+  int components = 0;  // surface components (contours) = arcs crossing
+  int solids = 0;      // components of the solid {f >= iso} (b0)
+  int genus = 0;       // total genus of the surface = b1 of the solid
+  int voids = 0;       // cavities of the solid (b2): bounded components of {f < iso}
+  double area = 0;     // surface area (Å²)
+  double volume = 0;   // volume of the solid {f >= iso} (Å³)
+  // The contour enclosing the largest volume (-1 / zeros when not computed or no surface).
+  int largestArc = -1;
+  int largestGenus = 0;
+  double largestArea = 0;
+  double largestVolume = 0;  // volume enclosed by that contour (Å³)
+};
+
+struct SpectrumOptions {
+  /// Also compute the largest-component columns (needs per-arc accumulators for every arc and
+  /// isovalue it crosses; see maxArcSlots).
+  bool largestComponent = true;
+  /// Refuse (std::invalid_argument) when the per-arc accumulators would exceed this many
+  /// (arc, isovalue) pairs (56 bytes each).
+  std::size_t maxArcSlots = std::size_t(1) << 23;
+  ProgressFn progress;
+};
+
+/// The spectrum at each of `isovalues` (any order; rows returned in the same order). Counts come
+/// from the tree; area and volume from one sweep over the tetrahedra, whose contributions are
+/// polynomials in the isovalue (quadratic for area, cubic for volume) attributed to the vertex
+/// at which they switch, so no surface is extracted. `tree` must be computeContourTree(volume)
+/// with vertex labels. Throws std::invalid_argument for an isovalue outside [min, max] of the data.
+std::vector<SpectrumRow> topologySpectrum(const Volume& volume, const ContourTree& tree,
+                                          std::span<const double> isovalues,
+                                          const SpectrumOptions& opt = {});
+
+/// `samples` isovalues evenly spaced in (min, max] of the data, descending.
+std::vector<double> spectrumSamples(const ContourTree& tree, int samples);
+/// The distinct values of the nodes of `tree` (or of the simplified tree's nodes) inside the
+/// data range, descending. At a critical value the row describes {f >= value}.
+std::vector<double> criticalIsovalues(const ContourTree& tree,
+                                      const SimplifiedTree* simplified = nullptr);
+
+// ---------------------------------------------------------------------------------------------
+// Isovalue selection
+
+struct SelectionConstraints {
+  std::optional<int> minComponents, maxComponents;  // significant surface components
+  std::optional<int> minGenus, maxGenus;            // total genus of the significant components
+  std::optional<int> minVoids, maxVoids;            // significant cavities
+  /// Points (world coordinates) that must lie inside the solid {f >= iso}.
+  std::vector<Vec3> containsPoints;
+  std::optional<double> isoMin, isoMax;  // restrict the isovalue
+};
+
+enum class SelectionObjective { WidestInterval, ClosestToValue };
+
+struct AdmissibleInterval {
+  double lower = 0, upper = 0;  // every isovalue in (lower, upper] has this topology
+  int components = 0, genus = 0, voids = 0;  // significant components, their genus, cavities
+  int allComponents = 0, allGenus = 0;       // counting every contour
+  std::vector<int> arcs;  // original arcs of the significant contours (at the chosen isovalue
+                          // for the chosen interval, at the interval's midpoint otherwise)
+};
+
+struct Selection {
+  std::vector<AdmissibleInterval> intervals;  // descending isovalue
+  int chosen = -1;             // index into intervals, -1 when none is admissible
+  double isovalue = 0;         // the recommended isovalue (inside the chosen interval)
+};
+
+/// Partitions the data range at the node values of `tree` into intervals of constant topology,
+/// counts components, genus and cavities (ignoring the branches pruned in `simplified`), keeps
+/// the maximal runs that satisfy `constraints` and picks one: the widest (recommending its
+/// midpoint) or the one closest to `target` (recommending the closest isovalue inside it).
+Selection selectIsovalue(const Volume& volume, const ContourTree& tree,
+                         const SimplifiedTree& simplified, const SelectionConstraints& constraints,
+                         SelectionObjective objective, double target = 0);
+
+/// The isovalue used as "the map's recommended level" when the map states none: mean + 3σ of
+/// the samples (clamped into the data range).
+double defaultRecommendedLevel(const Volume& volume);
+
+// ---------------------------------------------------------------------------------------------
+// Seeds (van Kreveld et al.): a grid edge crossed by the contour of one arc
+
+struct ArcSeed {
+  /// Grid coordinates of the edge's ends, f(above) >= iso > f(below). A coordinate of -1 or
+  /// dims[a] names the padding layer.
+  std::array<int, 3> above{}, below{};
+  Vec3 point{};  // where the marching-tetrahedra vertex lies (at effectiveIsovalue)
+};
+
+/// An edge of the Freudenthal grid crossed by the contour that `arc` carries at `iso`, found by
+/// a monotone walk from a vertex of the arc (the image of a monotone path stays on the arc until
+/// it crosses the level). Needs vertex labels. Throws std::invalid_argument when the arc does
+/// not cross iso, or when the arc has no interior vertex and both its nodes branch towards it.
+ArcSeed arcSeed(const Volume& volume, const ContourTree& tree, int arc, double iso);
+
+}  // namespace isocurate
