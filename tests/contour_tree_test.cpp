@@ -63,6 +63,21 @@ void expectWellFormed(const ContourTree& t, const Volume& v) {
       EXPECT_TRUE(p.value > n.value || (p.value == n.value && p.vertex > n.vertex));
     }
   }
+  // enclosesUpper: the contour bounds the side of the tree away from Outside (rooted by BFS).
+  {
+    std::vector<int> parentArc(t.nodes.size(), -2), queue{t.outside};
+    parentArc[t.outside] = -1;
+    for (std::size_t q = 0; q < queue.size(); ++q)
+      for (int a : t.arcsAt(queue[q])) {
+        const int y = t.arcs[a].upper == queue[q] ? t.arcs[a].lower : t.arcs[a].upper;
+        if (parentArc[y] != -2) continue;
+        parentArc[y] = a;
+        queue.push_back(y);
+      }
+    ASSERT_EQ(queue.size(), t.nodes.size());
+    for (std::size_t a = 0; a < t.arcs.size(); ++a)
+      EXPECT_EQ(t.arcs[a].enclosesUpper, parentArc[t.arcs[a].upper] == int(a));
+  }
   if (!t.vertexLabel.empty()) {
     std::vector<std::int64_t> count(t.arcs.size(), 0);
     for (std::size_t q = 0; q < v.size(); ++q) {
@@ -92,6 +107,11 @@ void expectMatchesOracle(const ContourTree& t, const Volume& padded, double iso)
   EXPECT_EQ(top.voids, ls.voids()) << "iso " << iso;
   EXPECT_EQ(top.genus, ls.genus()) << "iso " << iso;
   EXPECT_EQ(crossingEulers(t, iso), ls.euler) << "iso " << iso;
+  // Each solid component has one outer contour; every other contour bounds a cavity.
+  int outer = 0, cavity = 0;
+  for (int a : t.arcsCrossing(iso)) (t.arcs[a].enclosesUpper ? outer : cavity)++;
+  EXPECT_EQ(outer, ls.solids) << "iso " << iso;
+  EXPECT_EQ(cavity, ls.voids()) << "iso " << iso;
 }
 
 }  // namespace
@@ -221,6 +241,42 @@ TEST(ContourTree, RandomFieldsMatchBruteForceAtRandomIsovalues) {
     // Exactly at node values (the level includes the node).
     for (int q = 0; q < 10 && q < t.outside; ++q) expectMatchesOracle(t, padded, t.nodes[q].value);
   }
+}
+
+TEST(ContourTree, LargerFieldWithBumpsAndShells) {
+  // Big enough that the merge reaches nodes from the padding side too.
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(4.0, 32.0);
+  std::vector<Vec3> centres;
+  for (int q = 0; q < 12; ++q) centres.push_back({u(rng), u(rng), u(rng)});
+  const Volume v = sampled({37, 35, 36}, [&](Vec3 p) {
+    double f = 0;
+    for (std::size_t q = 0; q < centres.size(); ++q) f += (1 + 0.1 * q) * gauss(p, centres[q], 2.0);
+    const double r = norm(p - Vec3{18.2, 17.1, 17.9});
+    return f + 1.5 * std::exp(-std::pow(r - 9.0, 2) / 2.0);
+  });
+  const ContourTree t = computeContourTree(v);
+  expectWellFormed(t, v);
+  const Volume padded = paddedLikeTree(v);
+  for (double iso : {0.05, 0.2, 0.5, 0.8, 1.2}) expectMatchesOracle(t, padded, iso);
+}
+
+TEST(ContourTree, DominantBumpWithSmallSideBump) {
+  // One wide bump filling the box and a small one low on its flank: the arc of the wide bump is
+  // so long that the merge reaches the join from the padding side first (the Outside side of a
+  // node must then be carried through it).
+  const Volume v = sampled({41, 41, 41}, [](Vec3 p) {
+    return gauss(p, {20.3, 20.1, 19.8}, 12.0) + 0.3 * gauss(p, {6.2, 5.9, 6.1}, 1.5);
+  });
+  const ContourTree t = computeContourTree(v);
+  expectWellFormed(t, v);  // includes enclosesUpper against a BFS from Outside
+  EXPECT_EQ(t.nodes[0].kind, NodeKind::Maximum);
+  EXPECT_EQ(t.nodes[1].kind, NodeKind::Maximum);
+  // (The sampled join of the small bump is not clean: a handle and a tiny cavity appear and
+  // vanish below it, real features of the PL interpolant at this resolution.)
+  const Volume padded = paddedLikeTree(v);
+  for (int q = 0; q < t.outside; ++q) expectMatchesOracle(t, padded, t.nodes[q].value);
+  expectMatchesOracle(t, padded, 0.1);
 }
 
 TEST(ContourTree, PlateausFollowSimulationOfSimplicity) {

@@ -126,14 +126,65 @@ void radixSortHighWord(std::vector<std::uint64_t>& a) {
   if (src != a.data()) std::memcpy(a.data(), src, n * sizeof(std::uint64_t));
 }
 
-inline std::uint32_t findRoot(std::uint32_t* uf, std::uint32_t x) {
-  // Path halving.
-  while (uf[x] != x) {
-    const std::uint32_t p = uf[uf[x]];
-    uf[x] = p;
-    x = p;
+// Union-find with randomized linking (the root of higher pseudo-random priority wins) and path
+// halving: expected near-constant depth whatever the merge order. Linking the newest vertex as
+// root, the obvious choice for a sweep, builds long chains on noisy maps (4x slower measured).
+inline std::uint32_t linkPriority(std::uint32_t x) { return x * 2654435761u; }
+
+inline std::uint32_t findRoot(SweepSlot* s, std::uint32_t x) {
+  for (;;) {
+    const std::uint32_t p = s[x].uf;
+    if (p & kRoot) return x;
+    const std::uint32_t pp = s[p].uf;
+    if (pp & kRoot) return p;
+    s[x].uf = pp;
+    x = pp;
   }
-  return x;
+}
+
+// The sweep body shared by the join and split sweeps. Going through `order` (descending for the
+// join sweep), each vertex v merges the components of its already-swept neighbours; each such
+// component's extreme vertex (lowest so far for the join sweep) gets v as tree parent.
+// The neighbourhoods a few steps ahead in the order are prefetched: the sweep is bound by the
+// latency of these scattered loads (prefetching measured 1.3-2x faster).
+template <bool kDescending, class Extra>
+void sweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, std::uint32_t* parent,
+           std::uint8_t* degree, Extra&& extra) {
+  constexpr std::size_t kAhead = 12;
+  const std::uint32_t* order = ord.order.get();
+  const std::size_t n = g.n;
+  for (std::size_t step = 0; step < n; ++step) {
+    const std::size_t r = kDescending ? n - 1 - step : step;
+    if (step + kAhead < n) {
+      const std::size_t ra = kDescending ? r - kAhead : r + kAhead;
+      if (ra >= ord.numPad) {
+        const std::int64_t w = order[ra];
+        for (int q = 0; q < 14; ++q) __builtin_prefetch(&s[w + g.offset[q]]);
+      }
+    }
+    const std::uint32_t v = order[r];
+    s[v].uf = kRoot | v;
+    parent[v] = kNone;
+    std::uint32_t rv = v;  // root of v's component
+    unsigned count = 0, mask = 0;
+    forNeighbours(g, v, r < ord.numPad, [&](std::uint32_t u, int q) {
+      if (kDescending ? s[u].rank <= r : s[u].rank >= r) return;
+      mask |= 1u << q;
+      const std::uint32_t ru = findRoot(s, u);
+      if (ru == rv) return;
+      parent[s[ru].uf & ~kRoot] = v;
+      ++count;
+      if (linkPriority(ru) > linkPriority(rv)) {
+        s[rv].uf = ru;
+        rv = ru;
+      } else {
+        s[ru].uf = rv;
+      }
+      s[rv].uf = kRoot | v;  // the merged component's extreme vertex is now v
+    });
+    degree[v] = std::uint8_t(count);
+    extra(v, r, count, mask);
+  }
 }
 
 // Calls fn(neighbour, slot) for the in-grid Freudenthal neighbours of padded vertex v. Data
@@ -194,66 +245,86 @@ VertexOrder sortVertices(const PaddedGrid& g) {
   return out;
 }
 
-void joinSweep(const PaddedGrid& g, const VertexOrder& ord, std::uint32_t* uf,
-               std::uint32_t* parent, std::uint8_t* upDegree, std::int8_t* linkEuler) {
-  const std::uint32_t* order = ord.order.get();
+void initSweepSlots(const VertexOrder& ord, std::size_t n, SweepSlot* slots) {
   const std::uint32_t* rank = ord.rank.get();
-  const auto& table = linkEulerTable();
-  for (std::size_t r = g.n; r-- > 0;) {
-    const std::uint32_t v = order[r];
-    uf[v] = v;
-    parent[v] = kNone;
-    unsigned degree = 0, mask = 0;
-    forNeighbours(g, v, r < ord.numPad, [&](std::uint32_t u, int s) {
-      if (rank[u] <= r) return;
-      mask |= 1u << s;
-      const std::uint32_t ru = findRoot(uf, u);
-      if (ru != v) {  // ru is the lowest vertex of a component not yet joined to v
-        parent[ru] = v;
-        uf[ru] = v;
-        ++degree;
-      }
-    });
-    upDegree[v] = std::uint8_t(degree);
-    if (linkEuler) linkEuler[v] = table[mask];
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
+    for (std::size_t v = range.begin(); v != range.end(); ++v) slots[v].rank = rank[v];
+  });
 }
 
-void splitSweep(const PaddedGrid& g, const VertexOrder& ord, std::uint32_t* uf,
-                std::uint32_t* parent, std::uint8_t* downDegree) {
-  const std::uint32_t* order = ord.order.get();
-  const std::uint32_t* rank = ord.rank.get();
-  for (std::size_t r = 0; r < g.n; ++r) {
-    const std::uint32_t v = order[r];
-    uf[v] = v;
-    parent[v] = kNone;
-    unsigned degree = 0;
-    forNeighbours(g, v, r < ord.numPad, [&](std::uint32_t u, int) {
-      if (rank[u] >= r) return;
-      const std::uint32_t ru = findRoot(uf, u);
-      if (ru != v) {
-        parent[ru] = v;
-        uf[ru] = v;
-        ++degree;
-      }
-    });
-    downDegree[v] = std::uint8_t(degree);
-  }
+void joinSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots,
+               std::uint32_t* parent, std::uint8_t* upDegree, std::int8_t* linkEuler,
+               std::vector<std::uint32_t>* candidates) {
+  const auto& table = linkEulerTable();
+  sweep<true>(g, ord, slots, parent, upDegree,
+              [&](std::uint32_t v, std::size_t r, unsigned count, unsigned mask) {
+                if (!linkEuler) return;
+                const std::int8_t chi = table[mask];
+                linkEuler[v] = chi;
+                if (candidates && r >= ord.numPad && (count != 1 || chi != 1))
+                  candidates->push_back(v);
+              });
+}
+
+void splitSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots,
+                std::uint32_t* parent, std::uint8_t* downDegree,
+                std::vector<std::uint32_t>* candidates) {
+  sweep<false>(g, ord, slots, parent, downDegree,
+               [&](std::uint32_t v, std::size_t r, unsigned count, unsigned) {
+                 if (candidates && r >= ord.numPad && count != 1) candidates->push_back(v);
+               });
 }
 
 namespace {
 
+// Per-vertex state of the merge, packed so that one cache line serves every test on a vertex.
+struct MergeInfo {
+  std::uint8_t up, down;  // remaining join-tree children, split-tree children
+  std::uint8_t flags;
+  std::int8_t linkEuler;
+};
+constexpr std::uint8_t kGone = 1, kNode = 2, kPad = 4;
+
+struct RawArc {
+  std::uint32_t start = kNone, end = kNone;  // padded vertices: where opened, where it ends
+  std::int64_t vertices = 0;
+  int chi = 0;  // χ of the contour at the arc's frontier (it changes at regular vertices by δ)
+  int top = 0;  // χ just below the upper end: the arc's Euler characteristic
+  bool upward = false;          // opened at its lower end
+  bool outsideAtStart = false;  // the part of the tree peeled before the start holds Outside
+};
+
+struct NodeSums {
+  int top = 0, bottom = 0;  // Σ χ of the attached arcs below / above the node, at the node
+  bool outside = false;     // an attached arc brought Outside
+};
+
+inline int delta(std::int8_t linkEuler) { return 2 * (1 - linkEuler); }
+
 // Carr–Snoeyink–Axen merge of the augmented join and split trees: repeatedly remove a leaf of
 // the contour tree (an upper leaf: no join-tree children and one split-tree child; or the
-// mirror), emitting its arc. Deleted vertices are skipped lazily, union-find style, when a
-// parent pointer is followed, which splices them out of the other tree. Output: next[v] = the
-// contour-tree neighbour v was attached to when removed (kNone for the last vertex).
-void mergeTrees(std::size_t n, std::uint32_t* jParent, std::uint32_t* sParent,
-                std::uint8_t* upDeg, std::uint8_t* downDeg, std::uint32_t* next) {
-  std::vector<std::uint8_t> gone(n, 0);
+// mirror) and emit its edge. Deleted vertices are skipped lazily, union-find style, when a parent
+// pointer is followed, which splices them out of the other tree. Leaves wait in a FIFO whose
+// upcoming entries are prefetched (the merge is bound by the latency of scattered loads).
+//
+// The minimal tree is built on the fly. A vertex's contour-tree degrees are its join-tree
+// up-degree and split-tree down-degree, known before the merge, so nodes are known; a regular
+// vertex is removed as a leaf after exactly one neighbour was attached to it, so it continues
+// that neighbour's arc, and a node opens a new arc once all its other arcs have reached it.
+// Removal order is thus a leaf peeling of the tree, the order in which the Euler
+// characteristics of the contours follow from the node equations (Pascucci & Cole-McLaughlin):
+// passing a vertex v downwards adds its upper star to the superlevel set K, changing χ(K) by
+// 1 - χ(upper link); χ(∂K) = 2χ(K) for a compact 3-manifold K, so at a node
+//   Σ χ(contours just below) = Σ χ(contours just above) + δ(v),  δ(v) = 2 (1 - χ(UL(v))).
+// The padding is one Outside node whose only arc carries the sphere around the whole box
+// (χ = 2), so its boundary links (not spheres) never enter.
+std::vector<RawArc> mergeTrees(std::size_t n, std::uint32_t* jParent, std::uint32_t* sParent,
+                               MergeInfo* info, SweepSlot* slot, SweepSlot* label,
+                               std::vector<NodeSums>& sums, std::uint32_t& last) {
+  // slot[v].rank: rank; slot[v].uf: the open arc of a regular vertex, the node id of a node.
   auto skip = [&](std::uint32_t* parent, std::uint32_t x) {
     std::uint32_t r = x;
-    while (r != kNone && gone[r]) r = parent[r];
+    while (r != kNone && (info[r].flags & kGone)) r = parent[r];
     while (x != r) {
       const std::uint32_t p = parent[x];
       parent[x] = r;
@@ -261,35 +332,97 @@ void mergeTrees(std::size_t n, std::uint32_t* jParent, std::uint32_t* sParent,
     }
     return r;
   };
-  auto isLeaf = [&](std::uint32_t v) {
-    return (upDeg[v] == 0 && downDeg[v] == 1) || (downDeg[v] == 0 && upDeg[v] == 1);
+  auto isLeaf = [&](const MergeInfo& m) {
+    return (m.up == 0 && m.down == 1) || (m.down == 0 && m.up == 1);
   };
-  std::vector<std::uint32_t> stack;
+  std::vector<std::uint32_t> queue;
   for (std::size_t v = 0; v < n; ++v)
-    if (isLeaf(std::uint32_t(v))) stack.push_back(std::uint32_t(v));
-  std::size_t remaining = n;
+    if (isLeaf(info[v])) queue.push_back(std::uint32_t(v));
+  std::vector<RawArc> arcs;
+  std::size_t head = 0, remaining = n;
   while (remaining > 1) {
-    if (stack.empty()) throw std::logic_error("contour tree merge: no leaf left");
-    const std::uint32_t v = stack.back();
-    stack.pop_back();
-    if (gone[v] || !isLeaf(v)) continue;
+    if (head == queue.size()) throw std::logic_error("contour tree merge: no leaf left");
+    if (head + 8 < queue.size()) {
+      const std::uint32_t a = queue[head + 8];
+      __builtin_prefetch(&info[a]);
+      __builtin_prefetch(&jParent[a]);
+      __builtin_prefetch(&sParent[a]);
+      __builtin_prefetch(&slot[a]);
+    }
+    if (head > (std::size_t(1) << 20) && head * 2 > queue.size()) {
+      queue.erase(queue.begin(), queue.begin() + std::ptrdiff_t(head));
+      head = 0;
+    }
+    const std::uint32_t v = queue[head++];
+    MergeInfo& mv = info[v];
+    if ((mv.flags & kGone) || !isLeaf(mv)) continue;
     std::uint32_t w;
-    if (upDeg[v] == 0) {  // upper leaf: its arc goes down the join tree
+    if (mv.up == 0) {  // upper leaf: its edge goes down the join tree
       w = skip(jParent, jParent[v]);
       if (w == kNone) throw std::logic_error("contour tree merge: upper leaf without parent");
-      --upDeg[w];
+      --info[w].up;
     } else {  // lower leaf: up the split tree
       w = skip(sParent, sParent[v]);
       if (w == kNone) throw std::logic_error("contour tree merge: lower leaf without parent");
-      --downDeg[w];
+      --info[w].down;
     }
-    next[v] = w;
-    gone[v] = 1;
+    mv.flags |= kGone;
     --remaining;
-    if (isLeaf(w)) stack.push_back(w);
+    MergeInfo& mw = info[w];
+    if (isLeaf(mw)) queue.push_back(w);
+
+    // The edge (v, w) of the augmented tree: which arc it belongs to.
+    std::uint32_t a;
+    if (mv.flags & kPad) {
+      if (mw.flags & kPad) continue;  // inside the padding
+      a = std::uint32_t(arcs.size());  // the one edge from the padding into the data
+      RawArc& arc = arcs.emplace_back();
+      arc.start = v;
+      arc.upward = true;
+      arc.chi = 2;
+      arc.outsideAtStart = true;
+    } else if (mv.flags & kNode) {
+      const NodeSums& ns = sums[slot[v].uf];
+      a = std::uint32_t(arcs.size());
+      RawArc& arc = arcs.emplace_back();
+      arc.start = v;
+      arc.upward = slot[w].rank > slot[v].rank;
+      arc.outsideAtStart = ns.outside;
+      if (arc.upward) {
+        arc.chi = ns.top - delta(mv.linkEuler) - ns.bottom;
+      } else {
+        arc.chi = ns.bottom + delta(mv.linkEuler) - ns.top;
+        arc.top = arc.chi;
+      }
+    } else {
+      a = slot[v].uf;
+      RawArc& arc = arcs[a];
+      label[v].uf = a;
+      ++arc.vertices;
+      arc.chi += arc.upward ? -delta(mv.linkEuler) : delta(mv.linkEuler);
+    }
+    RawArc& arc = arcs[a];
+    arc.end = w;
+    if (mw.flags & kNode) {
+      NodeSums& ns = sums[slot[w].uf];
+      if (arc.upward) {
+        ns.top += arc.chi;
+        arc.top = arc.chi;
+      } else {
+        ns.bottom += arc.chi;
+      }
+      ns.outside |= arc.outsideAtStart;
+    } else if (mw.flags & kPad) {
+      if (arc.chi != 2)
+        throw std::logic_error("contour tree: the contour around the box is not a sphere");
+    } else {
+      slot[w].uf = a;
+    }
   }
-  for (std::size_t v = 0; v < n; ++v)
-    if (!gone[v]) next[v] = kNone;
+  last = kNone;
+  for (std::size_t v = 0; v < n && last == kNone; ++v)
+    if (!(info[v].flags & kGone)) last = std::uint32_t(v);
+  return arcs;
 }
 
 NodeKind kindOf(int up, int down) {
@@ -317,58 +450,6 @@ void buildAdjacency(ContourTree& t) {
   }
 }
 
-// Euler characteristic of the contour of every arc. Passing a vertex v downwards adds its upper
-// star to the superlevel set K, so χ(K) changes by 1 - χ(upper link of v); the level set is ∂K of
-// a compact 3-manifold, χ(∂K) = 2 χ(K), so χ of the level set changes by δ(v) = 2(1 - χ(UL)).
-// At a node, Σ χ(contours just below) = Σ χ(contours just above) + δ(node). Rooting the tree at
-// Outside, each arc's value follows from its child side alone (leaves first), so the padding,
-// whose links are not spheres, never enters.
-void computeArcEuler(ContourTree& t, const std::vector<int>& nodeDelta,
-                     const std::vector<int>& arcDelta) {
-  const int nn = int(t.nodes.size());
-  std::vector<int> parentArc(nn, -1), orderBfs;
-  orderBfs.reserve(nn);
-  std::vector<char> seen(nn, 0);
-  orderBfs.push_back(t.outside);
-  seen[t.outside] = 1;
-  for (std::size_t q = 0; q < orderBfs.size(); ++q) {
-    const int x = orderBfs[q];
-    for (int a : t.arcsAt(x)) {
-      const int y = t.arcs[a].upper == x ? t.arcs[a].lower : t.arcs[a].upper;
-      if (seen[y]) continue;
-      seen[y] = 1;
-      parentArc[y] = a;
-      orderBfs.push_back(y);
-    }
-  }
-  if (int(orderBfs.size()) != nn) throw std::logic_error("contour tree is not connected");
-  std::vector<int> top(t.arcs.size(), 0), bottom(t.arcs.size(), 0);
-  for (int q = nn - 1; q >= 1; --q) {
-    const int x = orderBfs[q];
-    const int p = parentArc[x];
-    int sumTop = 0, sumBottom = 0;  // over the child arcs below / above x
-    for (int a : t.arcsAt(x)) {
-      if (a == p) continue;
-      if (t.arcs[a].upper == x) sumTop += top[a];
-      else sumBottom += bottom[a];
-    }
-    if (t.arcs[p].upper == x) {
-      top[p] = sumBottom + nodeDelta[x] - sumTop;
-      bottom[p] = top[p] + arcDelta[p];
-    } else {
-      bottom[p] = sumTop - nodeDelta[x] - sumBottom;
-      top[p] = bottom[p] - arcDelta[p];
-    }
-    t.arcs[p].enclosesUpper = t.arcs[p].upper == x;
-  }
-  for (std::size_t a = 0; a < t.arcs.size(); ++a) {
-    t.arcs[a].euler = top[a];
-    if (top[a] > 2 || (top[a] & 1) || bottom[a] > 2 || (bottom[a] & 1))
-      throw std::logic_error("contour tree: arc " + std::to_string(a) +
-                             " has an impossible Euler characteristic " + std::to_string(top[a]));
-  }
-}
-
 }  // namespace
 }  // namespace detail
 
@@ -382,155 +463,180 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
     throw std::invalid_argument("contour tree: the volume has " + std::to_string(stats.nonFinite) +
                                 " NaN or infinite samples");
   const double padded = double(volume.dims[0] + 2) * (volume.dims[1] + 2) * (volume.dims[2] + 2);
-  if (padded > double(kNone) - 1)
-    throw std::invalid_argument("contour tree: the volume has too many samples (more than 2^32 padded)");
+  if (padded > double(kMaxSweepVertices))
+    throw std::invalid_argument("contour tree: the volume has too many samples (more than 2^31 padded)");
 
   const PaddedGrid g(volume, defaultPadValue(stats.min, stats.max));
   const std::size_t n = g.n;
   report(opt.progress, "contour tree", 0.0);
 
   VertexOrder ord = sortVertices(g);
+  auto slotsJ = std::make_unique_for_overwrite<SweepSlot[]>(n);
+  auto slotsS = std::make_unique_for_overwrite<SweepSlot[]>(n);
+  initSweepSlots(ord, n, slotsJ.get());
+  initSweepSlots(ord, n, slotsS.get());
+  ord.rank.reset();
   report(opt.progress, "contour tree", 0.2);
 
   auto jParent = std::make_unique_for_overwrite<std::uint32_t[]>(n);
   auto sParent = std::make_unique_for_overwrite<std::uint32_t[]>(n);
-  auto ufJ = std::make_unique_for_overwrite<std::uint32_t[]>(n);
-  auto ufS = std::make_unique_for_overwrite<std::uint32_t[]>(n);
-  auto upDeg = std::make_unique_for_overwrite<std::uint8_t[]>(n);
-  auto downDeg = std::make_unique_for_overwrite<std::uint8_t[]>(n);
-  auto linkEuler = std::make_unique_for_overwrite<std::int8_t[]>(n);
-  // The two sweeps are independent: one per core.
-  tbb::parallel_invoke(
-      [&] { joinSweep(g, ord, ufJ.get(), jParent.get(), upDeg.get(), linkEuler.get()); },
-      [&] { splitSweep(g, ord, ufS.get(), sParent.get(), downDeg.get()); });
+  auto info = std::make_unique_for_overwrite<MergeInfo[]>(n);
+  std::vector<std::uint32_t> joinCritical, splitCritical;
+  {
+    auto upDeg = std::make_unique_for_overwrite<std::uint8_t[]>(n);
+    auto downDeg = std::make_unique_for_overwrite<std::uint8_t[]>(n);
+    auto linkEuler = std::make_unique_for_overwrite<std::int8_t[]>(n);
+    // The two sweeps are independent: one per core. Each lists the data vertices that may be
+    // nodes, in its sweep order.
+    tbb::parallel_invoke(
+        [&] {
+          joinSweep(g, ord, slotsJ.get(), jParent.get(), upDeg.get(), linkEuler.get(),
+                    &joinCritical);
+        },
+        [&] { splitSweep(g, ord, slotsS.get(), sParent.get(), downDeg.get(), &splitCritical); });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
+      for (std::size_t v = range.begin(); v != range.end(); ++v)
+        info[v] = {upDeg[v], downDeg[v], std::uint8_t(slotsJ[v].rank < ord.numPad ? kPad : 0),
+                   linkEuler[v]};
+    });
+  }
   ord.order.reset();
-  const std::uint32_t* rank = ord.rank.get();
   report(opt.progress, "contour tree", 0.6);
+  auto rank = [&](std::uint32_t v) { return slotsJ[v].rank; };
 
-  std::uint32_t* next = ufJ.get();  // reuse: the sweeps' scratch is free
-  mergeTrees(n, jParent.get(), sParent.get(), upDeg.get(), downDeg.get(), next);
+  // Nodes, by decreasing rank: the vertices critical in the join or split tree (contour-tree
+  // up-degree = join-tree up-degree, down-degree = split-tree down-degree) and, optionally,
+  // regular vertices where the contour's genus changes (δ ≠ 0). Both lists are sorted already.
+  std::vector<std::uint32_t> nodeVertices;
+  {
+    nodeVertices.reserve(joinCritical.size() + splitCritical.size());
+    std::size_t a = 0, b = splitCritical.size();
+    auto isNode = [&](std::uint32_t v) {
+      const MergeInfo& m = info[v];
+      return m.up != 1 || m.down != 1 || (opt.genusNodes && m.linkEuler != 1);
+    };
+    while (a < joinCritical.size() || b > 0) {
+      std::uint32_t v;
+      if (b == 0 || (a < joinCritical.size() && rank(joinCritical[a]) > rank(splitCritical[b - 1])))
+        v = joinCritical[a++];
+      else
+        v = splitCritical[--b];
+      if (!nodeVertices.empty() && nodeVertices.back() == v) continue;
+      if (isNode(v)) nodeVertices.push_back(v);
+    }
+    std::vector<std::uint32_t>().swap(joinCritical);
+    std::vector<std::uint32_t>().swap(splitCritical);
+  }
+  for (std::uint32_t v : nodeVertices) info[v].flags |= kNode;
+
+  // slotsJ.uf: the node id of each node (the open arc of other vertices during the merge);
+  // slotsS.uf: the arc of each regular vertex.
+  for (std::size_t q = 0; q < nodeVertices.size(); ++q) slotsJ[nodeVertices[q]].uf = std::uint32_t(q);
+  std::vector<NodeSums> sums(nodeVertices.size());
+  std::uint32_t last = kNone;
+  std::vector<RawArc> raw = mergeTrees(n, jParent.get(), sParent.get(), info.get(), slotsJ.get(),
+                                       slotsS.get(), sums, last);
+  jParent.reset();
   sParent.reset();
+  // Check the equation left over at the last vertex (Σ of every δ), and if the last vertex is
+  // regular, join the two arcs that met there.
+  std::vector<std::uint32_t> alias(raw.size());
+  std::iota(alias.begin(), alias.end(), 0u);
+  if (last != kNone && (info[last].flags & kNode)) {
+    const NodeSums& ns = sums[slotsJ[last].uf];
+    if (ns.top != ns.bottom + delta(info[last].linkEuler))
+      throw std::logic_error("contour tree: Euler characteristics do not balance at the last node");
+  } else if (last != kNone && !(info[last].flags & kPad)) {
+    int found[2] = {-1, -1}, m = 0;
+    for (std::size_t a = 0; a < raw.size(); ++a)
+      if (raw[a].end == last && m < 2) found[m++] = int(a);
+    if (m != 2) throw std::logic_error("contour tree: regular last vertex without two arcs");
+    if (raw[found[0]].upward) std::swap(found[0], found[1]);  // found[0] comes from above
+    RawArc& keep = raw[found[0]];
+    RawArc& drop = raw[found[1]];
+    if (keep.upward || !drop.upward || drop.chi != keep.chi + delta(info[last].linkEuler) ||
+        keep.outsideAtStart == drop.outsideAtStart)
+      throw std::logic_error("contour tree: the two arcs meeting at the last vertex disagree");
+    keep.end = drop.start;
+    keep.vertices += drop.vertices + 1;
+    slotsS[last].uf = std::uint32_t(found[0]);
+    alias[found[1]] = std::uint32_t(found[0]);
+    drop.vertices = -1;  // dropped
+  }
   report(opt.progress, "contour tree", 0.8);
 
-  // Degrees in the augmented contour tree, and for regular vertices the neighbour above.
-  std::uint8_t* up = upDeg.get();
-  std::uint8_t* down = downDeg.get();
-  std::uint32_t* above = ufS.get();
-  std::memset(up, 0, n);
-  std::memset(down, 0, n);
-  for (std::size_t v = 0; v < n; ++v) {
-    const std::uint32_t w = next[v];
-    if (w == kNone) continue;
-    if (rank[w] > rank[v]) {
-      ++up[v];
-      ++down[w];
-      above[v] = w;
-    } else {
-      ++down[v];
-      ++up[w];
-      above[w] = std::uint32_t(v);
-    }
-  }
-
-  // Nodes: critical vertices of the data, and (optionally) regular vertices where the genus of
-  // the contour changes (δ ≠ 0). The padding collapses into one Outside node.
-  std::uint32_t* nodeOf = jParent.get();  // reuse
-  std::vector<std::uint32_t> nodeVertices;
-  for (int k = 1; k < g.nz - 1; ++k)
-    for (int j = 1; j < g.ny - 1; ++j)
-      for (int i = 1; i < g.nx - 1; ++i) {
-        const std::uint32_t v = std::uint32_t(g.index(i, j, k));
-        const bool regular = up[v] == 1 && down[v] == 1;
-        if (!regular || (opt.genusNodes && linkEuler[v] != 1)) nodeVertices.push_back(v);
-      }
-  std::sort(nodeVertices.begin(), nodeVertices.end(),
-            [&](std::uint32_t a, std::uint32_t b) { return rank[a] > rank[b]; });
   ContourTree t;
   t.dims = volume.dims;
   t.minValue = stats.min;
   t.maxValue = stats.max;
   t.outside = int(nodeVertices.size());
-  tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) { nodeOf[v] = kNone; });
-  for (int k = 0; k < g.nz; ++k)
-    for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i)
-        if (g.isPad(i, j, k)) nodeOf[g.index(i, j, k)] = std::uint32_t(t.outside);
-  for (std::size_t q = 0; q < nodeVertices.size(); ++q) nodeOf[nodeVertices[q]] = std::uint32_t(q);
-
-  // Arcs: walk up from each node along chains of regular vertices. Every arc is found once,
-  // from its lowest augmented edge; the one edge from the data into the padding gives the arc to
-  // Outside, and edges inside the padding are dropped.
-  if (opt.labelVertices) t.vertexLabel.resize(volume.size());
-  struct RawArc {
-    std::uint32_t upper, lower;
-    std::int64_t vertices;
-    int delta;
+  auto nodeId = [&](std::uint32_t v) {
+    return (info[v].flags & kPad) ? std::uint32_t(t.outside) : slotsJ[v].uf;
   };
-  std::vector<RawArc> raw;
-  auto dataIndex = [&](std::uint32_t v) {
-    const auto c = g.coords(v);
-    return volume.index(c[0] - 1, c[1] - 1, c[2] - 1);
-  };
-  for (std::size_t v = 0; v < n; ++v) {
-    const std::uint32_t w = next[v];
-    if (w == kNone) continue;
-    const bool vLow = rank[v] < rank[w];
-    const std::uint32_t lo = vLow ? std::uint32_t(v) : w, hi = vLow ? w : std::uint32_t(v);
-    if (nodeOf[lo] == kNone || nodeOf[hi] == std::uint32_t(t.outside)) continue;
-    const std::uint32_t id = std::uint32_t(raw.size());
-    std::uint32_t x = hi;
-    std::int64_t count = 0;
-    int delta = 0;
-    while (nodeOf[x] == kNone) {
-      if (opt.labelVertices) t.vertexLabel[dataIndex(x)] = id;
-      delta += 2 * (1 - linkEuler[x]);
-      ++count;
-      x = above[x];
-    }
-    raw.push_back({nodeOf[x], nodeOf[lo], count, delta});
+  // Arcs by (upper, lower): counting sort by upper node, then each node's few down-arcs.
+  const std::size_t numNodes = nodeVertices.size() + 1;
+  std::vector<std::uint32_t> start(numNodes + 1, 0);
+  std::size_t kept = 0;
+  for (const RawArc& r : raw) {
+    if (r.vertices < 0) continue;
+    ++start[std::min(nodeId(r.start), nodeId(r.end)) + 1];
+    ++kept;
   }
-  if (raw.size() != nodeVertices.size())
-    throw std::logic_error("contour tree: " + std::to_string(raw.size()) + " arcs for " +
-                           std::to_string(nodeVertices.size() + 1) + " nodes");
+  if (kept != nodeVertices.size())
+    throw std::logic_error("contour tree: " + std::to_string(kept) + " arcs for " +
+                           std::to_string(numNodes) + " nodes");
+  for (std::size_t q = 0; q < numNodes; ++q) start[q + 1] += start[q];
+  std::vector<std::uint32_t> sorted(kept), newId(raw.size());
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t a = 0; a < raw.size(); ++a)
+      if (raw[a].vertices >= 0)
+        sorted[fill[std::min(nodeId(raw[a].start), nodeId(raw[a].end))]++] = std::uint32_t(a);
+  }
+  auto lowerOf = [&](std::uint32_t a) { return std::max(nodeId(raw[a].start), nodeId(raw[a].end)); };
+  for (std::size_t q = 0; q + 1 < start.size(); ++q)
+    std::sort(sorted.begin() + start[q], sorted.begin() + start[q + 1],
+              [&](std::uint32_t x, std::uint32_t y) { return lowerOf(x) < lowerOf(y); });
+  t.arcs.resize(kept);
+  for (std::size_t q = 0; q < kept; ++q) {
+    const RawArc& r = raw[sorted[q]];
+    newId[sorted[q]] = std::uint32_t(q);
+    ContourTreeArc& arc = t.arcs[q];
+    const std::uint32_t s0 = nodeId(r.start), s1 = nodeId(r.end);
+    arc.upper = int(std::min(s0, s1));
+    arc.lower = int(std::max(s0, s1));
+    arc.vertices = r.vertices;
+    arc.euler = r.top;
+    // The contour encloses the side of the tree that does not hold Outside.
+    arc.enclosesUpper = r.outsideAtStart ? r.upward : !r.upward;
+    if (arc.euler > 2 || (arc.euler & 1))
+      throw std::logic_error("contour tree: arc " + std::to_string(q) +
+                             " has an impossible Euler characteristic " + std::to_string(arc.euler));
+  }
+  for (std::size_t a = 0; a < raw.size(); ++a) newId[a] = newId[alias[a]];
   report(opt.progress, "contour tree", 0.9);
 
-  std::vector<std::uint32_t> perm(raw.size()), newId(raw.size());
-  std::iota(perm.begin(), perm.end(), 0u);
-  std::sort(perm.begin(), perm.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return raw[a].upper != raw[b].upper ? raw[a].upper < raw[b].upper : raw[a].lower < raw[b].lower;
-  });
-  t.arcs.resize(raw.size());
-  std::vector<int> arcDelta(raw.size());
-  for (std::size_t q = 0; q < perm.size(); ++q) {
-    const RawArc& r = raw[perm[q]];
-    newId[perm[q]] = std::uint32_t(q);
-    t.arcs[q].upper = int(r.upper);
-    t.arcs[q].lower = int(r.lower);
-    t.arcs[q].vertices = r.vertices;
-    arcDelta[q] = r.delta;
-  }
-  if (opt.labelVertices)
+  if (opt.labelVertices) {
+    t.vertexLabel.resize(volume.size());
     tbb::parallel_for(0, volume.dims[2], [&](int k) {
       for (int j = 0; j < volume.dims[1]; ++j)
         for (int i = 0; i < volume.dims[0]; ++i) {
-          const std::size_t q = volume.index(i, j, k);
-          const std::uint32_t node = nodeOf[g.fromVolume(i, j, k)];
-          t.vertexLabel[q] =
-              node == kNone ? newId[t.vertexLabel[q]] : (ContourTree::kNodeLabel | node);
+          const std::uint32_t v = std::uint32_t(g.fromVolume(i, j, k));
+          t.vertexLabel[volume.index(i, j, k)] =
+              (info[v].flags & kNode) ? (ContourTree::kNodeLabel | slotsJ[v].uf)
+                                      : newId[slotsS[v].uf];
         }
     });
+  }
 
-  t.nodes.resize(nodeVertices.size() + 1);
-  std::vector<int> nodeDelta(t.nodes.size(), 0);
+  t.nodes.resize(numNodes);
   for (std::size_t q = 0; q < nodeVertices.size(); ++q) {
-    const std::uint32_t v = nodeVertices[q];
-    const auto c = g.coords(v);
+    const auto c = g.coords(nodeVertices[q]);
     ContourTreeNode& node = t.nodes[q];
     node.grid = {c[0] - 1, c[1] - 1, c[2] - 1};
     node.vertex = std::int64_t(volume.index(node.grid[0], node.grid[1], node.grid[2]));
     node.value = volume.values[node.vertex];
     node.position = volume.position(node.grid[0], node.grid[1], node.grid[2]);
-    nodeDelta[q] = 2 * (1 - linkEuler[v]);
   }
   ContourTreeNode& root = t.nodes[t.outside];
   root.kind = NodeKind::Outside;
@@ -538,14 +644,13 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   root.vertex = -1;
   root.grid = {-1, -1, -1};
   root.position = volume.position(-1, -1, -1);
-  for (const auto& a : t.arcs) {
-    ++t.nodes[a.upper].downDegree;
-    ++t.nodes[a.lower].upDegree;
+  for (const auto& arc : t.arcs) {
+    ++t.nodes[arc.upper].downDegree;
+    ++t.nodes[arc.lower].upDegree;
   }
   for (int q = 0; q < t.outside; ++q)
     t.nodes[q].kind = kindOf(t.nodes[q].upDegree, t.nodes[q].downDegree);
   buildAdjacency(t);
-  computeArcEuler(t, nodeDelta, arcDelta);
   report(opt.progress, "contour tree", 1.0);
   return t;
 }

@@ -19,18 +19,35 @@ struct VertexOrder {
 };
 VertexOrder sortVertices(const PaddedGrid& grid);
 
+/// Per-vertex state of a sweep, interleaved so that the rank test and the union-find step on a
+/// neighbour touch one cache line. `uf` holds the parent of a non-root, or kRoot | (the lowest
+/// vertex of the component, for the join sweep; the highest for the split sweep) at a root.
+struct SweepSlot {
+  std::uint32_t rank, uf;
+};
+inline constexpr std::uint32_t kRoot = 0x80000000u;
+/// Largest padded grid the sweeps handle (31-bit vertex ids).
+inline constexpr std::size_t kMaxSweepVertices = std::size_t(kRoot) - 2;
+
+/// Fills slots[v].rank from the order (the union-find part is set by the sweep).
+void initSweepSlots(const VertexOrder& order, std::size_t n, SweepSlot* slots);
+
 /// Join tree by a sweep from the top: for each vertex, the union-find roots of its upper
-/// neighbours are the lowest vertices of the superlevel components it joins (a component's
-/// root is always its most recent vertex). parent[v] = the vertex below v in the augmented join
-/// tree (kNone for the global minimum); upDegree[v] = number of components joined at v.
-/// linkEuler (optional) receives χ of each vertex's upper link (its 14-bit upper-neighbour mask
-/// is known here at no extra cost). `uf` is scratch.
-void joinSweep(const PaddedGrid& grid, const VertexOrder& order, std::uint32_t* uf,
-               std::uint32_t* parent, std::uint8_t* upDegree, std::int8_t* linkEuler);
+/// neighbours name the superlevel components it joins, each of which records its lowest vertex.
+/// parent[v] = the vertex below v in the augmented join tree (kNone for the global minimum);
+/// upDegree[v] = number of components joined at v. linkEuler (optional) receives χ of each
+/// vertex's upper link (its 14-bit upper-neighbour mask is known here at no extra cost).
+/// `candidates` (optional, needs linkEuler) receives, in sweep order, the data vertices with
+/// up-degree != 1 or upper-link χ != 1: those that may be contour-tree nodes.
+void joinSweep(const PaddedGrid& grid, const VertexOrder& order, SweepSlot* slots,
+               std::uint32_t* parent, std::uint8_t* upDegree, std::int8_t* linkEuler,
+               std::vector<std::uint32_t>* candidates = nullptr);
 
 /// Split tree by the mirror sweep from the bottom: parent[v] = the vertex above v in the
 /// augmented split tree (kNone for the global maximum), downDegree[v] = components merged.
-void splitSweep(const PaddedGrid& grid, const VertexOrder& order, std::uint32_t* uf,
-                std::uint32_t* parent, std::uint8_t* downDegree);
+/// `candidates` (optional) receives the data vertices with down-degree != 1, in sweep order.
+void splitSweep(const PaddedGrid& grid, const VertexOrder& order, SweepSlot* slots,
+                std::uint32_t* parent, std::uint8_t* downDegree,
+                std::vector<std::uint32_t>* candidates = nullptr);
 
 }  // namespace isocurate::detail
