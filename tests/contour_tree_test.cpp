@@ -279,6 +279,26 @@ TEST(ContourTree, DominantBumpWithSmallSideBump) {
   expectMatchesOracle(t, padded, 0.1);
 }
 
+TEST(ContourTree, RampWithCavityNearTheLowFace) {
+  // A tilted ramp (one arc from its top corner holds almost every sample) with a dimple near the
+  // low face that becomes a cavity: the merge peels the padding and the short bottom arc before
+  // the ramp's arc, so the split node is reached from the Outside side.
+  const Volume v = sampled({41, 41, 41}, [](Vec3 p) {
+    return p.x + 0.013 * p.y + 0.007 * p.z - 3.0 * gauss(p, {4.2, 20.3, 19.7}, 1.6);
+  });
+  const ContourTree t = computeContourTree(v);
+  expectWellFormed(t, v);
+  int splits = 0, minima = 0;
+  for (const auto& n : t.nodes) {
+    splits += n.kind == NodeKind::Split;
+    minima += n.kind == NodeKind::Minimum;
+  }
+  EXPECT_EQ(splits, 1);
+  EXPECT_EQ(minima, 1);
+  const Volume padded = paddedLikeTree(v);
+  for (int q = 0; q < t.outside; ++q) expectMatchesOracle(t, padded, t.nodes[q].value);
+}
+
 TEST(ContourTree, PlateausFollowSimulationOfSimplicity) {
   // Integer values 0..3: large plateaus; every tie is broken by index. At isovalues equal to a
   // value every sample equal to it is inside, as effectiveIsovalue assumes.
