@@ -480,7 +480,7 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
 
   auto jParent = std::make_unique_for_overwrite<std::uint32_t[]>(n);
   auto sParent = std::make_unique_for_overwrite<std::uint32_t[]>(n);
-  auto info = std::make_unique_for_overwrite<MergeInfo[]>(n);
+  std::unique_ptr<MergeInfo[]> info;
   std::vector<std::uint32_t> joinCritical, splitCritical;
   {
     auto upDeg = std::make_unique_for_overwrite<std::uint8_t[]>(n);
@@ -494,13 +494,14 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
                     &joinCritical);
         },
         [&] { splitSweep(g, ord, slotsS.get(), sParent.get(), downDeg.get(), &splitCritical); });
+    ord.order.reset();  // before the merge state: peak memory stays at the sweeps' ~31 bytes
+    info = std::make_unique_for_overwrite<MergeInfo[]>(n);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
       for (std::size_t v = range.begin(); v != range.end(); ++v)
         info[v] = {upDeg[v], downDeg[v], std::uint8_t(slotsJ[v].rank < ord.numPad ? kPad : 0),
                    linkEuler[v]};
     });
   }
-  ord.order.reset();
   report(opt.progress, "contour tree", 0.6);
   auto rank = [&](std::uint32_t v) { return slotsJ[v].rank; };
 
