@@ -4,6 +4,7 @@
 // just the cells the level set {f >= iso} cuts. Test-only (quadratic memory habits are fine).
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <numeric>
@@ -28,8 +29,17 @@ struct UnionFind {
   }
 };
 
+struct Contour {
+  int euler = 0;
+  double area = 0;
+  double volume = 0;  // signed volume enclosed (divergence theorem; > 0 for outer boundaries)
+};
+
 struct LevelSet {
   int contours = 0;              // components of the level set surface
+  double area = 0;               // of the surface
+  double volume = 0;             // of {f >= iso}, by cutting each tetrahedron
+  std::vector<Contour> perContour;  // sorted by decreasing |volume|
   int solids = 0;                // components of {f >= iso}
   int complements = 0;           // components of {f < iso} (cavities + the outside)
   std::vector<int> euler;        // χ of each contour, sorted
@@ -40,6 +50,10 @@ struct LevelSet {
     return g;
   }
 };
+
+inline double tetVolume(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
+  return std::abs(dot(b - a, cross(c - a, d - a))) / 6.0;
+}
 
 /// `padded` must already hold the padding layer (padVolume). Inside means value >= iso.
 inline LevelSet levelSet(const Volume& padded, double iso) {
@@ -75,6 +89,7 @@ inline LevelSet levelSet(const Volume& padded, double iso) {
   };
   std::vector<std::array<std::size_t, 3>> triangles;  // crossed triangles (deduplicated below)
   std::vector<std::int64_t> tetEdge;                    // one crossed edge per crossed tet
+  std::vector<double> pieceArea, pieceVolume;           // per crossed tet
   for (int k = 0; k + 1 < nz; ++k)
     for (int j = 0; j + 1 < ny; ++j)
       for (int i = 0; i + 1 < nx; ++i)
@@ -84,6 +99,12 @@ inline LevelSet levelSet(const Volume& padded, double iso) {
             v[q] = idx(i + (tet[q] & 1), j + (tet[q] >> 1 & 1), k + (tet[q] >> 2 & 1));
           int nin = 0;
           for (auto x : v) nin += inside(x);
+          if (nin == 4) {
+            Vec3 P[4];
+            for (int q = 0; q < 4; ++q)
+              P[q] = padded.position(i + (tet[q] & 1), j + (tet[q] >> 1 & 1), k + (tet[q] >> 2 & 1));
+            out.volume += tetVolume(P[0], P[1], P[2], P[3]);
+          }
           if (nin == 0 || nin == 4) continue;
           std::int64_t first = -1;
           for (int a = 0; a < 4; ++a)
@@ -93,6 +114,50 @@ inline LevelSet levelSet(const Volume& padded, double iso) {
                 if (first < 0) first = e;
               }
           tetEdge.push_back(first);
+          // Geometry at iso, computed directly: sort the vertices, cut the tetrahedron.
+          {
+            std::array<int, 4> o{0, 1, 2, 3};
+            std::sort(o.begin(), o.end(), [&](int x, int y) {
+              return padded.values[v[x]] < padded.values[v[y]];
+            });
+            Vec3 P[4];
+            double F[4];
+            for (int q = 0; q < 4; ++q) {
+              const std::size_t w = v[o[q]];
+              const int wi = int(w % nx), wj = int(w / nx % ny), wk = int(w / (std::size_t(nx) * ny));
+              P[q] = padded.position(wi, wj, wk);
+              F[q] = padded.values[w];
+            }
+            auto X = [&](int a, int b) {  // crossing on edge (a below, b above)
+              const double lam = (iso - F[a]) / (F[b] - F[a]);
+              return P[a] + (P[b] - P[a]) * lam;
+            };
+            const int below = 4 - nin;
+            std::vector<Vec3> poly;
+            double solid = 0;
+            if (below == 3) {  // v3 above
+              poly = {X(0, 3), X(1, 3), X(2, 3)};
+              solid = tetVolume(P[3], poly[0], poly[1], poly[2]);
+            } else if (below == 1) {  // v0 below
+              poly = {X(0, 1), X(0, 2), X(0, 3)};
+              solid = tetVolume(P[0], P[1], P[2], P[3]) - tetVolume(P[0], poly[0], poly[1], poly[2]);
+            } else {  // prism (v2, X02, X12) - (v3, X03, X13)
+              const Vec3 a = P[2], b = X(0, 2), c = X(1, 2), a2 = P[3], b2 = X(0, 3), c2 = X(1, 3);
+              solid = tetVolume(a, b, c, a2) + tetVolume(b, c, a2, b2) + tetVolume(c, a2, b2, c2);
+              poly = {X(0, 2), X(0, 3), X(1, 3), X(1, 2)};
+            }
+            // Area and divergence volume of the piece, oriented out of {f >= iso}.
+            Vec3 area{0, 0, 0};
+            for (std::size_t q = 1; q + 1 < poly.size(); ++q)
+              area += cross(poly[q] - poly[0], poly[q + 1] - poly[0]) * 0.5;
+            Vec3 n = normalized(area);
+            if (dot(n, P[0] - P[3]) < 0) n = -n;
+            const double a = norm(area);
+            pieceArea.push_back(a);
+            pieceVolume.push_back(dot(n, poly[0]) * a / 3.0);
+            out.area += a;
+            out.volume += solid;
+          }
           for (int skip = 0; skip < 4; ++skip) {
             std::array<std::size_t, 3> f;
             int m = 0;
@@ -124,7 +189,20 @@ inline LevelSet levelSet(const Volume& padded, double iso) {
   for (std::size_t e = 0; e < edgeId.size(); ++e) ++chi[comp.find(std::int64_t(e))];
   for (std::int64_t e : triEdge) --chi[comp.find(e)];
   for (std::int64_t e : tetEdge) ++chi[comp.find(e)];
-  for (auto& [root, x] : chi) out.euler.push_back(x);
+  std::map<std::int64_t, Contour> contour;
+  for (auto& [root, x] : chi) {
+    out.euler.push_back(x);
+    contour[root].euler = x;
+  }
+  for (std::size_t q = 0; q < tetEdge.size(); ++q) {
+    Contour& c = contour[comp.find(tetEdge[q])];
+    c.area += pieceArea[q];
+    c.volume += pieceVolume[q];
+  }
+  for (auto& [root, c] : contour) out.perContour.push_back(c);
+  std::sort(out.perContour.begin(), out.perContour.end(), [](const Contour& a, const Contour& b) {
+    return std::abs(a.volume) > std::abs(b.volume);
+  });
   std::sort(out.euler.begin(), out.euler.end());
   out.contours = int(out.euler.size());
   return out;
