@@ -149,15 +149,9 @@ void accumulate(const SpectrumSetup& S, int k0, int k1, Targets& out) {
           label[c] = pad ? outsideLabel : t.vertexLabel[vol.index(a - 1, b - 1, d - 1)];
         }
         for (const auto& tet : kFreudenthalTetrahedra) {
-          // The four contributions of a tetrahedron sum to zero (telescoping), so a tetrahedron
-          // whose vertices all go to the same accumulators adds nothing: skip it.
+          // No level between the vertices' values: every piece is 0 (see below), skip.
           const int b0 = bin[tet[0]];
-          const bool sameBin = bin[tet[1]] == b0 && bin[tet[2]] == b0 && bin[tet[3]] == b0;
-          if (sameBin) {
-            const std::uint32_t l0 = label[tet[0]];
-            if (!S.perArc || (label[tet[1]] == l0 && label[tet[2]] == l0 && label[tet[3]] == l0))
-              continue;
-          }
+          if (bin[tet[1]] == b0 && bin[tet[2]] == b0 && bin[tet[3]] == b0) continue;
 
           int o[4] = {tet[0], tet[1], tet[2], tet[3]};
           std::sort(o, o + 4, [&](int x, int y) {  // simulation of simplicity
@@ -170,9 +164,14 @@ void accumulate(const SpectrumSetup& S, int k0, int k1, Targets& out) {
             p[q] = g.position(i + (c & 1), j + (c >> 1 & 1), k + (c >> 2 & 1)) - S.origin;
             s[q] = (f[c] - S.centre) / S.halfRange;
           }
+          // Interval q's piece is only ever evaluated at the levels inside it, (f(v_q),
+          // f(v_q+1)]; with none (bin(v_q) == bin(v_q+1), which includes empty intervals), its
+          // +q and -q always enter a sum together, so any polynomial does: 0. This is exact, and
+          // it drops the nearly flat pieces (values one float apart) whose huge coefficients
+          // would otherwise cancel inexactly.
           Poly qk[3];
           for (int q = 0; q < 3; ++q)
-            if (f[o[q]] < f[o[q + 1]]) qk[q] = piece(p, s, q);  // empty intervals contribute 0
+            if (bin[o[q + 1]] < bin[o[q]]) qk[q] = piece(p, s, q);
           for (int q = 0; q < 4; ++q) {
             const Poly contrib = (q > 0 ? qk[q - 1] : Poly{}) - (q < 3 ? qk[q] : Poly{});
             const int c = o[q];

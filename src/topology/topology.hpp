@@ -263,5 +263,8 @@ struct ArcSeed {
 /// it crosses the level). Needs vertex labels. Throws std::invalid_argument when the arc does
 /// not cross iso, or when the arc has no interior vertex and both its nodes branch towards it.
 ArcSeed arcSeed(const Volume& volume, const ContourTree& tree, int arc, double iso);
+/// Seeds of several arcs at once (one pass over the samples).
+std::vector<ArcSeed> arcSeeds(const Volume& volume, const ContourTree& tree,
+                              std::span<const int> arcs, double iso);
 
 }  // namespace isocurate
