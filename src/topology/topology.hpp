@@ -140,9 +140,7 @@ struct SimplifiedTree {
   std::vector<SimplifiedArc> arcs;
   /// For each original arc: the simplified arc whose chain holds it, or -1 when it was pruned.
   std::vector<int> arcOf;
-  /// For each original arc: the simplified arc it ended up in (its own, or the one its pruned
-  /// branch hangs from).
-  std::vector<int> absorbedInto;
+  int prunedBranches = 0;
   /// Simplified arcs crossing `iso` (those of the contours considered significant).
   std::vector<int> arcsCrossing(const ContourTree& tree, double iso) const;
 };
