@@ -20,6 +20,7 @@
 #include "common/error.hpp"
 #include "isosurface/isosurface.hpp"
 #include "output/output.hpp"
+#include "topology/topology.hpp"
 #include "volume/volume.hpp"
 
 namespace isocurate::cli {
@@ -32,6 +33,7 @@ struct SurfaceArgs {
   double sigma = 1.5;
   bool largest = false;
   std::vector<double> at;  // X,Y,Z
+  std::optional<int> arc;  // contour tree arc whose contour to keep
   bool ascii = false;
   CommonOptions common;
 };
@@ -129,7 +131,44 @@ void run(const SurfaceArgs& a) {
   const std::vector<int> labels = triangleComponents(mesh);
   const int surfaceComponents = labels.empty() ? 0 : 1 + *std::max_element(labels.begin(), labels.end());
   nlohmann::json selection = {{"mode", "all"}};
-  if (a.largest || !a.at.empty()) {
+  if (a.arc) {
+    // The component of one contour tree arc: its seed edge (a monotone walk from the arc's
+    // vertices, van Kreveld et al.) is crossed by exactly that component.
+    const ContourTree tree = computeContourTree(map, {.progress = progress});
+    const int arcs = int(tree.arcs.size());
+    if (*a.arc < 0 || *a.arc >= arcs)
+      throw InputError(a.input, "no contour tree arc " + std::to_string(*a.arc) + " (the tree has " +
+                                    std::to_string(arcs) + "; see 'isocurate select')");
+    if (!tree.crosses(*a.arc, iso)) {
+      std::ostringstream msg;
+      msg << "contour tree arc " << *a.arc << " spans isovalues (" << tree.lowerValue(*a.arc)
+          << ", " << tree.upperValue(*a.arc) << "], not " << iso;
+      throw InputError(a.input, msg.str());
+    }
+    ArcSeed seed;
+    try {
+      seed = arcSeed(map, tree, *a.arc, iso);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(a.input, e.what());
+    }
+    std::size_t nearest = 0;
+    double best = INFINITY;
+    for (std::size_t x = 0; x < mesh.vertices.size(); ++x) {
+      const double d = squaredNorm(mesh.vertices[x] - seed.point);
+      if (d < best) best = d, nearest = x;
+    }
+    int component = -1;
+    for (std::size_t f = 0; f < mesh.triangles.size() && component < 0; ++f)
+      for (int x : mesh.triangles[f])
+        if (std::size_t(x) == nearest) component = labels[f];
+    if (component < 0 || !(std::sqrt(best) < 1e-6 * (1 + norm(seed.point))))
+      throw std::logic_error("surface --arc: the arc's seed is not on the extracted surface");
+    selection = {{"mode", "arc"},
+                 {"arc", *a.arc},
+                 {"arc_genus", tree.arcs[*a.arc].genus()},
+                 {"component", component}};
+    mesh = extractComponent(mesh, labels, component);
+  } else if (a.largest || !a.at.empty()) {
     int component = 0;  // labels are by decreasing size: 0 is the largest
     if (!a.at.empty()) {
       const Vec3 p{a.at[0], a.at[1], a.at[2]};
@@ -160,7 +199,10 @@ void run(const SurfaceArgs& a) {
   std::fprintf(out, "%s\n", a.input.c_str());
   std::fprintf(out, "  isovalue    %.6g%s (values %.5g .. %.5g, mean %.5g, rms %.5g)\n", iso,
                a.iso ? "" : " (mean + sigma x rms)", stats.min, stats.max, stats.mean, stats.rms);
-  if (selection["mode"] != "all")
+  if (selection["mode"] == "arc")
+    std::fprintf(out, "  selection   component %d of %d (the contour of contour tree arc %d)\n",
+                 selection["component"].get<int>(), surfaceComponents, *a.arc);
+  else if (selection["mode"] != "all")
     std::fprintf(out, "  selection   component %d of %d (%s)\n", selection["component"].get<int>(),
                  surfaceComponents, selection["mode"] == "largest" ? "largest" : "at the point");
   printReport(out, topology);
@@ -188,6 +230,11 @@ void addSurfaceCommand(CLI::App& app) {
                  ->delimiter(',')
                  ->expected(3);
   largest->excludes(at);
+  auto* arc = cmd->add_option("--arc", args->arc,
+                              "Keep the contour of this contour tree arc (as listed by 'isocurate "
+                              "select'); the arc must cross the isovalue");
+  arc->excludes(largest);
+  arc->excludes(at);
   cmd->add_flag("--ascii", args->ascii, "Write PLY as ASCII text");
   addCommonOptions(*cmd, args->common);
   cmd->callback([args] { run(*args); });

@@ -8,4 +8,6 @@ void addInfoCommand(CLI::App& app);     // app/cmd_info.cpp
 void addSurfaceCommand(CLI::App& app);  // app/cmd_surface.cpp
 void addSynthCommand(CLI::App& app);    // app/cmd_synth.cpp
 void addDensityCommand(CLI::App& app);  // app/cmd_density.cpp
+void addSpectrumCommand(CLI::App& app);  // app/cmd_spectrum.cpp
+void addSelectCommand(CLI::App& app);    // app/cmd_select.cpp
 }  // namespace isocurate::cli

@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   isocurate::cli::addDensityCommand(app);
   isocurate::cli::addSurfaceCommand(app);
   isocurate::cli::addSynthCommand(app);
+  isocurate::cli::addSpectrumCommand(app);
+  isocurate::cli::addSelectCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -121,25 +121,38 @@ Selection selectIsovalue(const Volume& volume, const ContourTree& tree,
     cells.push_back(e);
   }
 
-  // Maximal runs of admissible intervals with the same significant topology.
+  // Maximal runs of admissible intervals, merged while the constrained quantities stay equal.
+  const bool keyComponents = c.minComponents || c.maxComponents;
+  const bool keyGenus = c.minGenus || c.maxGenus;
+  const bool keyVoids = c.minVoids || c.maxVoids;
   Selection out;
+  std::vector<std::pair<std::size_t, std::size_t>> runs;  // cells [first, last]
   for (std::size_t q = 0; q < cells.size(); ++q) {
     const Elementary& e = cells[q];
     if (!admissible(e, c, pointsMin)) continue;
-    if (!out.intervals.empty()) {
-      AdmissibleInterval& last = out.intervals.back();
-      if (last.lower == e.upper && last.components == e.components && last.genus == e.genus &&
-          last.voids == e.voids) {
-        last.lower = e.lower;
+    if (!runs.empty() && runs.back().second + 1 == q) {
+      const Elementary& p = cells[runs.back().second];
+      if ((!keyComponents || p.components == e.components) && (!keyGenus || p.genus == e.genus) &&
+          (!keyVoids || p.voids == e.voids)) {
+        runs.back().second = q;
         continue;
       }
     }
+    runs.push_back({q, q});
+  }
+  for (const auto& [first, last] : runs) {
     AdmissibleInterval r;
-    r.upper = e.upper;
-    r.lower = e.lower;
-    r.components = e.components;
-    r.genus = e.genus;
-    r.voids = e.voids;
+    r.upper = cells[first].upper;
+    r.lower = cells[last].lower;
+    r.componentsRange = {cells[first].components, cells[first].components};
+    r.genusRange = {cells[first].genus, cells[first].genus};
+    r.voidsRange = {cells[first].voids, cells[first].voids};
+    for (std::size_t q = first; q <= last; ++q) {
+      const Elementary& e = cells[q];
+      r.componentsRange = {std::min(r.componentsRange[0], e.components), std::max(r.componentsRange[1], e.components)};
+      r.genusRange = {std::min(r.genusRange[0], e.genus), std::max(r.genusRange[1], e.genus)};
+      r.voidsRange = {std::min(r.voidsRange[0], e.voids), std::max(r.voidsRange[1], e.voids)};
+    }
     out.intervals.push_back(r);
   }
   if (out.intervals.empty()) return out;
@@ -203,6 +216,14 @@ Selection selectIsovalue(const Volume& volume, const ContourTree& tree,
     AdmissibleInterval& r = out.intervals[q];
     r.allComponents = int(active.size());
     r.allGenus = genusSum;
+    // The significant counts of the elementary interval holding x (cells descend).
+    const auto cell = std::partition_point(cells.begin(), cells.end(),
+                                           [&](const Elementary& e) { return e.lower >= x; });
+    if (cell != cells.end()) {
+      r.components = cell->components;
+      r.genus = cell->genus;
+      r.voids = cell->voids;
+    }
     for (int a : active)
       if (simplified.arcOf[a] >= 0) r.arcs.push_back(a);
     std::sort(r.arcs.begin(), r.arcs.end());

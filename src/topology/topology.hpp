@@ -220,12 +220,17 @@ struct SelectionConstraints {
 
 enum class SelectionObjective { WidestInterval, ClosestToValue };
 
+/// A maximal run of isovalues (lower, upper] that satisfies the constraints and along which the
+/// constrained quantities do not change (the unconstrained ones may: see the ranges).
 struct AdmissibleInterval {
-  double lower = 0, upper = 0;  // every isovalue in (lower, upper] has this topology
+  double lower = 0, upper = 0;
+  // At the representative isovalue (the recommended one for the chosen interval, the midpoint
+  // for the others):
   int components = 0, genus = 0, voids = 0;  // significant components, their genus, cavities
   int allComponents = 0, allGenus = 0;       // counting every contour
-  std::vector<int> arcs;  // original arcs of the significant contours (at the chosen isovalue
-                          // for the chosen interval, at the interval's midpoint otherwise)
+  std::vector<int> arcs;  // original arcs of the significant contours
+  // Over the whole interval: {min, max}.
+  std::array<int, 2> componentsRange{}, genusRange{}, voidsRange{};
 };
 
 struct Selection {
@@ -236,8 +241,10 @@ struct Selection {
 
 /// Partitions the data range at the node values of `tree` into intervals of constant topology,
 /// counts components, genus and cavities (ignoring the branches pruned in `simplified`), keeps
-/// the maximal runs that satisfy `constraints` and picks one: the widest (recommending its
-/// midpoint) or the one closest to `target` (recommending the closest isovalue inside it).
+/// the maximal runs that satisfy `constraints` with constant constrained quantities, and picks
+/// one: the widest (recommending its midpoint) or the one closest to `target` (recommending the
+/// closest isovalue inside it). Throws std::invalid_argument for a constant volume, a point
+/// outside the map or a non-finite target.
 Selection selectIsovalue(const Volume& volume, const ContourTree& tree,
                          const SimplifiedTree& simplified, const SelectionConstraints& constraints,
                          SelectionObjective objective, double target = 0);
