@@ -342,12 +342,22 @@ std::vector<RawArc> mergeTrees(std::size_t n, std::uint32_t* jParent, std::uint3
   std::size_t head = 0, remaining = n;
   while (remaining > 1) {
     if (head == queue.size()) throw std::logic_error("contour tree merge: no leaf left");
-    if (head + 8 < queue.size()) {
-      const std::uint32_t a = queue[head + 8];
+    // Two-stage prefetch: a leaf's own state 16 steps ahead, then, 8 steps ahead, the state of
+    // the parent it will attach to (its parent pointers are in cache by then).
+    if (head + 16 < queue.size()) {
+      const std::uint32_t a = queue[head + 16];
       __builtin_prefetch(&info[a]);
       __builtin_prefetch(&jParent[a]);
       __builtin_prefetch(&sParent[a]);
       __builtin_prefetch(&slot[a]);
+    }
+    if (head + 8 < queue.size()) {
+      const std::uint32_t a = queue[head + 8];
+      const std::uint32_t p = info[a].up == 0 ? jParent[a] : sParent[a];
+      if (p != kNone) {
+        __builtin_prefetch(&info[p]);
+        __builtin_prefetch(&slot[p]);
+      }
     }
     if (head > (std::size_t(1) << 20) && head * 2 > queue.size()) {
       queue.erase(queue.begin(), queue.begin() + std::ptrdiff_t(head));
@@ -615,6 +625,12 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
                              " has an impossible Euler characteristic " + std::to_string(arc.euler));
   }
   for (std::size_t a = 0; a < raw.size(); ++a) newId[a] = newId[alias[a]];
+  // Free the merge's leftovers before the per-sample labels and the node list are allocated.
+  std::vector<RawArc>().swap(raw);
+  std::vector<NodeSums>().swap(sums);
+  std::vector<std::uint32_t>().swap(sorted);
+  std::vector<std::uint32_t>().swap(start);
+  std::vector<std::uint32_t>().swap(alias);
   report(opt.progress, "contour tree", 0.9);
 
   if (opt.labelVertices) {
@@ -630,6 +646,10 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
     });
   }
 
+  std::vector<std::uint32_t>().swap(newId);
+  slotsS.reset();
+  slotsJ.reset();
+  info.reset();
   t.nodes.resize(numNodes);
   for (std::size_t q = 0; q < nodeVertices.size(); ++q) {
     const auto c = g.coords(nodeVertices[q]);

@@ -1,0 +1,140 @@
+// Contour tree time against the floor measured in the same run (issue 3): the floor is what any
+// join/split-tree contour tree must do at least, sorting the values plus ONE union-find sweep
+// over the Freudenthal 14-neighbourhood (the same sort and sweep code, single-threaded sweep).
+// The contour tree does the sort, both sweeps (concurrently), the merge, the minimal tree with
+// Genus nodes, Euler characteristics and the per-sample arc labels. Counters: floor_s, ct_s,
+// ratio = ct / floor (target <= 1.5), nodes, and peak memory of computeContourTree per voxel
+// (resident-set high-water mark above the level before the call; the input is not counted).
+//
+// Inputs, 128³ and 256³: GroEL (1OEL heptamer, shared/data) as a blurred density (4 Å) from the
+// density stage, resampled onto the cube; the same with Gaussian noise of 3% of its maximum
+// (a busy tree, like a noisy cryo-EM map); and the real betaGal cryo-EM map (100³) upsampled by
+// the PL interpolant.
+#include <benchmark/benchmark.h>
+#include <malloc.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "density/density.hpp"
+#include "topology/detail_contour_tree.hpp"
+#include "topology/topology.hpp"
+#include "volume/volume.hpp"
+
+using namespace isocurate;
+
+namespace {
+
+const std::filesystem::path kData = ISOCURATE_DATA_DIR;
+
+// Resample `src` onto an n³ grid spanning its box, with the PL interpolant.
+Volume resample(const Volume& src, int n) {
+  Volume out = makeVolume({n, n, n}, {1, 1, 1});
+  const Interpolant f(src);
+  const Vec3 scale{double(src.dims[0] - 1) / (n - 1), double(src.dims[1] - 1) / (n - 1),
+                   double(src.dims[2] - 1) / (n - 1)};
+  out.origin = src.origin;
+  out.axes = Mat3{{src.axes.col[0] * scale.x, src.axes.col[1] * scale.y, src.axes.col[2] * scale.z}};
+  tbb::parallel_for(0, n, [&](int k) {
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const Vec3 g{std::min(i * scale.x, double(src.dims[0] - 1)),
+                     std::min(j * scale.y, double(src.dims[1] - 1)),
+                     std::min(k * scale.z, double(src.dims[2] - 1))};
+        out.at(i, j, k) = float(f.atGrid(g));
+      }
+  });
+  return out;
+}
+
+const Volume& input(const std::string& name, int n) {
+  static std::map<std::pair<std::string, int>, Volume> cache;
+  const auto key = std::pair{name, n};
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  Volume v;
+  if (name == "betaGal") {
+    v = resample(readMap(kData / "betaGal_cryoEM_3.54A_vox.mrc"), n);
+  } else {
+    const Model model = readModel(kData / "1OEL_GroEL_heptamer.pdb");
+    DensityOptions opt;
+    opt.mode = DensityMode::Blurred;
+    opt.resolution = 4.0;
+    opt.spacing = 1.5;
+    v = resample(synthesizeDensity(model, opt), n);
+    if (name == "groel_noisy") {
+      const ValueStats s = computeStats(v);
+      std::mt19937 rng(1);
+      std::normal_distribution<float> noise(0.0f, float(0.03 * s.max));
+      for (float& x : v.values) x += noise(rng);
+    }
+  }
+  return cache.emplace(key, std::move(v)).first->second;
+}
+
+double seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+// Resident-set size and its high-water mark (bytes), the latter reset by clear_refs.
+std::size_t statusField(const char* field) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(field, 0) == 0) return std::stoull(line.substr(std::string(field).size())) * 1024;
+  return 0;
+}
+void resetPeak() { std::ofstream("/proc/self/clear_refs") << "5"; }
+
+// The floor: sort + one sweep, with the contour tree's own code.
+double floorSeconds(const Volume& v) {
+  const ValueStats s = computeStats(v);
+  const auto t0 = std::chrono::steady_clock::now();
+  const detail::PaddedGrid g(v, detail::defaultPadValue(s.min, s.max));
+  detail::VertexOrder ord = detail::sortVertices(g);
+  auto slots = std::make_unique_for_overwrite<detail::SweepSlot[]>(g.n);
+  detail::initSweepSlots(ord, g.n, slots.get());
+  ord.rank.reset();
+  auto parent = std::make_unique_for_overwrite<std::uint32_t[]>(g.n);
+  auto degree = std::make_unique_for_overwrite<std::uint8_t[]>(g.n);
+  detail::joinSweep(g, ord, slots.get(), parent.get(), degree.get(), nullptr);
+  benchmark::DoNotOptimize(parent[g.n / 2]);
+  return seconds(std::chrono::steady_clock::now() - t0);
+}
+
+void BM_ContourTree(benchmark::State& state, const std::string& name) {
+  const int n = int(state.range(0));
+  const Volume& v = input(name, n);
+  double floorTotal = 0, ctTotal = 0, bytes = 0;
+  std::size_t nodes = 0;
+  for (auto _ : state) {
+    floorTotal += floorSeconds(v);
+    malloc_trim(0);  // return freed memory, so the high-water mark sees this call's peak
+    resetPeak();
+    const std::size_t before = statusField("VmRSS:");
+    const auto t0 = std::chrono::steady_clock::now();
+    ContourTree t = computeContourTree(v);
+    ctTotal += seconds(std::chrono::steady_clock::now() - t0);
+    bytes = std::max(bytes, double(statusField("VmHWM:")) - double(before));
+    nodes = t.nodes.size();
+    benchmark::DoNotOptimize(t.arcs.data());
+  }
+  const double it = double(state.iterations());
+  state.counters["floor_s"] = floorTotal / it;
+  state.counters["ct_s"] = ctTotal / it;
+  state.counters["ratio"] = ctTotal / floorTotal;
+  state.counters["nodes"] = double(nodes);
+  state.counters["bytes_per_voxel"] = bytes / double(v.size());
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_ContourTree, groel, std::string("groel"))->Arg(128)->Arg(256)->Unit(benchmark::kSecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_ContourTree, groel_noisy, std::string("groel_noisy"))->Arg(128)->Arg(256)->Unit(benchmark::kSecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_ContourTree, betaGal, std::string("betaGal"))->Arg(128)->Arg(256)->Unit(benchmark::kSecond)->Iterations(2);
+
+BENCHMARK_MAIN();
