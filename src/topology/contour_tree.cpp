@@ -339,6 +339,7 @@ std::vector<RawArc> mergeTrees(std::size_t n, std::uint32_t* jParent, std::uint3
   for (std::size_t v = 0; v < n; ++v)
     if (isLeaf(info[v])) queue.push_back(std::uint32_t(v));
   std::vector<RawArc> arcs;
+  arcs.reserve(sums.size() + 2);  // one arc per node opened, one from the padding: no regrowth
   std::size_t head = 0, remaining = n;
   while (remaining > 1) {
     if (head == queue.size()) throw std::logic_error("contour tree merge: no leaf left");
