@@ -6,7 +6,8 @@
 // tree arcs of their contours, and the recommended isovalue.
 //
 // The recommended level: no map in shared/data states one (the EMDB header XML is not there), so
-// it is --recommended when given, else mean + 3 sigma of the map (defaultRecommendedLevel).
+// it is --recommended when given, else for a model the density's documented level (density.hpp),
+// else mean + 3 sigma of the map (defaultRecommendedLevel).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -35,6 +36,7 @@ struct SelectArgs {
   std::string objective = "widest";
   std::optional<double> target, recommended;
   int maxIntervals = 20;
+  ModelOptions model;
   CommonOptions common;
 };
 
@@ -97,7 +99,8 @@ void run(const SelectArgs& a) {
   }
 
   const ProgressFn progress = terminalProgress(a.common);
-  const Volume v = loadTopologyMap(a.input);
+  const Input in = loadTopologyInput(a.input, a.model, progress);
+  const Volume& v = in.volume;
   const ValueStats stats = computeStats(v);
   SimplificationOptions so;
   so.minPersistence = parseThreshold(a.minPersistence, stats.rms, "--min-persistence");
@@ -117,8 +120,16 @@ void run(const SelectArgs& a) {
     target = *a.target;
     targetWhy = "the target";
   } else if (a.objective == "recommended") {
-    target = a.recommended ? *a.recommended : defaultRecommendedLevel(v);
-    targetWhy = a.recommended ? "the recommended level" : "the default level mean + 3 sigma";
+    if (a.recommended) {
+      target = *a.recommended;
+      targetWhy = "the recommended level";
+    } else if (in.defaultIsovalue) {
+      target = *in.defaultIsovalue;
+      targetWhy = "the density's documented level";
+    } else {
+      target = defaultRecommendedLevel(v);
+      targetWhy = "the default level mean + 3 sigma";
+    }
   }
 
   const ContourTree tree = topologyTree(v, progress);
@@ -199,7 +210,8 @@ void addSelectCommand(CLI::App& app) {
       "significant components, genus, cavities and points inside; prints the admissible "
       "intervals and the recommended isovalue");
   auto args = std::make_shared<SelectArgs>();
-  cmd->add_option("input", args->input, "Map file (.mrc .map .ccp4 [.gz], .vti)")->required();
+  cmd->add_option("input", args->input, "Map (.mrc .map .ccp4 [.gz], .vti) or atomic model (.pdb .cif [.gz]), made into a density")
+      ->required();
   cmd->add_option("--components", args->components, "Exactly this many significant surface components");
   cmd->add_option("--min-components", args->minComponents, "At least this many");
   cmd->add_option("--max-components", args->maxComponents, "At most this many");
@@ -220,13 +232,15 @@ void addSelectCommand(CLI::App& app) {
   cmd->add_option("--iso-max", args->isoMax, "Highest isovalue allowed");
   cmd->add_option("--objective", args->objective,
                   "widest (middle of the widest interval), closest (to --target), recommended "
-                  "(closest to --recommended, default mean + 3 sigma)")
+                  "(closest to --recommended; default: a model's density level, a map's mean + "
+                  "3 sigma)")
       ->capture_default_str();
   cmd->add_option("--target", args->target, "Isovalue to be close to (--objective closest)");
   cmd->add_option("--recommended", args->recommended,
                   "The map's recommended contour level (--objective recommended)");
   cmd->add_option("--max-intervals", args->maxIntervals, "Intervals listed (all with --json)")
       ->capture_default_str();
+  addModelOptions(*cmd, args->model);
   addCommonOptions(*cmd, args->common);
   cmd->callback([args] { run(*args); });
 }

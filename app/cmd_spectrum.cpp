@@ -24,6 +24,7 @@ struct SpectrumArgs {
   bool critical = false;
   std::string minPersistence, minVolume;
   bool noLargest = false;
+  ModelOptions model;
   CommonOptions common;
 };
 
@@ -60,7 +61,8 @@ void run(const SpectrumArgs& a) {
   if (a.critical && a.samples > 0)
     throw InputError("", "--samples and --critical are alternatives: give one");
   const ProgressFn progress = terminalProgress(a.common);
-  const Volume v = loadTopologyMap(a.input);
+  const Input in = loadTopologyInput(a.input, a.model, progress);
+  const Volume& v = in.volume;
   const ValueStats stats = computeStats(v);
   SimplificationOptions so;
   so.minPersistence = parseThreshold(a.minPersistence, stats.rms, "--min-persistence");
@@ -130,7 +132,8 @@ void addSpectrumCommand(CLI::App& app) {
       "area and enclosed volume, for the whole level set and its largest contour (from the "
       "contour tree and one sweep, no surface extraction)");
   auto args = std::make_shared<SpectrumArgs>();
-  cmd->add_option("input", args->input, "Map file (.mrc .map .ccp4 [.gz], .vti)")->required();
+  cmd->add_option("input", args->input, "Map (.mrc .map .ccp4 [.gz], .vti) or atomic model (.pdb .cif [.gz]), made into a density")
+      ->required();
   cmd->add_option("-o,--output", args->output, "Write the table as CSV");
   cmd->add_option("--samples", args->samples,
                   "Number of isovalues evenly spaced over the data range (default 50)");
@@ -143,6 +146,7 @@ void addSpectrumCommand(CLI::App& app) {
   cmd->add_option("--min-volume", args->minVolume,
                   "With --critical: then prune branches sweeping less than this volume (A^3)");
   cmd->add_flag("--no-largest", args->noLargest, "Skip the largest-contour columns");
+  addModelOptions(*cmd, args->model);
   addCommonOptions(*cmd, args->common);
   cmd->callback([args] { run(*args); });
 }

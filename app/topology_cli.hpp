@@ -1,33 +1,30 @@
 #pragma once
-// Plumbing shared by the topology commands (spectrum, select, surface --arc): loading a map and
-// checking it has a topology to analyse, computing its contour tree, reading thresholds given
-// either in map units or in units of the map's rms ("2sigma").
-//
-// Input: maps through readVolume, as `surface` does; atomic models are refused with a clear
-// message until the shared cli::loadInput (map or model) lands on main and replaces loadTopologyMap.
+// Plumbing shared by the topology commands (spectrum, select): loading the input (a map, or an
+// atomic model made into a density, through cli::loadInput) and checking it has a topology to
+// analyse, computing its contour tree, reading thresholds given either in map units or in units
+// of the map's rms ("2sigma").
 #include <cmath>
 #include <sstream>
 #include <string>
 
 #include "common/error.hpp"
+#include "input.hpp"
 #include "topology/topology.hpp"
 #include "volume/volume.hpp"
 
 namespace isocurate::cli {
 
-inline Volume loadTopologyMap(const std::string& path) {
-  if (!isVolumeFile(path))
-    throw InputError(path, "not a volume file (.mrc .map .ccp4 [.gz], .vti); atomic models are "
-                           "not read by the topology commands yet");
-  Volume v = readVolume(path);
-  const ValueStats s = computeStats(v);
+inline Input loadTopologyInput(const std::string& path, const ModelOptions& model,
+                               const ProgressFn& progress) {
+  Input in = loadInput(path, model, progress);
+  const ValueStats s = computeStats(in.volume);
   if (!(s.max > s.min)) {
     std::ostringstream msg;
-    msg << "the map is constant (every sample is " << s.min
+    msg << "the " << (in.model ? "density" : "map") << " is constant (every sample is " << s.min
         << "): it has no isosurface topology to analyse";
     throw InputError(path, msg.str());
   }
-  return v;
+  return in;
 }
 
 /// "0.05" (map units) or "2sigma" / "2s" (times the rms about the mean). Empty: 0.

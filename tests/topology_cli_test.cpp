@@ -157,6 +157,17 @@ TEST(SelectCommand, RecommendedIsovalueMatchesTheLibrary) {
   EXPECT_NE(h.out.find("recommended isovalue"), std::string::npos) << h.out;
 }
 
+TEST(SelectCommand, AModelIsMadeIntoADensity) {
+  // Gramicidin A: one component at the density's documented level.
+  TempDir dir;
+  const fs::path model = kData / "1GRM_gramicidinA_model1.pdb";
+  const RunResult r = runCli("select " + model.string() + " --components 1 --objective recommended --json", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["target"].get<double>(), 1.0);  // the vdw density's level (density.hpp)
+  EXPECT_EQ(j["intervals"][j["chosen"].get<int>()]["components"], 1);
+}
+
 TEST(TopologyCommands, BadInputFailsWithOneLineAndNoOutput) {
   TempDir dir;
   const fs::path map = kData / "emd_3197.map";
@@ -169,7 +180,7 @@ TEST(TopologyCommands, BadInputFailsWithOneLineAndNoOutput) {
   EXPECT_FALSE(fs::exists(csv));
   // A missing file, a model file, a truncated map.
   expectOneLineError(runCli("spectrum " + (dir / "none.mrc").string(), dir), "none.mrc");
-  expectOneLineError(runCli("select " + (kData / "1GRM_gramicidinA_model1.pdb").string(), dir), "not a volume");
+  expectOneLineError(runCli("select " + (dir / "notes.txt").string(), dir), "neither a map");
   const std::string bytes = readText(map);
   {
     std::ofstream cut(dir / "cut.map", std::ios::binary);
