@@ -11,4 +11,6 @@ void addDensityCommand(CLI::App& app);  // app/cmd_density.cpp
 void addCriticalCommand(CLI::App& app); // app/cmd_critical.cpp
 void addFeaturesCommand(CLI::App& app); // app/cmd_features.cpp
 void addCurateCommand(CLI::App& app);   // app/cmd_curate.cpp
+void addSpectrumCommand(CLI::App& app);  // app/cmd_spectrum.cpp
+void addSelectCommand(CLI::App& app);    // app/cmd_select.cpp
 }  // namespace isocurate::cli

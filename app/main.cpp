@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   isocurate::cli::addCriticalCommand(app);
   isocurate::cli::addFeaturesCommand(app);
   isocurate::cli::addCurateCommand(app);
+  isocurate::cli::addSpectrumCommand(app);
+  isocurate::cli::addSelectCommand(app);
 
   try {
     app.parse(argc, argv);
