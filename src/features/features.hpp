@@ -146,7 +146,7 @@ struct LiningResidue {
 struct MolecularAnnotation {
   std::vector<int> atoms;               // indices into Model::atoms, sorted
   std::vector<LiningResidue> residues;  // sorted by chain, number
-  /// Tunnels: HOLE-style bottleneck against the van der Waals spheres: along the feature's radius
+  /// Significant tunnels: HOLE-style bottleneck against the van der Waals spheres: along the feature's radius
   /// profile, each point recentred in the plane across the path to maximize its clearance
   /// (distance to the nearest sphere), the smallest such clearance. 0 for other features.
   double vdwBottleneckRadius = 0;

@@ -56,9 +56,11 @@ class AtomGrid {
   std::unordered_map<std::array<long, 3>, std::vector<int>, KeyHash> buckets_;
 };
 
-/// HOLE's step: the point of the plane through p normal to `dir` with the largest clearance
-/// (distance to the nearest sphere), by a grid search of ±1.5 Å in 0.25 Å steps, then halving
-/// steps around the best point.
+constexpr double kRecentreRadius = 1.5;  // Å
+
+/// HOLE's step: the point of the plane through p normal to `dir`, within kRecentreRadius, with
+/// the largest clearance (distance to the nearest sphere), by a grid search in 0.25 Å steps,
+/// then halving steps around the best point.
 double recentredClearance(const AtomGrid& grid, Vec3 p, Vec3 dir) {
   const Vec3 u = normalized(std::abs(dir.x) < 0.9 ? cross(dir, Vec3{1, 0, 0}) : cross(dir, Vec3{0, 1, 0}));
   const Vec3 w = cross(dir, u);
@@ -67,14 +69,18 @@ double recentredClearance(const AtomGrid& grid, Vec3 p, Vec3 dir) {
   for (int a = -6; a <= 6; ++a)
     for (int b = -6; b <= 6; ++b) {
       const Vec3 q = p + u * (0.25 * a) + w * (0.25 * b);
+      if (distance(q, p) > kRecentreRadius) continue;
       const double c = grid.nearest(q).second;
       if (c > bestC) bestC = c, best = q;
     }
+  // Stay within the search disc: at a channel's ends the clearance grows without bound away
+  // from the molecule, and the profile point must not wander off its path.
   for (double step = 0.125; step > 0.01; step *= 0.5)
     for (bool moved = true; moved;) {
       moved = false;
       for (const Vec3 d : {u, -u, w, -w}) {
         const Vec3 q = best + d * step;
+        if (distance(q, p) > kRecentreRadius) continue;
         const double c = grid.nearest(q).second;
         if (c > bestC) bestC = c, best = q, moved = true;
       }
@@ -88,7 +94,7 @@ std::vector<MolecularAnnotation> annotateFeatures(const RestrictedDelaunay& rd, 
                                                   const Model& model) {
   std::vector<MolecularAnnotation> out(fs.features.size());
   if (model.atoms.empty()) return out;
-  const AtomGrid grid(model, 4.0);
+  const AtomGrid grid(model, 2.5);
   for (std::size_t k = 0; k < fs.features.size(); ++k) {
     const Feature& f = fs.features[k];
     MolecularAnnotation& an = out[k];
@@ -104,7 +110,7 @@ std::vector<MolecularAnnotation> annotateFeatures(const RestrictedDelaunay& rd, 
         an.residues.push_back({at.chain, at.resName, at.resSeq, at.insertionCode, 0});
       ++an.residues.back().atoms;
     }
-    if (f.type != FeatureType::Tunnel || f.profile.size() < 2) continue;
+    if (f.type != FeatureType::Tunnel || f.noise || f.profile.size() < 2) continue;  // significant tunnels
     an.vdwBottleneckRadius = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < f.profile.size(); ++i) {
       const Vec3 a = f.profile[i == 0 ? 0 : i - 1].position, b = f.profile[std::min(i + 1, f.profile.size() - 1)].position;
