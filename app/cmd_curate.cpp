@@ -36,7 +36,7 @@ void run(CurateArgs& args) {
   }
   if (!args.map.empty()) {
     // The curated map on the input's own grid (the analysis padded it by one sample).
-    Volume curated = curateMap(a.input.volume, a.result.isovalue, a.result.restricted, fs, ids);
+    Volume curated = curateMap(a.input.volume, a.result.isovalue, cu);
     writeMrc(curated, args.map);
   }
   nlohmann::json j = {{"filled", ids},

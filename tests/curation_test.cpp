@@ -106,7 +106,7 @@ TEST(Curation, CuratedMapReproducesTheCuratedTopology) {
   fill.push_back(removedPocket);
   const Curation cu = fillFeatures(r.a.restricted, r.a.features, fill);
   EXPECT_TRUE(analyzeMesh(cu.curated.surface).closedManifold());
-  const Volume curatedMap = curateMap(r.padded, r.a.isovalue, r.a.restricted, r.a.features, fill);
+  const Volume curatedMap = curateMap(r.padded, r.a.isovalue, cu);
   PipelineOptions po;
   const SurfaceAnalysis again = analyzeSurface(curatedMap, r.a.isovalue, po);
   ASSERT_TRUE(again.restricted.report.ok()) << again.restricted.report.failure;

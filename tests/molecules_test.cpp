@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "curation/curation.hpp"
 #include "density/density.hpp"
 #include "features/features.hpp"
 #include "pipeline/pipeline.hpp"
@@ -114,4 +115,19 @@ TEST(Molecules, AcetylcholinesteraseGorgeHoldsDonepezil) {
   bool trp84 = false;
   for (const LiningResidue& res : r.molecular[best].residues) trp84 |= res.resName == "TRP" && res.resSeq == 84;
   EXPECT_TRUE(trp84);
+}
+
+TEST(Molecules, CuratingAcetylcholinesteraseKeepsAClosedManifoldAndTheGorge) {
+  const MoleculeRun r = analyzeModel("1EVE_TcAChE_donepezil_withH.pdb");
+  const std::vector<int> ids = noiseFeatureIds(r.a.features);
+  ASSERT_FALSE(ids.empty());
+  const Curation cu = fillFeatures(r.a.restricted, r.a.features, ids);
+  const MeshTopology before = analyzeMesh(r.a.restricted.surface), after = analyzeMesh(cu.curated.surface);
+  EXPECT_TRUE(after.closedManifold());
+  EXPECT_LT(after.components.size(), before.components.size());  // the tiny inner cavities are gone
+  EXPECT_LE(after.totalGenus(), before.totalGenus());
+  // No significant feature was touched.
+  for (const Feature& f : r.a.features.features)
+    if (!f.noise)
+      for (int c : f.cells) ASSERT_FALSE(cu.filled[c]);
 }

@@ -49,25 +49,59 @@ void raiseInsideTetrahedron(Volume& v, const Interpolant& grid, const std::array
 std::vector<int> noiseFeatureIds(const FeatureSet& features) {
   std::vector<int> ids;
   for (const Feature& f : features.features)
-    if (f.noise && !f.bridging()) ids.push_back(f.id);
+    if (f.noise && f.wallComponents == 1) ids.push_back(f.id);
   return ids;
 }
+
+namespace {
+
+/// Filling regions can pinch Σ_P: a filled region touching the solid, or another filled region,
+/// only at an edge or a vertex. Each pinch is undone by returning the filled cells around the
+/// offending samples to the outside; at worst this converges to the original surface, which is a
+/// closed 2-manifold, so the curated surface is one too (DESIGN.md §7 invariant). Filling the
+/// outside cells instead was tried and does not converge: it makes new pinches as fast as it
+/// closes old ones. Returns the cells returned to the outside.
+int undoPinches(RestrictedDelaunay& rd, const RestrictedDelaunay& original, std::vector<std::uint8_t>& filled) {
+  const Tetrahedralization& t = rd.del;
+  int undone = 0;
+  for (int round = 0; round < 64; ++round) {
+    const std::vector<int> bad = nonManifoldSamples(rd);
+    if (bad.empty()) break;
+    std::vector<std::uint8_t> isBad(t.points.size(), 0);
+    for (int p : bad) isBad[p] = 1;
+    int changed = 0;
+    for (int c = 0; c < t.cellCount(); ++c) {
+      if (!filled[c]) continue;
+      bool touches = false;
+      for (int v : t.cells[c]) touches |= v >= 0 && isBad[v] != 0;
+      if (!touches) continue;
+      filled[c] = 0, rd.inside[c] = original.inside[c], ++changed;
+    }
+    if (changed == 0) break;
+    undone += changed;
+    extractRestrictedSurface(rd);
+  }
+  return undone;
+}
+
+}  // namespace
 
 Curation fillFeatures(const RestrictedDelaunay& rd, const FeatureSet& fs, const std::vector<int>& ids) {
   Curation cu;
   cu.curated = rd;
   cu.filledIds = ids;
-  const std::vector<std::uint8_t> filled = filledCells(rd, fs, ids);
+  std::vector<std::uint8_t> filled = filledCells(rd, fs, ids);
   for (std::size_t c = 0; c < filled.size(); ++c)
     if (filled[c]) cu.curated.inside[c] = 1, ++cu.filledCells;
   extractRestrictedSurface(cu.curated);
+  if (!ids.empty()) cu.repairCells = undoPinches(cu.curated, rd, filled);
   cu.filledPatch.assign(cu.curated.facets.size(), 0);
   for (std::size_t t = 0; t < cu.curated.facets.size(); ++t) cu.filledPatch[t] = filled[cu.curated.facets[t].cell];
+  cu.filled = std::move(filled);
   return cu;
 }
 
-Volume curateMap(const Volume& volume, double iso, const RestrictedDelaunay& rd, const FeatureSet& fs,
-                 const std::vector<int>& ids, double raise) {
+Volume curateMap(const Volume& volume, double iso, const Curation& cu, double raise) {
   Volume out = volume;
   const ValueStats s = computeStats(volume);
   if (raise <= 0) raise = std::max(1e-6 * (s.max - s.min), 4.0 * std::numeric_limits<float>::epsilon() * std::abs(iso));
@@ -75,10 +109,9 @@ Volume curateMap(const Volume& volume, double iso, const RestrictedDelaunay& rd,
   float value = float(iso + raise);
   if (double(value) < iso) value = std::nextafter(float(iso), INFINITY);
   const Interpolant grid(out);
-  const std::vector<std::uint8_t> filled = filledCells(rd, fs, ids);
-  const Tetrahedralization& t = rd.del;
+  const Tetrahedralization& t = cu.curated.del;
   for (int c = 0; c < t.cellCount(); ++c) {
-    if (!filled[c] || t.isInfinite(c)) continue;
+    if (!cu.filled[c] || t.isInfinite(c)) continue;
     const auto& v = t.cells[c];
     raiseInsideTetrahedron(out, grid, {t.points[v[0]], t.points[v[1]], t.points[v[2]], t.points[v[3]]}, value);
   }

@@ -17,19 +17,21 @@ struct Curation {
   /// patches), false on the original surface.
   std::vector<std::uint8_t> filledPatch;
   int filledCells = 0;
+  int repairCells = 0;  // region cells left outside to keep Σ_P a 2-manifold (see curation.cpp)
+  std::vector<std::uint8_t> filled;  // per cell: filled by the curation (regions and repairs)
 };
 
-/// The ids of the features the cut-off marked as noise, except bridging ones (filling a region
-/// whose wall has several components would add handles to the surface).
+/// The ids of the features the cut-off marked as noise whose wall is one connected patch: filling
+/// a bridging region (several wall patches) would add handles, and filling a region that does not
+/// touch the surface would add a floating component.
 std::vector<int> noiseFeatureIds(const FeatureSet& features);
 
 /// Relabels the regions of the features with the given ids as inside and recomputes Σ_P.
 Curation fillFeatures(const RestrictedDelaunay& rd, const FeatureSet& features, const std::vector<int>& ids);
 
-/// The map with every grid sample inside a filled cell raised to at least iso + raise (raise > 0,
+/// The map with every grid sample inside a cell the curation filled raised to at least iso + raise (raise > 0,
 /// default a millionth of the value range, at least float precision). `volume` is the map the
 /// restricted Delaunay surface was built from (padded or not: positions are world coordinates).
-Volume curateMap(const Volume& volume, double iso, const RestrictedDelaunay& rd, const FeatureSet& features,
-                 const std::vector<int>& ids, double raise = 0);
+Volume curateMap(const Volume& volume, double iso, const Curation& curation, double raise = 0);
 
 }  // namespace isocurate

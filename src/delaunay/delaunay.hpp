@@ -105,6 +105,10 @@ Vec3 circumcenter(const Tetrahedralization& t, int c);
 /// and circumcenters outside the grid are outside (DESIGN.md §4).
 std::vector<std::uint8_t> labelCells(const Tetrahedralization& t, const Volume& padded, double iso);
 
+/// Samples where Σ_P is not a closed 2-manifold: endpoints of edges not in exactly two of its
+/// triangles, and vertices whose triangles do not form one disk.
+std::vector<int> nonManifoldSamples(const RestrictedDelaunay& rd);
+
 /// Σ_P from the cell labels (re-run after labels change, e.g. by curation).
 void extractRestrictedSurface(RestrictedDelaunay& rd);
 

@@ -168,12 +168,6 @@ ManifoldCheck checkManifold(const RestrictedDelaunay& rd) {
       ++check.badVertices;
       check.badPoint[rd.surfaceSample[v]] = 1;
     }
-  // Refine around the trouble, not only at it: one ring of Σ_P around every bad vertex.
-  for (const auto& t : m.triangles) {
-    const bool touches = badSurfaceVertex[t[0]] == 1 || badSurfaceVertex[t[1]] == 1 || badSurfaceVertex[t[2]] == 1;
-    if (touches)
-      for (int v : t) check.badPoint[rd.surfaceSample[v]] = 1;
-  }
   return check;
 }
 
@@ -181,6 +175,14 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, const Volume& p
                                    const ManifoldCheck& check, double sizeBound, double voxel) {
   const Tetrahedralization& t = rd.del;
   const Interpolant f(padded);
+  // Refine around the trouble, not only at it: one ring of Σ_P around every bad vertex.
+  std::vector<std::uint8_t> nearBad = check.badPoint;
+  for (const auto& tri : rd.surface.triangles) {
+    bool touches = false;
+    for (int v : tri) touches |= check.badPoint[rd.surfaceSample[v]] != 0;
+    if (touches)
+      for (int v : tri) nearBad[rd.surfaceSample[v]] = 1;
+  }
   const Vec3 boxDiagonal = padded.axes * Vec3{double(padded.dims[0]), double(padded.dims[1]), double(padded.dims[2])};
   const double rayLength = 2.0 * norm(boxDiagonal);
   std::vector<std::optional<Vec3>> candidate(rd.facets.size());
@@ -190,9 +192,8 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, const Volume& p
       const auto& cv = t.cells[rf.cell];
       const Vec3 p0 = t.points[cv[kOutwardFacet[rf.facet][0]]], p1 = t.points[cv[kOutwardFacet[rf.facet][1]]],
                  p2 = t.points[cv[kOutwardFacet[rf.facet][2]]];
-      const bool nonManifold = check.badPoint[cv[kOutwardFacet[rf.facet][0]]] ||
-                               check.badPoint[cv[kOutwardFacet[rf.facet][1]]] ||
-                               check.badPoint[cv[kOutwardFacet[rf.facet][2]]];
+      const bool nonManifold = nearBad[cv[kOutwardFacet[rf.facet][0]]] || nearBad[cv[kOutwardFacet[rf.facet][1]]] ||
+                               nearBad[cv[kOutwardFacet[rf.facet][2]]];
       const Vec3 a = circumcenter(t, rf.cell);
       const int n = t.neighbors[rf.cell][rf.facet];
       const Vec3 b = t.isInfinite(n) ? a + normalized(cross(p1 - p0, p2 - p0)) * rayLength : circumcenter(t, n);
@@ -220,3 +221,15 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, const Volume& p
 }
 
 }  // namespace isocurate::detail
+
+namespace isocurate {
+
+std::vector<int> nonManifoldSamples(const RestrictedDelaunay& rd) {
+  const detail::ManifoldCheck check = detail::checkManifold(rd);
+  std::vector<int> out;
+  for (int p = 0; p < int(check.badPoint.size()); ++p)
+    if (check.badPoint[p]) out.push_back(p);
+  return out;
+}
+
+}  // namespace isocurate
