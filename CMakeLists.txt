@@ -32,6 +32,20 @@ target_compile_options(isocurate_lib PRIVATE -Wall -Wextra)
 # CGAL: keep the exact kernels' rounding-mode checks off in release builds (documented CGAL practice).
 target_compile_definitions(isocurate_lib PUBLIC CGAL_DISABLE_ROUNDING_MATH_CHECK)
 
+# The HTML report's script and style: web/dist (committed; rebuilt from web/src with `npm run
+# build` in web/) embedded as string literals, so building the C++ needs no npm.
+set(ISOCURATE_REPORT_ASSETS ${PROJECT_SOURCE_DIR}/web/dist/report.bundle.js ${PROJECT_SOURCE_DIR}/web/dist/report.bundle.css)
+set(ISOCURATE_REPORT_HEADER ${PROJECT_BINARY_DIR}/generated/output/report_assets.hpp)
+add_custom_command(
+  OUTPUT ${ISOCURATE_REPORT_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DJS=${PROJECT_SOURCE_DIR}/web/dist/report.bundle.js
+          -DCSS=${PROJECT_SOURCE_DIR}/web/dist/report.bundle.css -DOUT=${ISOCURATE_REPORT_HEADER}
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/embed_report_assets.cmake
+  DEPENDS ${ISOCURATE_REPORT_ASSETS} ${PROJECT_SOURCE_DIR}/cmake/embed_report_assets.cmake
+  COMMENT "Embedding the HTML report's script and style")
+target_sources(isocurate_lib PRIVATE ${ISOCURATE_REPORT_HEADER})
+target_include_directories(isocurate_lib PRIVATE ${PROJECT_BINARY_DIR}/generated)
+
 file(GLOB ISOCURATE_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
 add_executable(isocurate ${ISOCURATE_APP_SOURCES})
 target_link_libraries(isocurate PRIVATE isocurate_lib)

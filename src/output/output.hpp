@@ -81,3 +81,54 @@ ColoredMesh featureMesh(const RestrictedDelaunay& rd, const FeatureSet& fs);
 ColoredMesh curatedMesh(const Curation& cu);
 
 }  // namespace isocurate
+
+// ---------------------------------------------------------------------------------------------
+// The interactive HTML report (output/html_report.cpp): one self-contained page, working offline,
+// with the 3D view of Σ_P and its features, the ranked feature table, the topology spectrum, the
+// contour tree and the run's parameters. Its script and style are web/dist/ (built with npm from
+// web/src), embedded at build time. Data schema "isocurate-report" (kHtmlReportVersion).
+
+#include "topology/topology.hpp"
+
+namespace isocurate {
+
+inline constexpr int kHtmlReportVersion = 1;
+
+/// Σ_P and the mouth patches for the page's view, as base64 little-endian typed arrays:
+/// positions (float32 xyz), indices (uint32, three per triangle, outward), labels (int32 per
+/// triangle: the index into fs.features of the feature whose wall it is, plus one; 0 for the
+/// rest); mouths: {indices, labels} of every feature's mouth triangles (oriented out of the
+/// feature), on the same positions. Noise features are labelled too: the page colors them on demand.
+nlohmann::json displayMeshJson(const RestrictedDelaunay& rd, const FeatureSet& fs);
+
+/// The smallest persistence threshold that leaves at most `maxArcs` arcs in the simplified tree
+/// (searched among the branch persistences of the tree; 0 when the tree is small already).
+double readablePersistence(const ContourTree& tree, double voxelVolume, std::size_t maxArcs);
+
+/// The simplified tree for drawing: nodes (kind, value, position) and arcs (their chain of
+/// original arcs, swept volume, genus range, whether they cross `iso`, and "chosen" for the arc
+/// whose chain holds the original arc `chosenArc`, -1 for none).
+nlohmann::json contourTreeJson(const ContourTree& tree, const SimplifiedTree& simplified, double voxelVolume,
+                               double iso, int chosenArc, double minPersistence, bool automaticPersistence);
+
+/// The spectrum rows and the row at the analysed isovalue (with its largest contour, if computed).
+nlohmann::json spectrumJson(const ContourTree& tree, const std::vector<SpectrumRow>& rows, const SpectrumRow& chosen);
+
+struct HtmlReport {
+  std::string title;
+  nlohmann::json features;     // featureReport(...); its step times are left out (deterministic page)
+  nlohmann::json mesh;         // displayMeshJson
+  nlohmann::json spectrum;     // spectrumJson
+  nlohmann::json contourTree;  // contourTreeJson
+  nlohmann::json parameters;   // the run's parameters, shown as given
+};
+
+/// The data block the page reads (schema "isocurate-report").
+nlohmann::json htmlReportData(const HtmlReport& r);
+/// The whole page: the data, the script and the style inlined, and a content security policy
+/// that forbids every fetch.
+std::string htmlReport(const HtmlReport& r);
+/// Atomic write of htmlReport.
+void writeHtmlReport(const std::filesystem::path& path, const HtmlReport& r);
+
+}  // namespace isocurate
