@@ -3,10 +3,15 @@
 // feature report's), the topology spectrum of the same volume with the analysed isovalue marked,
 // the contour tree simplified by persistence with the chosen component's arc highlighted, and
 // the run's parameters. Composition only: the analysis is `features`', the spectrum `spectrum`'s.
+#include <limits>
+
+#include <fmt/format.h>
 #include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "analysis.hpp"
 #include "commands.hpp"
@@ -139,8 +144,13 @@ void run(ReportArgs& args) {
   printAnalysisHeader(out, a, args.analysis);
   printTopologyCheck(out, a.result.features);
   std::fprintf(out, "  features   %zu (see the report's table)\n", a.result.features.features.size());
-  std::fprintf(out, "  spectrum   %zu isovalues; contour tree %zu arcs, %zu drawn (persistence >= %.4g)\n", rows.size(),
-               tree.arcs.size(), simplified.arcs.size(), persistence);
+  // The automatic threshold sits just above a branch's persistence; just above 0 (the flat
+  // branches of a model's density) reads better as "> 0" than as a denormal.
+  const std::string threshold = persistence < std::numeric_limits<double>::min()
+                                    ? (persistence > 0 ? "> 0" : ">= 0")
+                                    : fmt::format(">= {:.4g}", persistence);
+  std::fprintf(out, "  spectrum   %zu isovalues; contour tree %zu arcs, %zu drawn (persistence %s)\n", rows.size(),
+               tree.arcs.size(), simplified.arcs.size(), threshold.c_str());
   std::fprintf(out, "\n  wrote      %s\n", args.output.c_str());
 }
 
