@@ -3,11 +3,9 @@
 // feature report's), the topology spectrum of the same volume with the analysed isovalue marked,
 // the contour tree simplified by persistence with the chosen component's arc highlighted, and
 // the run's parameters. Composition only: the analysis is `features`', the spectrum `spectrum`'s.
-#include <limits>
-
-#include <fmt/format.h>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 
