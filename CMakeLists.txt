@@ -20,6 +20,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 QUIET)
 find_package(muparser REQUIRED)
+find_package(PNG REQUIRED)
 
 # One library holding every pipeline stage: src/<stage>/*.cpp. Each stage exposes one public
 # header, src/<stage>/<stage>.hpp; includes are written "stage/header.hpp".
@@ -27,7 +28,7 @@ file(GLOB ISOCURATE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*.cpp)
 add_library(isocurate_lib STATIC ${ISOCURATE_SOURCES})
 target_include_directories(isocurate_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(isocurate_lib PUBLIC CGAL::CGAL TBB::tbb Eigen3::Eigen ZLIB::ZLIB fmt::fmt
-                                           nlohmann_json::nlohmann_json muparser::muparser)
+                                           nlohmann_json::nlohmann_json muparser::muparser PNG::PNG)
 target_compile_options(isocurate_lib PRIVATE -Wall -Wextra)
 # CGAL: keep the exact kernels' rounding-mode checks off in release builds (documented CGAL practice).
 target_compile_definitions(isocurate_lib PUBLIC CGAL_DISABLE_ROUNDING_MATH_CHECK)

@@ -13,4 +13,5 @@ void addFeaturesCommand(CLI::App& app); // app/cmd_features.cpp
 void addCurateCommand(CLI::App& app);   // app/cmd_curate.cpp
 void addSpectrumCommand(CLI::App& app);  // app/cmd_spectrum.cpp
 void addSelectCommand(CLI::App& app);    // app/cmd_select.cpp
+void addRenderCommand(CLI::App& app);    // app/cmd_render.cpp
 }  // namespace isocurate::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   isocurate::cli::addCurateCommand(app);
   isocurate::cli::addSpectrumCommand(app);
   isocurate::cli::addSelectCommand(app);
+  isocurate::cli::addRenderCommand(app);
 
   try {
     app.parse(argc, argv);

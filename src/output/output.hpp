@@ -30,6 +30,14 @@ std::optional<MeshFormat> meshFormatFromPath(const std::filesystem::path& path, 
 void writeMesh(const Mesh& mesh, const std::filesystem::path& path, MeshFormat format,
                const MeshAttributes& attributes = {});
 
+/// Writes 8-bit RGB pixels (rows top to bottom, 3 bytes a pixel) as a PNG with libpng.
+/// Deterministic bytes (no time stamp). Atomic; throws InputError on failure.
+void writePng(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& rgb);
+
+/// Reads an 8-bit RGB or RGBA PNG back (alpha dropped), for tests and round-trips. Throws
+/// InputError naming the file for anything else.
+std::vector<std::uint8_t> readPng(const std::filesystem::path& path, int& width, int& height);
+
 /// Reads a PLY (ASCII or binary little-endian) mesh written by writeMesh (for tests/round-trips).
 Mesh readPly(const std::filesystem::path& path, MeshAttributes* attributes = nullptr);
 
