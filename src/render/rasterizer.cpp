@@ -106,26 +106,39 @@ F3 normalizedF(F3 v) {
 }
 float dotF(F3 a, F3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
-/// Blinn-Phong, two-sided (the normal is turned towards the eye).
-Rgb shade(Rgb base, F3 n, F3 toEye, const Frame& fr, const RenderOptions& o) {
-  n = normalizedF(n);
-  if (dotF(n, toEye) < 0) n = {-n.x, -n.y, -n.z};
-  const float d = std::max(0.f, dotF(n, fr.light));
-  const F3 h = normalizedF({fr.light.x + toEye.x, fr.light.y + toEye.y, fr.light.z + toEye.z});
-  const float sp = d > 0 ? float(o.specular * std::pow(std::max(0.f, dotF(n, h)), o.shininess)) : 0.f;
-  const float k = float(o.ambient + o.diffuse * d);
-  Rgb c;
-  for (int i = 0; i < 3; ++i) c[i] = std::uint8_t(std::clamp(base[i] * k + 255.f * sp, 0.f, 255.f) + 0.5f);
-  return c;
-}
+/// Blinn-Phong, two-sided (the normal is turned towards the eye). The specular power comes
+/// from a table over cos ∈ [0, 1] (pow per sample was a third of the frame time).
+struct Shader {
+  static constexpr int kSpecular = 1024;
+  std::vector<float> specular;
+  explicit Shader(const RenderOptions& o) : specular(kSpecular + 1) {
+    for (int i = 0; i <= kSpecular; ++i) specular[i] = float(255 * o.specular * std::pow(double(i) / kSpecular, o.shininess));
+  }
+  Rgb operator()(Rgb base, F3 n, F3 toEye, const Frame& fr, const RenderOptions& o) const {
+    n = normalizedF(n);
+    if (dotF(n, toEye) < 0) n = {-n.x, -n.y, -n.z};
+    const float d = std::max(0.f, dotF(n, fr.light));
+    const F3 h = normalizedF({fr.light.x + toEye.x, fr.light.y + toEye.y, fr.light.z + toEye.z});
+    const float sp = d > 0 ? specular[int(std::clamp(dotF(n, h), 0.f, 1.f) * kSpecular + 0.5f)] : 0.f;
+    const float k = float(o.ambient + o.diffuse * d);
+    Rgb c;
+    for (int i = 0; i < 3; ++i) c[i] = std::uint8_t(std::clamp(base[i] * k + sp, 0.f, 255.f) + 0.5f);
+    return c;
+  }
+};
+
+/// What a sample saw: depth, the triangle, and its perspective-correct weights of vertices 1, 2.
+struct Hit {
+  float z = kInf;
+  int tri = -1;
+  float q1 = 0, q2 = 0;
+};
 
 /// One tile's supersampled buffers over [x0 − apron, x0 + n + apron) × (the same in y).
+/// Deferred shading: samples keep their hit, and only the visible ones are shaded.
 struct TileBuffer {
   int x0 = 0, y0 = 0, side = 0;  // origin (samples, without the apron) and side with apron
-  std::vector<float> depth;
-  std::vector<Rgb> color;
-  std::vector<float> mouthDepth[2];
-  std::vector<Rgb> mouthColor[2];
+  std::vector<Hit> opaque, mouth[2];
 };
 
 void drawTriangle(const Mesh& mesh, int t, const Frame& fr, const RenderOptions& o, TileBuffer& tb) {
@@ -140,8 +153,7 @@ void drawTriangle(const Mesh& mesh, int t, const Frame& fr, const RenderOptions&
   const int ymin = std::max(top, int(std::floor(std::min({a.y, b.y, c.y}))));
   const int ymax = std::min(top + tb.side - 1, int(std::ceil(std::max({a.y, b.y, c.y}))));
   const float inv = 1.f / area;
-  const int layer = fr.layer[t];
-  const F3 na = fr.normal[layer][tri[0]], nb = fr.normal[layer][tri[1]], nc = fr.normal[layer][tri[2]];
+  const bool translucent = fr.layer[t] == 1 && o.mouthOpacity < 1;
   for (int y = ymin; y <= ymax; ++y) {
     const float py = y + 0.5f;
     for (int x = xmin; x <= xmax; ++x) {
@@ -152,83 +164,80 @@ void drawTriangle(const Mesh& mesh, int t, const Frame& fr, const RenderOptions&
       const float w2 = 1.f - w0 - w1;
       if (w0 < 0 || w1 < 0 || w2 < 0) continue;
       // Perspective: 1/z is linear on the screen; attribute weights are corrected by it.
-      float z, q0 = w0, q1 = w1, q2 = w2;
+      Hit h{0, t, w1, w2};
       if (fr.ortho) {
-        z = w0 * a.z + w1 * b.z + w2 * c.z;
+        h.z = w0 * a.z + w1 * b.z + w2 * c.z;
       } else {
-        const float iz = w0 / a.z + w1 / b.z + w2 / c.z;
-        z = 1.f / iz;
-        q0 = w0 / a.z * z, q1 = w1 / b.z * z, q2 = w2 / c.z * z;
+        h.z = 1.f / (w0 / a.z + w1 / b.z + w2 / c.z);
+        h.q1 = w1 / b.z * h.z, h.q2 = w2 / c.z * h.z;
       }
       const std::size_t i = std::size_t(y - top) * tb.side + (x - lo);
-      const bool mouth = layer == 1 && o.mouthOpacity < 1;  // translucent
-      if (!mouth && z >= tb.depth[i]) continue;
-      if (mouth && z >= tb.mouthDepth[1][i]) continue;
-      const F3 n{q0 * na.x + q1 * nb.x + q2 * nc.x, q0 * na.y + q1 * nb.y + q2 * nc.y,
-                 q0 * na.z + q1 * nb.z + q2 * nc.z};
-      // Towards the eye: the sample's view ray reversed (perspective), the view axis (ortho).
-      const F3 toEye = fr.ortho ? fr.eyeDir : normalizedF({(0.5f * fr.width - px) / fr.scale, (py - 0.5f * fr.height) / fr.scale, -1.f});
-      const Rgb col = shade(fr.color[t], n, toEye, fr, o);
-      if (!mouth) {
-        tb.depth[i] = z, tb.color[i] = col;
-      } else if (z < tb.mouthDepth[0][i]) {
-        tb.mouthDepth[1][i] = tb.mouthDepth[0][i], tb.mouthColor[1][i] = tb.mouthColor[0][i];
-        tb.mouthDepth[0][i] = z, tb.mouthColor[0][i] = col;
-      } else {
-        tb.mouthDepth[1][i] = z, tb.mouthColor[1][i] = col;
+      if (!translucent) {
+        if (h.z < tb.opaque[i].z) tb.opaque[i] = h;
+      } else if (h.z < tb.mouth[0][i].z) {
+        tb.mouth[1][i] = tb.mouth[0][i], tb.mouth[0][i] = h;
+      } else if (h.z < tb.mouth[1][i].z) {
+        tb.mouth[1][i] = h;
       }
     }
   }
 }
 
-
-/// Darkens opaque samples at silhouettes (a neighbour within the apron is background) and on the
-/// near side of occluding contours: the depth's second difference across the sample exceeds
-/// the jump (positive: the sample is nearer than the line through its neighbours). A plain
-/// depth difference would also mark smooth surfaces seen at grazing angles.
-void outline(const Frame& fr, TileBuffer& tb) {
-  const int a = fr.apron, n = tb.side;
-  std::vector<std::uint8_t> edge(std::size_t(n) * n, 0);
-  for (int y = a; y < n - a; ++y)
-    for (int x = a; x < n - a; ++x) {
-      const std::size_t i = std::size_t(y) * n + x;
-      const float z = tb.depth[i];
-      if (z == kInf) continue;
-      bool e = false;
-      for (const std::size_t step : {std::size_t(1), std::size_t(n)})
-        for (int k = 1; k <= a && !e; ++k) {
-          const float zp = tb.depth[i + k * step], zm = tb.depth[i - k * step];
-          e = zp == kInf || zm == kInf || zp + zm - 2 * z > fr.depthJump;
-        }
-      edge[i] = e;
-    }
-  for (std::size_t i = 0; i < edge.size(); ++i)
-    if (edge[i])
-      for (auto& ch : tb.color[i]) ch = std::uint8_t(ch * kOutlineShade);
+Rgb shadeHit(const Mesh& mesh, const Hit& h, float px, float py, const Frame& fr, const Shader& shader,
+             const RenderOptions& o) {
+  const auto& tri = mesh.triangles[h.tri];
+  const auto& nrm = fr.normal[fr.layer[h.tri]];
+  const F3 na = nrm[tri[0]], nb = nrm[tri[1]], nc = nrm[tri[2]];
+  const float q0 = 1 - h.q1 - h.q2;
+  const F3 n{q0 * na.x + h.q1 * nb.x + h.q2 * nc.x, q0 * na.y + h.q1 * nb.y + h.q2 * nc.y,
+             q0 * na.z + h.q1 * nb.z + h.q2 * nc.z};
+  // Towards the eye: the sample's view ray reversed (perspective), the view axis (ortho).
+  const F3 toEye = fr.ortho ? fr.eyeDir
+                            : normalizedF({(0.5f * fr.width - px) / fr.scale, (py - 0.5f * fr.height) / fr.scale, -1.f});
+  return shader(fr.color[h.tri], n, toEye, fr, o);
 }
 
-/// Mouth fragments in front of the opaque surface over it, the farther first.
-void composite(const RenderOptions& o, TileBuffer& tb) {
+/// Silhouettes (a neighbour within the apron is background) and the near side of occluding
+/// contours: the depth's second difference across the sample exceeds the jump (positive: the
+/// sample is nearer than the line through its neighbours). A plain depth difference would also
+/// mark smooth surfaces seen at grazing angles.
+bool isOutline(const Frame& fr, const TileBuffer& tb, std::size_t i) {
+  const float z = tb.opaque[i].z;
+  if (z == kInf) return false;
+  for (const std::size_t step : {std::size_t(1), std::size_t(tb.side)})
+    for (int k = 1; k <= fr.apron; ++k) {
+      const float zp = tb.opaque[i + k * step].z, zm = tb.opaque[i - k * step].z;
+      if (zp == kInf || zm == kInf || zp + zm - 2 * z > fr.depthJump) return true;
+    }
+  return false;
+}
+
+/// A sample's colour: the opaque hit shaded (darkened on outlines), then the mouth hits in
+/// front of it over it, the farther first.
+Rgb sampleColor(const Mesh& mesh, const TileBuffer& tb, std::size_t i, float px, float py, const Frame& fr,
+                const Shader& shader, const RenderOptions& o) {
+  const Hit& h = tb.opaque[i];
+  Rgb c = h.tri < 0 ? o.background : shadeHit(mesh, h, px, py, fr, shader, o);
+  if (o.outlines && isOutline(fr, tb, i))
+    for (auto& ch : c) ch = std::uint8_t(ch * kOutlineShade);
   const float alpha = float(o.mouthOpacity);
-  for (int l = 1; l >= 0; --l)
-    for (std::size_t i = 0; i < tb.depth.size(); ++i) {
-      if (!(tb.mouthDepth[l][i] < tb.depth[i])) continue;
-      for (int c = 0; c < 3; ++c)
-        tb.color[i][c] = std::uint8_t((1 - alpha) * tb.color[i][c] + alpha * tb.mouthColor[l][i][c] + 0.5f);
-    }
+  for (int l = 1; l >= 0; --l) {
+    const Hit& m = tb.mouth[l][i];
+    if (!(m.z < h.z)) continue;
+    const Rgb mc = shadeHit(mesh, m, px, py, fr, shader, o);
+    for (int k = 0; k < 3; ++k) c[k] = std::uint8_t((1 - alpha) * c[k] + alpha * mc[k] + 0.5f);
+  }
+  return c;
 }
 
-void renderTile(const Mesh& mesh, const std::vector<int>& bin, const Frame& fr, const RenderOptions& o,
-                int tx, int ty, Image& img) {
+void renderTile(const Mesh& mesh, const std::vector<int>& bin, const Frame& fr, const Shader& shader,
+                const RenderOptions& o, int tx, int ty, Image& img) {
   TileBuffer tb;
   tb.x0 = tx * kTile * fr.s, tb.y0 = ty * kTile * fr.s, tb.side = kTile * fr.s + 2 * fr.apron;
   const std::size_t n = std::size_t(tb.side) * tb.side;
-  tb.depth.assign(n, kInf);
-  tb.color.assign(n, o.background);
-  for (int l = 0; l < 2; ++l) tb.mouthDepth[l].assign(n, kInf), tb.mouthColor[l].assign(n, o.background);
+  tb.opaque.assign(n, Hit{});
+  for (auto& m : tb.mouth) m.assign(n, Hit{});
   for (int t : bin) drawTriangle(mesh, t, fr, o, tb);
-  if (o.outlines) outline(fr, tb);
-  composite(o, tb);
   // Box filter of the s × s samples of each pixel.
   const int s = fr.s;
   for (int py = ty * kTile; py < std::min(o.height, (ty + 1) * kTile); ++py)
@@ -236,9 +245,10 @@ void renderTile(const Mesh& mesh, const std::vector<int>& bin, const Frame& fr, 
       int sum[3] = {0, 0, 0};
       for (int j = 0; j < s; ++j)
         for (int i = 0; i < s; ++i) {
-          const Rgb& c = tb.color[std::size_t(fr.apron + (py - ty * kTile) * s + j) * tb.side +
-                                  fr.apron + (px - tx * kTile) * s + i];
-          for (int k = 0; k < 3; ++k) sum[k] += c[k];
+          const int sx = (px - tx * kTile) * s + i, sy = (py - ty * kTile) * s + j;
+          const std::size_t k = std::size_t(fr.apron + sy) * tb.side + fr.apron + sx;
+          const Rgb c = sampleColor(mesh, tb, k, tb.x0 + sx + 0.5f, tb.y0 + sy + 0.5f, fr, shader, o);
+          for (int ch = 0; ch < 3; ++ch) sum[ch] += c[ch];
         }
       std::uint8_t* out = &img.rgb[3 * (std::size_t(py) * o.width + px)];
       for (int k = 0; k < 3; ++k) out[k] = std::uint8_t((sum[k] + s * s / 2) / (s * s));
@@ -286,7 +296,9 @@ Image renderMesh(const Mesh& mesh, const MeshAttributes& attr, const Camera& cam
   Image img;
   img.width = o.width, img.height = o.height;
   img.rgb.assign(3 * std::size_t(o.width) * o.height, 0);
-  tbb::parallel_for(0, tilesX * tilesY, [&](int k) { renderTile(mesh, bins[k], fr, o, k % tilesX, k / tilesX, img); });
+  const Shader shader(o);
+  tbb::parallel_for(0, tilesX * tilesY,
+                    [&](int k) { renderTile(mesh, bins[k], fr, shader, o, k % tilesX, k / tilesX, img); });
   return img;
 }
 
