@@ -14,4 +14,5 @@ void addCurateCommand(CLI::App& app);   // app/cmd_curate.cpp
 void addSpectrumCommand(CLI::App& app);  // app/cmd_spectrum.cpp
 void addSelectCommand(CLI::App& app);    // app/cmd_select.cpp
 void addReportCommand(CLI::App& app);    // app/cmd_report.cpp
+void addRenderCommand(CLI::App& app);    // app/cmd_render.cpp
 }  // namespace isocurate::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   isocurate::cli::addSpectrumCommand(app);
   isocurate::cli::addSelectCommand(app);
   isocurate::cli::addReportCommand(app);
+  isocurate::cli::addRenderCommand(app);
 
   try {
     app.parse(argc, argv);
