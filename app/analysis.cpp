@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "common/error.hpp"
 
@@ -40,6 +41,15 @@ void addAnalysisOptions(CLI::App& cmd, AnalysisOptions& o) {
 }
 
 Analysis runAnalysis(AnalysisOptions& o) {
+  // Refuse a bad expression before minutes of work, not after.
+  checkImportance(o.pipeline.features.importance);
+  if (const std::string& e = o.pipeline.features.cutoff.expression; !e.empty()) {
+    try {
+      checkImportance(e);
+    } catch (const std::invalid_argument& err) {
+      throw std::invalid_argument(std::string("--noise-expression: ") + err.what());
+    }
+  }
   const ProgressFn progress = terminalProgress(o.common);
   Analysis a;
   a.input = loadInput(o.input, o.model, progress);

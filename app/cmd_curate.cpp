@@ -35,8 +35,10 @@ void run(CurateArgs& args) {
     writeMesh(cm.mesh, args.mesh, *meshFormatFromPath(args.mesh), cm.attributes);
   }
   if (!args.map.empty()) {
-    // The curated map on the input's own grid (the analysis padded it by one sample).
-    Volume curated = curateMap(a.input.volume, a.result.isovalue, cu);
+    // The curated map on the input's own grid (the analysis padded it by one sample), raised
+    // above the isovalue the user asked for: a viewer contours at that one, not at the
+    // analysis's nudged effectiveIsovalue, which lies below it.
+    Volume curated = curateMap(a.input.volume, a.isovalue, cu);
     writeMrc(curated, args.map);
   }
   nlohmann::json j = {{"filled", ids},

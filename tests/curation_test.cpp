@@ -106,9 +106,11 @@ TEST(Curation, CuratedMapReproducesTheCuratedTopology) {
   fill.push_back(removedPocket);
   const Curation cu = fillFeatures(r.a.restricted, r.a.features, fill);
   EXPECT_TRUE(analyzeMesh(cu.curated.surface).closedManifold());
-  const Volume curatedMap = curateMap(r.padded, r.a.isovalue, cu);
+  // Contoured at the shape's isovalue, as a viewer would (the analysis's effective isovalue is
+  // nudged below it when samples sit exactly on it).
+  const Volume curatedMap = curateMap(r.padded, r.shape.isovalue, cu);
   PipelineOptions po;
-  const SurfaceAnalysis again = analyzeSurface(curatedMap, r.a.isovalue, po);
+  const SurfaceAnalysis again = analyzeSurface(curatedMap, r.shape.isovalue, po);
   ASSERT_TRUE(again.restricted.report.ok()) << again.restricted.report.failure;
   EXPECT_EQ(again.isosurfaceTopology.totalGenus(), 0);
   const std::vector<int> kept = significant(again.features);

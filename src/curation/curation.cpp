@@ -103,8 +103,14 @@ Curation fillFeatures(const RestrictedDelaunay& rd, const FeatureSet& fs, const 
 
 Volume curateMap(const Volume& volume, double iso, const Curation& cu, double raise) {
   Volume out = volume;
+  // Marching tetrahedra's combinatorics depend only on the sides of the samples, so any raise
+  // above iso gives the curated topology. Its size sets the geometry: raised a hair above iso,
+  // the level set hugs every raised sample and the next sampling of it is made of near-flat
+  // cells (infinite circumradii, fake features); half the map's typical step across the surface
+  // puts it a fraction of a voxel out, like the rest of the surface.
+  if (raise <= 0) raise = 0.5 * medianCrossingJump(volume, iso);
   const ValueStats s = computeStats(volume);
-  if (raise <= 0) raise = std::max(1e-6 * (s.max - s.min), 4.0 * std::numeric_limits<float>::epsilon() * std::abs(iso));
+  raise = std::max({raise, 1e-6 * (s.max - s.min), 4.0 * std::numeric_limits<float>::epsilon() * std::abs(iso)});
   if (raise <= 0) raise = 1e-6;
   float value = float(iso + raise);
   if (double(value) < iso) value = std::nextafter(float(iso), INFINITY);

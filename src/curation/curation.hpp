@@ -29,9 +29,13 @@ std::vector<int> noiseFeatureIds(const FeatureSet& features);
 /// Relabels the regions of the features with the given ids as inside and recomputes Σ_P.
 Curation fillFeatures(const RestrictedDelaunay& rd, const FeatureSet& features, const std::vector<int>& ids);
 
-/// The map with every grid sample inside a cell the curation filled raised to at least iso + raise (raise > 0,
-/// default a millionth of the value range, at least float precision). `volume` is the map the
+/// The map with every grid sample inside a cell the curation filled raised to at least iso + raise (raise > 0;
+/// default half the median step of the map across its level set, see curation.cpp; at least a
+/// millionth of the value range and float precision). `volume` is the map the
 /// restricted Delaunay surface was built from (padded or not: positions are world coordinates).
+/// Pass the isovalue the curated map will be contoured at (the user's), not the analysis's
+/// effectiveIsovalue: that one is nudged below it, and samples raised just above it would stay
+/// outside the user's level set.
 Volume curateMap(const Volume& volume, double iso, const Curation& curation, double raise = 0);
 
 }  // namespace isocurate

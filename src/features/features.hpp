@@ -122,6 +122,10 @@ struct FeatureOptions {
 /// Detects, measures, ranks and marks the features. Pure function of its inputs.
 FeatureSet detectFeatures(const RestrictedDelaunay& rd, const FlowComplex& fc, const FeatureOptions& opt = {});
 
+/// Throws std::invalid_argument when `importance` is neither a built-in ranking nor a valid
+/// expression over the attribute names, so a caller can refuse it before any work is done.
+void checkImportance(const std::string& importance);
+
 /// Names of the attributes an importance expression may use.
 std::vector<std::string> attributeNames();
 /// Value of a named attribute of a feature (throws std::invalid_argument on unknown names).

@@ -55,8 +55,10 @@ std::vector<double> evaluate(const std::string& expr, const std::vector<Feature>
   }
 }
 
+bool builtIn(const std::string& name) { return name == "volume" || name == "mouth_area" || name == "opening_radius"; }
+
 std::vector<double> importanceOf(const std::string& name, const std::vector<Feature>& features) {
-  if (name == "volume" || name == "mouth_area" || name == "opening_radius") {
+  if (builtIn(name)) {
     std::vector<double> out;
     for (const Feature& f : features) out.push_back(attribute(f, name));
     return out;
@@ -92,4 +94,9 @@ void rankFeatures(FeatureSet& set, const FeatureOptions& opt) {
 }
 
 }  // namespace detail
+
+void checkImportance(const std::string& importance) {
+  if (!detail::builtIn(importance)) detail::evaluate(importance, {});
+}
+
 }  // namespace isocurate

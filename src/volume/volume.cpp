@@ -74,8 +74,8 @@ double effectiveIsovalue(const Volume& v, double iso) {
   return 0.5 * (below + iso);
 }
 
-std::size_t regularizeNearIsovalue(Volume& v, double iso, double fraction) {
-  // Median |Δf| over crossed edges, from the 7 positive Freudenthal edges of every sample.
+double medianCrossingJump(const Volume& v, double iso) {
+  // From the 7 positive Freudenthal edges of every sample.
   static constexpr int kPositive[7][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0},
                                           {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
   std::vector<float> jumps;
@@ -92,7 +92,13 @@ std::size_t regularizeNearIsovalue(Volume& v, double iso, double fraction) {
       }
   if (jumps.empty()) return 0;
   std::nth_element(jumps.begin(), jumps.begin() + jumps.size() / 2, jumps.end());
-  const double delta = fraction * jumps[jumps.size() / 2];
+  return jumps[jumps.size() / 2];
+}
+
+std::size_t regularizeNearIsovalue(Volume& v, double iso, double fraction) {
+  const double jump = medianCrossingJump(v, iso);
+  if (jump <= 0) return 0;
+  const double delta = fraction * jump;
   const float up = float(iso + delta), down = float(iso - delta);
   std::size_t moved = 0;
   for (float& f : v.values) {

@@ -56,6 +56,10 @@ Volume padVolume(const Volume& v, std::optional<float> padValue = std::nullopt);
 /// largest sample value below it; no sample lies in between, so {f >= iso} is unchanged.
 double effectiveIsovalue(const Volume& v, double iso);
 
+/// The median |Δf| over the grid edges (Freudenthal) the level set {f >= iso} crosses: the
+/// typical step of the map across its surface. 0 when the level set crosses no edge.
+double medianCrossingJump(const Volume& v, double iso);
+
 /// Moves every sample within δ of the isovalue to iso ± δ, keeping its side ({f >= iso} or not),
 /// with δ = fraction × the median |Δf| over the grid edges the level set crosses. Marching
 /// tetrahedra's combinatorics depend only on the sides of the samples, so the level set keeps its
