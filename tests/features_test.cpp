@@ -132,3 +132,36 @@ TEST(Features, ThroughHoleBottleneckAndProfile) {
   for (const ProfilePoint& p : f.profile) EXPECT_GE(p.radius, f.bottleneckRadius - 1e-9);
   EXPECT_GT(std::abs(dot(f.axis, r.shape.truth.features.front().axis)), 0.9);
 }
+
+TEST(Features, PocketSolidIsTheRegionCappedAtTheMouth) {
+  // A blind hole: along its axis the solid (region + mouth lid) runs from the bottom to the
+  // opening in one piece and stops there, within a grid spacing; the lid reaches past the
+  // region's jagged end but not out into the open; the walls' material is not in it.
+  for (double spacing : {1.0, 0.8}) {
+    SCOPED_TRACE(spacing);
+    const ShapeRun r = run(ShapeKind::BlindHoleBlock, spacing, {15, 25, 5});
+    const ExpectedFeature& e = r.shape.truth.features.front();  // center mid-hole, axis inwards
+    const Feature* f = match(r.a.features, e);
+    ASSERT_NE(f, nullptr);
+    const FeatureSolid solid(r.a.restricted, *f);
+    const double opening = 0.5 * e.length;  // distance from the centre out to the opening plane
+    double lastIn = -INFINITY, lastRegion = -INFINITY;
+    bool gap = false;
+    for (double t = -opening + spacing; t <= opening + 10; t += 0.125) {
+      const Vec3 p = e.center - e.axis * t;
+      if (solid.inRegion(p)) lastRegion = t;
+      if (solid.contains(p)) {
+        gap |= lastIn > -INFINITY && t - lastIn > 0.2;
+        lastIn = t;
+      } else if (lastIn == -INFINITY) {
+        ADD_FAILURE() << "hole interior at " << t << " A from the centre not contained";
+      }
+    }
+    EXPECT_FALSE(gap);
+    EXPECT_GT(lastIn, lastRegion);  // the region's zig-zag end misses the axis; the lid covers it
+    EXPECT_NEAR(lastIn, opening, spacing);
+    const Vec3 side = normalized(cross(e.axis, std::abs(e.axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
+    for (double t : {-0.25 * opening, 0.0, 0.25 * opening})
+      EXPECT_FALSE(solid.contains(e.center - e.axis * t + side * (e.radius + 2 * spacing)));
+  }
+}

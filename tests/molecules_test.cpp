@@ -95,18 +95,22 @@ TEST(Molecules, AcetylcholinesteraseGorgeHoldsDonepezil) {
     if (at.resName == "E20") donepezil.push_back(at.position);
   ASSERT_EQ(donepezil.size(), 28u);
   // The feature holding most of the ligand: among the three most important, holding >= 80%.
-  int best = -1, bestCount = 0;
+  // "Holding" is the feature's solid: its region capped by the lid on each mouth (FeatureSolid).
+  int best = -1, bestCount = 0, bestInRegion = 0;
   for (int k = 0; k < int(r.a.features.features.size()); ++k) {
-    int count = 0;
-    for (const Vec3& p : donepezil) count += featureContains(r.a.restricted, r.a.features.features[k], p);
-    if (count > bestCount) bestCount = count, best = k;
+    const FeatureSolid solid(r.a.restricted, r.a.features.features[k]);
+    int count = 0, inRegion = 0;
+    for (const Vec3& p : donepezil) count += solid.contains(p), inRegion += solid.inRegion(p);
+    if (count > bestCount) bestCount = count, bestInRegion = inRegion, best = k;
   }
   ASSERT_GE(best, 0);
   const Feature& gorge = r.a.features.features[best];
   EXPECT_LT(best, 3) << "gorge ranked " << gorge.id;
-  // Issue 5 asks for 80%; the region ends at the mouth (the narrowest section), so the part of
-  // donepezil in the wide entrance vestibule (peripheral site) lies beyond it: 22 of 28 here.
-  EXPECT_GE(bestCount, 21) << bestCount << " of 28 donepezil atoms";
+  // 80% of 28 is 22.4. The region alone holds 22: the other 6 atoms (the indanone end, at the
+  // peripheral site) lie outside Σ_P within ±2.3 Å of the main mouth's plane, where the jagged
+  // mouth patch left them on m∞'s side; its lid takes back those between the patch's samples.
+  EXPECT_GE(bestCount, 23) << bestCount << " of 28 donepezil atoms (" << bestInRegion << " in the region)";
+  EXPECT_GE(bestInRegion, 21);
   EXPECT_FALSE(gorge.noise);
   EXPECT_NE(gorge.type, FeatureType::Void);
   // Wide enough for acetylcholine to enter (a ball of ~2 Å radius passes).

@@ -162,7 +162,31 @@ struct MolecularAnnotation {
 std::vector<MolecularAnnotation> annotateFeatures(const RestrictedDelaunay& rd, const FeatureSet& fs,
                                                   const Model& model);
 
-/// Whether the point lies in one of the feature's region cells.
+/// The solid a feature occupies, for "is this ligand atom in the pocket?" (features/containment.cpp):
+/// its region (the union of its cells) capped by a lid on each mouth. A mouth patch is jagged
+/// (its vertices are samples on Σ_P, DESIGN.md §7: 10–25% more area than the disc its rim
+/// spans), so the region ends on a zig-zag across the opening and a point a little above or below
+/// the spanning disc falls on either side of it by accident. The lid is the convex hull of the
+/// patch's vertices: the slab the zig-zag sweeps across the opening, which closes the feature
+/// there. Points beyond the lid (the open space past the mouth) stay outside.
+class FeatureSolid {
+ public:
+  FeatureSolid(const RestrictedDelaunay& rd, const Feature& f);
+  bool contains(Vec3 p) const { return inRegion(p) || inLid(p); }
+  bool inRegion(Vec3 p) const;  // in one of the region's tetrahedra (faces included)
+  bool inLid(Vec3 p) const;     // in the convex hull of one mouth patch's vertices
+
+ private:
+  struct Plane {
+    Vec3 normal;
+    double offset;  // inside: dot(normal, p) <= offset
+  };
+  const RestrictedDelaunay* rd_;
+  const Feature* feature_;
+  std::vector<std::vector<Plane>> lids_;  // per mouth with a 3-dimensional hull
+};
+
+/// FeatureSolid(rd, f).contains(p).
 bool featureContains(const RestrictedDelaunay& rd, const Feature& f, Vec3 p);
 
 }  // namespace isocurate

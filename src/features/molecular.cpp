@@ -122,18 +122,4 @@ std::vector<MolecularAnnotation> annotateFeatures(const RestrictedDelaunay& rd, 
   return out;
 }
 
-bool featureContains(const RestrictedDelaunay& rd, const Feature& f, Vec3 p) {
-  const Tetrahedralization& t = rd.del;
-  for (int c : f.cells) {
-    const auto& v = t.cells[c];
-    const Vec3 a = t.points[v[0]], e1 = t.points[v[1]] - a, e2 = t.points[v[2]] - a, e3 = t.points[v[3]] - a;
-    const double det = dot(e1, cross(e2, e3));
-    if (std::abs(det) < 1e-300) continue;
-    const Vec3 q = p - a;
-    const double b1 = dot(q, cross(e2, e3)) / det, b2 = dot(e1, cross(q, e3)) / det, b3 = dot(e1, cross(e2, q)) / det;
-    if (b1 >= 0 && b2 >= 0 && b3 >= 0 && b1 + b2 + b3 <= 1) return true;
-  }
-  return false;
-}
-
 }  // namespace isocurate
