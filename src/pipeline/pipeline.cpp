@@ -46,8 +46,14 @@ SurfaceAnalysis analyzeSurface(const Volume& padded, double iso, const PipelineO
     for (StepTime& t : first) t.step += " (unregularized attempt)";
     a.times.insert(a.times.begin(), first.begin(), first.end());
   }
+  // The flow and features steps have no inner progress of their own: report their start and end
+  // so a terminal shows which step a long run is in and how long it took.
+  report(opt.progress, "flow complex", 0.0);
   a.flow = timed(a.times, "flow", [&] { return computeFlow(a.restricted, opt.flow); });
+  report(opt.progress, "flow complex", 1.0);
+  report(opt.progress, "features", 0.0);
   a.features = timed(a.times, "features", [&] { return detectFeatures(a.restricted, a.flow, opt.features); });
+  report(opt.progress, "features", 1.0);
   return a;
 }
 
