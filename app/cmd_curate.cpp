@@ -8,6 +8,7 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "output/output.hpp"
+#include "viewers.hpp"
 
 namespace isocurate::cli {
 namespace {
@@ -16,11 +17,13 @@ struct CurateArgs {
   AnalysisOptions analysis;
   std::string mesh, map, report;
   std::vector<int> fill;
+  ViewerOptions viewers;
 };
 
 void run(CurateArgs& args) {
   if (!args.mesh.empty() && !meshFormatFromPath(args.mesh))
     throw InputError(args.mesh, "unknown mesh format (use .ply, .obj, .off or .stl)");
+  checkViewerOptions(args.viewers);
   Analysis a = runAnalysis(args.analysis);
   const FeatureSet& fs = a.result.features;
   std::vector<int> ids = noiseFeatureIds(fs);
@@ -38,6 +41,12 @@ void run(CurateArgs& args) {
     // The curated map on the input's own grid (the analysis padded it by one sample).
     Volume curated = curateMap(a.input.volume, a.result.isovalue, cu);
     writeMrc(curated, args.map);
+  }
+  std::vector<std::string> wrote;
+  if (args.viewers.any()) {
+    const ViewerScene scene = curationScene(a.result, cu, args.analysis.input, a.input.model.has_value());
+    const PolyData pd = args.viewers.vtp.empty() ? PolyData{} : curationPolyData(cu);
+    wrote = writeViewerFiles(args.viewers, a, scene, &pd);
   }
   nlohmann::json j = {{"filled", ids},
                       {"filled_cells", cu.filledCells},
@@ -72,6 +81,7 @@ void run(CurateArgs& args) {
                    f.volume, f.bridging() ? " (bridging: filling it would add handles)" : "");
   if (!args.mesh.empty()) std::fprintf(out, "  wrote      %s (filled patches blue)\n", args.mesh.c_str());
   if (!args.map.empty()) std::fprintf(out, "  wrote      %s\n", args.map.c_str());
+  for (const std::string& w : wrote) std::fprintf(out, "  wrote      %s\n", w.c_str());
 }
 
 }  // namespace
@@ -85,6 +95,7 @@ void addCurateCommand(CLI::App& app) {
   cmd->add_option("--map", args->map, "Curated map (MRC): samples in filled regions raised just above the isovalue");
   cmd->add_option("--report", args->report, "JSON feature report with the curation");
   cmd->add_option("--fill", args->fill, "Also fill these feature ids")->delimiter(',');
+  addViewerOptions(*cmd, args->viewers);
   cmd->callback([args] { run(*args); });
 }
 

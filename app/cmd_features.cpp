@@ -6,6 +6,7 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "output/output.hpp"
+#include "viewers.hpp"
 
 namespace isocurate::cli {
 namespace {
@@ -14,6 +15,7 @@ struct FeaturesArgs {
   AnalysisOptions analysis;
   std::string report, ply;
   bool all = false;
+  ViewerOptions viewers;
 };
 
 std::vector<MolecularAnnotation> annotate(const Analysis& a) {
@@ -51,6 +53,7 @@ void printTable(std::FILE* out, const FeatureSet& fs, const std::vector<Molecula
 void run(FeaturesArgs& args) {
   if (!args.ply.empty() && !meshFormatFromPath(args.ply))
     throw InputError(args.ply, "unknown mesh format (use .ply, .obj, .off or .stl)");
+  checkViewerOptions(args.viewers);
   Analysis a = runAnalysis(args.analysis);
   const std::vector<MolecularAnnotation> mol = annotate(a);
   const nlohmann::json report = featureReport(a.result, mol, a.input.model ? &*a.input.model : nullptr);
@@ -59,6 +62,12 @@ void run(FeaturesArgs& args) {
   if (!args.ply.empty()) {
     const ColoredMesh cm = featureMesh(a.result.restricted, a.result.features);
     writeMesh(cm.mesh, args.ply, *meshFormatFromPath(args.ply), cm.attributes);
+  }
+  std::vector<std::string> wrote;
+  if (args.viewers.any()) {
+    const ViewerScene scene = featureScene(a.result, args.analysis.input, a.input.model.has_value());
+    const PolyData pd = args.viewers.vtp.empty() ? PolyData{} : featurePolyData(a.result.restricted, a.result.features);
+    wrote = writeViewerFiles(args.viewers, a, scene, &pd);
   }
   if (args.analysis.common.json) {
     printJson(report);
@@ -71,6 +80,7 @@ void run(FeaturesArgs& args) {
   printTable(out, a.result.features, mol, args.all);
   if (!args.report.empty()) std::fprintf(out, "\n  wrote      %s\n", args.report.c_str());
   if (!args.ply.empty()) std::fprintf(out, "  wrote      %s (tunnel wall yellow, mouth red; pocket wall green, mouth purple)\n", args.ply.c_str());
+  for (const std::string& w : wrote) std::fprintf(out, "  wrote      %s\n", w.c_str());
 }
 
 }  // namespace
@@ -82,6 +92,7 @@ void addFeaturesCommand(CLI::App& app) {
   cmd->add_option("-o,--report", args->report, "Write the JSON feature report (schema isocurate-features)");
   cmd->add_option("--ply", args->ply, "Write the surface with the features colored (.ply/.obj/.off/.stl)");
   cmd->add_flag("--all", args->all, "List noise features too");
+  addViewerOptions(*cmd, args->viewers);
   cmd->callback([args] { run(*args); });
 }
 

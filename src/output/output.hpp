@@ -81,3 +81,127 @@ ColoredMesh featureMesh(const RestrictedDelaunay& rd, const FeatureSet& fs);
 ColoredMesh curatedMesh(const Curation& cu);
 
 }  // namespace isocurate
+
+// ---------------------------------------------------------------------------------------------
+// Files for the viewers people use (issue 6): marker files (output/markers.cpp), PyMOL and
+// ChimeraX scene scripts (output/viewer_scripts.cpp), VTK PolyData for ParaView (output/vtp.cpp).
+
+namespace isocurate {
+
+/// Σ_P triangle by triangle with what each one is (paper §3.3): every facet of the surface, then
+/// the mouth patches (interface triangles) of the significant features. `feature` indexes
+/// FeatureSet::features (-1: no feature); `mouth` indexes its mouths (-1: a wall or the rest).
+/// Walls of noise features are labelled too (their feature is marked noise), their mouths omitted.
+struct LabelledSurface {
+  Mesh mesh;
+  std::vector<int> feature, mouth;
+};
+LabelledSurface labelledSurface(const RestrictedDelaunay& rd, const FeatureSet& fs);
+/// The paper's color of triangle t (as featureMesh: noise features are the rest, grey).
+Rgb labelledColor(const LabelledSurface& ls, const FeatureSet& fs, std::size_t t);
+
+/// The viewer name of a feature: "<type>_<id>" (tunnel_1, pocket_3, void_5).
+std::string featureName(const Feature& f);
+/// One line with a feature's attributes, for scripts and notes (Å, Å², Å³).
+std::string featureSummary(const Feature& f);
+
+/// A point to show: a mouth or a critical point.
+struct Marker {
+  Vec3 position{};
+  double radius = 0;       // Å, the marker's sphere in ChimeraX
+  Rgb color{};
+  std::string residue;     // PDB residue name (3 letters)
+  double bfactor = 0;      // PDB B-factor column
+  std::string note;        // ChimeraX note / label text
+};
+struct MarkerSet {
+  std::string name;
+  std::vector<Marker> markers;
+};
+
+/// One marker per mouth of every significant feature, at the mouth's centroid: its radius and
+/// B-factor the opening radius, colored as the mouths of featureMesh; residue MTN (tunnel mouth)
+/// or MPK (pocket mouth); the note names the feature and mouth ("tunnel_1 mouth 2 ...").
+MarkerSet mouthMarkers(const FeatureSet& fs);
+/// The finite critical points of h_P (maxima, index-2 saddles): B-factor h, residues as
+/// writeCriticalPointsPdb, sphere radius `radius` (h itself would bury the surface).
+MarkerSet criticalPointMarkers(const FlowComplex& fc, double radius = 0.3);
+
+/// PDB pseudo-atoms, one HETATM per marker, one chain per set (A, B, ...). Atomic write.
+void writeMarkersPdb(const std::vector<MarkerSet>& sets, const std::filesystem::path& path);
+/// ChimeraX / Chimera marker file (.cmm): <marker_sets> with one <marker_set> per set. Atomic.
+void writeMarkersCmm(const std::vector<MarkerSet>& sets, const std::filesystem::path& path);
+
+/// A scene for a viewer: the input (map or model, by path), the surface split in named pieces of
+/// one color each, and the mouth markers.
+struct ScenePiece {
+  std::string name;   // viewer object name: surface, tunnel_1_wall, tunnel_1_mouths, filled
+  std::string group;  // the feature's name (tunnel_1) or empty
+  Mesh mesh;
+  Rgb color{};
+  bool shown = true;
+  double transparency = 0;  // 0 opaque .. 1 invisible
+};
+struct SceneGroup {
+  std::string name;     // tunnel_1
+  std::string summary;  // featureSummary
+  std::vector<int> markers;  // indices into ViewerScene::mouths.markers
+};
+struct ViewerScene {
+  std::filesystem::path input;  // made absolute by the writers
+  bool inputIsModel = false;
+  double isovalue = 0;          // for a map: the level of its isosurface
+  std::vector<ScenePiece> pieces;
+  std::vector<SceneGroup> groups;
+  MarkerSet mouths;
+  std::string title;
+};
+
+/// The features scene: the rest of Σ_P grey and half transparent, so tunnels inside show
+/// ("surface", noise walls included), each significant
+/// feature's wall and mouths as <name>_wall / <name>_mouths in the paper's colors, its mouths as
+/// labelled markers.
+ViewerScene featureScene(const SurfaceAnalysis& a, const std::filesystem::path& input, bool inputIsModel);
+/// The curation scene: the original Σ_P (hidden), the curated surface grey and its filled
+/// patches blue, and the mouths of the features kept.
+ViewerScene curationScene(const SurfaceAnalysis& a, const Curation& cu, const std::filesystem::path& input,
+                          bool inputIsModel);
+
+/// The files a scene script reads beside it: "<stem>.<piece>.ply" for each piece (ASCII PLY with
+/// vertex colors) and, for ChimeraX, "<stem>.mouths.cmm".
+std::filesystem::path scenePiecePath(const std::filesystem::path& script, const std::string& piece);
+
+/// A PyMOL script (.pml): loads the input, each piece as a CGO object in its color (PyMOL's own
+/// PLY reader scales coordinates by 100 and open-source PyMOL reads no OBJ/STL, so the script
+/// reads the PLY pieces itself in a python block), groups a feature's pieces, and its mouths as
+/// labelled pseudo-atoms. Writes the pieces, then the script; each file atomically.
+void writePymolScript(const ViewerScene& scene, const std::filesystem::path& pml);
+/// A ChimeraX command script (.cxc): opens the input, each PLY piece (named, colored) and the
+/// mouth markers (.cmm) with labels. Writes the pieces and markers, then the script.
+void writeChimeraxScript(const ViewerScene& scene, const std::filesystem::path& cxc);
+
+/// A cell array of VTK PolyData; values are written as the type says.
+struct CellArray {
+  enum class Type { UInt8, Int32, Float64 };
+  std::string name;
+  Type type = Type::Float64;
+  int components = 1;
+  std::vector<double> values;  // components per cell
+};
+struct PolyData {
+  Mesh mesh;
+  std::vector<CellArray> cellData;
+  std::string comment;  // written as an XML comment (what the codes mean)
+};
+
+/// Σ_P with the mouth patches (labelledSurface) and per-cell: feature_id (0: none), feature_type
+/// (0 none, 1 void, 2 pocket, 3 tunnel), is_mouth, mouth_index (1-based, 0: wall), noise, color
+/// (RGB as featureMesh), mouth_opening_radius and every attributeNames() attribute of the feature.
+PolyData featurePolyData(const RestrictedDelaunay& rd, const FeatureSet& fs);
+/// The curated Σ_P with per-cell filled (1 on the blue patches) and color.
+PolyData curationPolyData(const Curation& cu);
+
+/// VTK XML PolyData (.vtp, ASCII) for ParaView. Throws on mismatched array sizes. Atomic write.
+void writeVtp(const PolyData& pd, const std::filesystem::path& path);
+
+}  // namespace isocurate
