@@ -185,7 +185,7 @@ TEST(PymolScript, ModelInputLoadsTheAtomsAndLabelsTheMouths) {
   extra += "open('" + counts.string() + "', 'w').write(json.dumps(n)); ";
   runPymol(pml, "import json; " + extra, dir);
   const json n = json::parse(readText(counts));
-  EXPECT_EQ(n["input"], 272);  // 1GRM's atoms (the run's own count is on its summary line)
+  EXPECT_EQ(n["input"], 272);  // every atom of data/1GRM.pdb (it has no waters or hydrogens)
   std::size_t marks = 0;
   for (const json& f : sig) {
     EXPECT_EQ(n[nameOf(f)], f["mouths"].size()) << nameOf(f);
