@@ -1,13 +1,18 @@
 // The restricted Delaunay surface Σ_P: closed 2-manifold with the isosurface's topology
-// (DESIGN.md §4), close to the marching-tetrahedra surface, on analytic shapes.
+// (DESIGN.md §4), within a voxel of the marching-tetrahedra surface, on analytic shapes and 1GRM.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 #include <functional>
 
 #include "delaunay/delaunay.hpp"
+#include "density/density.hpp"
 #include "flow/flow.hpp"
 #include "isosurface/isosurface.hpp"
+#include "pipeline/pipeline.hpp"
+#include "synth/synth.hpp"
 
 using namespace isocurate;
 
@@ -75,4 +80,82 @@ TEST(RestrictedDelaunay, ClosedManifoldWithTheIsosurfaceTopology) {
         // Σ, and the enclosed volumes agree to a few percent.
         EXPECT_NEAR(topo.volume, mtTopo.volume, 0.05 * mtTopo.volume);
       }
+}
+
+// The Hausdorff distance itself: a square against the same square lifted by d is d apart both
+// ways; against a larger square the far corner sets one side only.
+TEST(HausdorffDistance, KnownAnswers) {
+  const Mesh square{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 3}}};
+  Mesh lifted = square;
+  for (Vec3& p : lifted.vertices) p.z += 0.25;
+  const HausdorffDistance d = hausdorffDistance(square, lifted);
+  EXPECT_NEAR(d.aToB, 0.25, 1e-12);
+  EXPECT_NEAR(d.bToA, 0.25, 1e-12);
+  Mesh larger = square;
+  for (Vec3& p : larger.vertices) p = p * 2.0;
+  const HausdorffDistance e = hausdorffDistance(square, larger);
+  EXPECT_NEAR(e.aToB, 0.0, 1e-12);
+  EXPECT_NEAR(e.bToA, std::sqrt(2.0), 1e-12);  // the corner (2,2) to (1,1)
+  EXPECT_THROW(hausdorffDistance(square, Mesh{}), std::invalid_argument);
+}
+
+// Every generator shape (size 14 Å: holes of 2.1-3.5 Å) at two spacings and three poses with a
+// sub-voxel offset: Σ_P passes its guard and lies within one voxel of the marching-tetrahedra
+// surface, both ways (issue 4).
+class RestrictedDelaunayOnShape : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RestrictedDelaunayOnShape, WithinOneVoxelOfTheIsosurface) {
+  const std::string name = GetParam();
+  struct Pose {
+    double h;
+    Vec3 rot;
+  };
+  const std::vector<Pose> poses{{1.0, {0, 0, 0}}, {1.0, {30, 45, 60}}, {0.7, {-17, 71, 113}}};
+  for (const Pose& pose : poses) {
+    ShapeOptions o;
+    o.kind = *parseShapeKind(name);
+    o.size = 14;
+    o.spacing = pose.h;
+    o.rotationDeg = pose.rot;
+    o.offset = {0.31, 0.17, 0.23};
+    const Shape s = makeShape(o);
+    const Volume v = padVolume(s.volume);
+    const double iso = effectiveIsovalue(v, s.isovalue);
+    const Mesh mt = extractIsosurface(v, iso);
+    const RestrictedDelaunay rd = buildRestrictedDelaunay(v, iso, mt);
+    SCOPED_TRACE(name + " h=" + std::to_string(pose.h) + " rotation " + std::to_string(pose.rot.x));
+    ASSERT_TRUE(rd.report.ok()) << rd.report.failure;
+    const HausdorffDistance d = hausdorffDistance(rd.surface, mt, 3);
+    std::printf("%-22s h=%.1f rot=%-3g  samples %6d (MT %6d, +%d in %d rounds)  Hausdorff %.3f / %.3f voxel\n",
+                name.c_str(), pose.h, pose.rot.x, int(rd.del.points.size()), int(mt.vertices.size()),
+                rd.report.insertedPoints, rd.report.rounds, d.aToB / pose.h, d.bToA / pose.h);
+    EXPECT_LT(d.aToB, pose.h);
+    EXPECT_LT(d.bToA, pose.h);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllShapes, RestrictedDelaunayOnShape, ::testing::ValuesIn(shapeNames()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+// Gramicidin through the pipeline defaults of `isocurate features` (van der Waals density,
+// blobbiness 1, 1 Å, regularized near the isovalue): Σ_P within one voxel of its isosurface.
+TEST(RestrictedDelaunay, WithinOneVoxelOfTheIsosurfaceOnGramicidin) {
+  DensityOptions d;
+  d.blobbiness = 1.0;
+  const Volume padded = padVolume(synthesizeDensity(readModel(std::string(ISOCURATE_SAMPLE_DIR) + "/1GRM.pdb"), d));
+  PipelineOptions po;
+  po.features.gridSpacing = d.spacing;
+  po.regularize = PipelineOptions::kAutoRegularize;
+  const SurfaceAnalysis a = analyzeSurface(padded, defaultIsovalue(d), po);
+  ASSERT_TRUE(a.restricted.report.ok()) << a.restricted.report.failure;
+  const HausdorffDistance h = hausdorffDistance(a.restricted.surface, a.isosurface, 3);
+  std::printf("1GRM: samples %d (MT %d), Hausdorff %.3f / %.3f voxel\n", int(a.restricted.del.points.size()),
+              int(a.isosurface.vertices.size()), h.aToB / d.spacing, h.bToA / d.spacing);
+  EXPECT_LT(h.aToB, d.spacing);
+  EXPECT_LT(h.bToA, d.spacing);
 }

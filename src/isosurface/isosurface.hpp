@@ -90,4 +90,14 @@ struct MeshTopology {
 /// The topology report. Throws std::invalid_argument on a vertex index out of range.
 MeshTopology analyzeMesh(const Mesh& mesh);
 
+/// Two-sided Hausdorff distance, each side the largest distance from a point of one mesh to
+/// the other mesh. Approximated from below by sampling each triangle on the barycentric grid
+/// with `subdivisions` steps per edge (vertices, edge points, interior points); the error is at
+/// most the longest edge / subdivisions. Throws std::invalid_argument when a mesh is empty.
+struct HausdorffDistance {
+  double aToB = 0, bToA = 0;
+  double value() const { return aToB > bToA ? aToB : bToA; }
+};
+HausdorffDistance hausdorffDistance(const Mesh& a, const Mesh& b, int subdivisions = 4);
+
 }  // namespace isocurate
