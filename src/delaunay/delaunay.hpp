@@ -61,6 +61,17 @@ struct SamplingOptions {
   ProgressFn progress;
 };
 
+/// Wall time of each part of buildRestrictedDelaunay (seconds, all rounds): for benchmarks and
+/// the CLI's timing lines. `triangulation` is CGAL's insertion alone.
+struct SamplingTimes {
+  double initialSamples = 0;  // welding and decimation of the marching-tetrahedra vertices
+  double triangulation = 0;   // Delaunay insertion (initial range + refinement batches)
+  double exportCells = 0;     // the triangulation copied into Tetrahedralization
+  double labels = 0;          // inside/outside classification of the cells
+  double surface = 0;         // Σ_P, its manifold check and topology
+  double refinement = 0;      // Voronoi-edge/Σ crossings to insert
+};
+
 /// What refinement did and whether Σ_P is what it must be.
 struct SamplingReport {
   int initialSamples = 0;       // after decimation
@@ -73,6 +84,7 @@ struct SamplingReport {
   int targetComponents = 0, targetEuler = 0;  // of the isosurface
   int badEdges = 0, badVertices = 0;        // non-manifold edges / vertices left
   std::string failure;  // empty on success, else why the guard failed
+  SamplingTimes times;
   bool ok() const { return closedManifold && topologyMatches; }
 };
 

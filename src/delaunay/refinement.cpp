@@ -1,6 +1,8 @@
 // The refinement loop of DESIGN.md §4: insert Voronoi-edge/Σ crossings until Σ_P is a closed
 // 2-manifold with the isosurface's components and Euler characteristic.
 #include <algorithm>
+#include <chrono>
+#include <type_traits>
 
 #include "delaunay/delaunay.hpp"
 #include "delaunay/detail_cgal.hpp"
@@ -10,15 +12,35 @@ namespace isocurate {
 
 using detail::Delaunay;
 
+namespace {
+
+/// Runs f and adds its wall time to `seconds`.
+template <class F>
+auto timed(double& seconds, F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if constexpr (std::is_void_v<decltype(f())>) {
+    f();
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  } else {
+    auto r = f();
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  }
+}
+
+}  // namespace
+
 RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, const Mesh& isosurface,
                                            const SamplingOptions& opt) {
   const MeshTopology target = analyzeMesh(isosurface);
   const double voxel = std::min({padded.spacing().x, padded.spacing().y, padded.spacing().z});
-  std::vector<Vec3> points = detail::initialSamples(isosurface, opt.decimation, voxel);
-
   RestrictedDelaunay rd;
   rd.isovalue = iso;
   SamplingReport& rep = rd.report;
+  SamplingTimes& time = rep.times;
+  std::vector<Vec3> points =
+      timed(time.initialSamples, [&] { return detail::initialSamples(isosurface, opt.decimation, voxel); });
+
   rep.isosurfaceVertices = int(isosurface.vertices.size());
   rep.initialSamples = int(points.size());
   rep.targetComponents = int(target.components.size());
@@ -26,14 +48,16 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
 
   Delaunay dt;
   report(opt.progress, "Delaunay triangulation", 0.0);
-  detail::insertPoints(dt, points, 0);
+  timed(time.triangulation, [&] { detail::insertPoints(dt, points, 0); });
   double sizeBound = opt.sizeBound * voxel;
   for (int round = 0;; ++round) {
-    rd.del = detail::exportTriangulation(dt, points);
-    rd.inside = labelCells(rd.del, padded, iso);
+    rd.del = timed(time.exportCells, [&] { return detail::exportTriangulation(dt, points); });
+    rd.inside = timed(time.labels, [&] { return labelCells(rd.del, padded, iso); });
+    const auto t0 = std::chrono::steady_clock::now();
     extractRestrictedSurface(rd);
     const detail::ManifoldCheck check = detail::checkManifold(rd);
     const MeshTopology topo = analyzeMesh(rd.surface);
+    time.surface += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rep.closedManifold = check.badEdges == 0 && check.badVertices == 0 && topo.closedManifold();
     rep.badEdges = check.badEdges;
     rep.badVertices = check.badVertices;
@@ -46,16 +70,18 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
     // A manifold of the wrong topology means the samples are too sparse somewhere the checks
     // cannot point at: tighten the size bound (DESIGN.md §4, decimated samples).
     if (rep.closedManifold) sizeBound *= 0.5;
-    std::vector<Vec3> added = detail::refinementPoints(rd, padded, iso, check, sizeBound, voxel);
+    std::vector<Vec3> added =
+        timed(time.refinement, [&] { return detail::refinementPoints(rd, padded, iso, check, sizeBound, voxel); });
     while (added.empty() && rep.closedManifold && sizeBound > 0.05 * voxel) {
       sizeBound *= 0.5;
-      added = detail::refinementPoints(rd, padded, iso, check, sizeBound, voxel);
+      added =
+          timed(time.refinement, [&] { return detail::refinementPoints(rd, padded, iso, check, sizeBound, voxel); });
     }
     if (added.empty()) break;
     const int first = int(points.size());
     points.insert(points.end(), added.begin(), added.end());
     rep.insertedPoints += int(added.size());
-    detail::insertPoints(dt, points, first);
+    timed(time.triangulation, [&] { detail::insertPoints(dt, points, first); });
   }
   report(opt.progress, "Delaunay refinement", 1.0);
   if (!rep.ok()) {

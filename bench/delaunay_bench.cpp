@@ -1,0 +1,191 @@
+// Delaunay stage and flow complex against CGAL's bare triangulation of the same points, in the
+// same run (issue 4). Each benchmark runs the pipeline's stages on one input and reports, in
+// seconds and as ratios to `cgal_s` (Delaunay_triangulation_3<Epick>, default data structure,
+// range insertion of the final sample set):
+//   sampling_s   welding/decimating the marching-tetrahedra vertices
+//   del_s        our CGAL insertion (initial range + refinement batches)
+//   refine_s     export to arrays, cell labels, Σ_P + manifold/topology check, refinement points
+//                (all rounds) — the "sampling/refinement" loop without its insertions
+//   labels_s     inside/outside classification of the cells (part of refine_s)
+//   flow_s       computeFlow: critical points, their classes, flow, basins, patches, graph,
+//                index-1 saddles; flow_core_s the same without patches and index-1 saddles
+//   features_s   detectFeatures
+//   after_ratio  (everything after the triangulation: refine_s + flow_s + features_s) / cgal_s
+//                (target <= 1)
+// and samples, MT vertices, rounds, and peak memory: the resident-set high-water mark above the
+// level before the stage (bytes per final sample) for the whole analysis and for the bare CGAL
+// triangulation alone.
+//
+// Inputs: gramicidin (1GRM) and acetylcholinesterase (1EVE) at the defaults of `isocurate
+// features` for models (van der Waals density, blobbiness 1, 1 Å, regularized near the level);
+// GroEL (1OEL) as a 4 Å blurred density resampled onto 256³ at its documented level.
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <benchmark/benchmark.h>
+#include <malloc.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "delaunay/delaunay.hpp"
+#include "density/density.hpp"
+#include "features/features.hpp"
+#include "flow/flow.hpp"
+#include "isosurface/isosurface.hpp"
+#include "volume/volume.hpp"
+
+using namespace isocurate;
+
+namespace {
+
+const std::filesystem::path kData = ISOCURATE_DATA_DIR;
+
+struct Input {
+  Volume padded;  // regularized where the pipeline would
+  double iso = 0;
+  double spacing = 1;
+};
+
+Volume resample(const Volume& src, int n) {
+  Volume out = makeVolume({n, n, n}, {1, 1, 1});
+  const Interpolant f(src);
+  const Vec3 scale{double(src.dims[0] - 1) / (n - 1), double(src.dims[1] - 1) / (n - 1),
+                   double(src.dims[2] - 1) / (n - 1)};
+  out.origin = src.origin;
+  out.axes = Mat3{{src.axes.col[0] * scale.x, src.axes.col[1] * scale.y, src.axes.col[2] * scale.z}};
+  tbb::parallel_for(0, n, [&](int k) {
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        out.at(i, j, k) = float(f.atGrid({std::min(i * scale.x, double(src.dims[0] - 1)),
+                                          std::min(j * scale.y, double(src.dims[1] - 1)),
+                                          std::min(k * scale.z, double(src.dims[2] - 1))}));
+  });
+  return out;
+}
+
+/// The `isocurate features` defaults for a model: vdW, blobbiness 1, regularized (0.2).
+Input modelInput(const char* file, double spacing) {
+  DensityOptions d;
+  d.blobbiness = 1.0;
+  d.spacing = spacing;
+  Input in{padVolume(synthesizeDensity(readModel(kData / file), d)), defaultIsovalue(d), spacing};
+  regularizeNearIsovalue(in.padded, in.iso, 0.2);
+  in.iso = effectiveIsovalue(in.padded, in.iso);
+  return in;
+}
+
+const Input& input(const std::string& name) {
+  static std::map<std::string, Input> cache;
+  if (auto it = cache.find(name); it != cache.end()) return it->second;
+  Input in;
+  if (name == "1GRM") in = modelInput("1GRM_gramicidinA_model1.pdb", 1.0);
+  if (name == "1EVE") in = modelInput("1EVE_TcAChE_donepezil_withH.pdb", 1.0);
+  if (name == "groel256") {
+    DensityOptions d;
+    d.mode = DensityMode::Blurred;
+    d.resolution = 4.0;
+    d.spacing = 1.5;
+    in.padded = padVolume(resample(synthesizeDensity(readModel(kData / "1OEL_GroEL_heptamer.pdb"), d), 256));
+    in.iso = effectiveIsovalue(in.padded, defaultIsovalue(d));
+    in.spacing = in.padded.spacing().x;
+  }
+  return cache.emplace(name, std::move(in)).first->second;
+}
+
+double seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::size_t statusField(const char* field) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(field, 0) == 0) return std::stoull(line.substr(std::string(field).size())) * 1024;
+  return 0;
+}
+/// Starts a peak measurement: returns the resident set now, with the high-water mark reset.
+double startPeak() {
+  malloc_trim(0);
+  std::ofstream("/proc/self/clear_refs") << "5";
+  return double(statusField("VmRSS:"));
+}
+double peakSince(double before) { return double(statusField("VmHWM:")) - before; }
+
+double bareCgalSeconds(const std::vector<Vec3>& points, double& peakBytes) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<K::Point_3> pts;
+  pts.reserve(points.size());
+  for (const Vec3& p : points) pts.emplace_back(p.x, p.y, p.z);
+  const double before = startPeak();
+  const auto t0 = std::chrono::steady_clock::now();
+  CGAL::Delaunay_triangulation_3<K> dt(pts.begin(), pts.end());
+  const double s = seconds(t0);
+  peakBytes = peakSince(before);
+  benchmark::DoNotOptimize(dt.number_of_cells());
+  return s;
+}
+
+void BM_Delaunay(benchmark::State& state, const std::string& name, double decimation) {
+  const Input& in = input(name);
+  std::map<std::string, double> c;
+  for (auto _ : state) {
+    const double before = startPeak();
+    auto t0 = std::chrono::steady_clock::now();
+    const Mesh mt = extractIsosurface(in.padded, in.iso);
+    c["isosurface_s"] += seconds(t0);
+    SamplingOptions so;
+    so.decimation = decimation;
+    const RestrictedDelaunay rd = buildRestrictedDelaunay(in.padded, in.iso, mt, so);
+    if (!rd.report.ok()) state.SkipWithError(rd.report.failure.c_str());
+    t0 = std::chrono::steady_clock::now();
+    const FlowComplex fc = computeFlow(rd);
+    c["flow_s"] += seconds(t0);
+    FeatureOptions fo;
+    fo.gridSpacing = in.spacing;
+    t0 = std::chrono::steady_clock::now();
+    const FeatureSet fs = detectFeatures(rd, fc, fo);
+    c["features_s"] += seconds(t0);
+    c["peak_bytes_per_sample"] = std::max(c["peak_bytes_per_sample"], peakSince(before) / rd.del.points.size());
+    FlowOptions core;
+    core.computePatches = core.computeIndexOneSaddles = false;
+    t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(computeFlow(rd, core).maxima.size());
+    c["flow_core_s"] += seconds(t0);
+    double cgalPeak = 0;
+    c["cgal_s"] += bareCgalSeconds(rd.del.points, cgalPeak);
+    c["cgal_peak_bytes_per_sample"] = std::max(c["cgal_peak_bytes_per_sample"], cgalPeak / rd.del.points.size());
+    const SamplingTimes& t = rd.report.times;
+    c["sampling_s"] += t.initialSamples;
+    c["del_s"] += t.triangulation;
+    c["labels_s"] += t.labels;
+    c["refine_s"] += t.exportCells + t.labels + t.surface + t.refinement;
+    c["samples"] = double(rd.del.points.size());
+    c["mt_vertices"] = double(mt.vertices.size());
+    c["rounds"] = rd.report.rounds;
+    c["features"] = double(fs.features.size());
+    benchmark::DoNotOptimize(fs.features.data());
+  }
+  const double it = double(state.iterations());
+  for (const char* k : {"isosurface_s", "flow_s", "features_s", "flow_core_s", "cgal_s", "sampling_s", "del_s",
+                        "labels_s", "refine_s"})
+    c[k] /= it;
+  const double cgal = c["cgal_s"];
+  c["del_ratio"] = c["del_s"] / cgal;
+  c["refine_ratio"] = c["refine_s"] / cgal;
+  c["flow_ratio"] = c["flow_s"] / cgal;
+  c["features_ratio"] = c["features_s"] / cgal;
+  c["after_ratio"] = (c["refine_s"] + c["flow_s"] + c["features_s"]) / cgal;
+  for (const auto& [k, v] : c) state.counters[k] = v;
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_Delaunay, 1GRM, std::string("1GRM"), 0.0)->Unit(benchmark::kSecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_Delaunay, 1EVE, std::string("1EVE"), 0.0)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Delaunay, groel256, std::string("groel256"), 0.0)->Unit(benchmark::kSecond)->Iterations(1);
+
+BENCHMARK_MAIN();
