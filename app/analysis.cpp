@@ -19,6 +19,11 @@ void addAnalysisOptions(CLI::App& cmd, AnalysisOptions& o) {
                  "(0 keeps all; refinement restores what the topology needs)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd.add_option("--feature-sensitivity", o.pipeline.sampling.featureSensitivity,
+                 "With --decimate: sample radius min(DECIMATE voxels, this x local feature size), dense in "
+                 "narrow channels and creases (0: uniform)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd.add_option("--max-rounds", o.pipeline.sampling.maxRounds, "Refinement passes before giving up")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

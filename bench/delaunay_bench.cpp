@@ -17,14 +17,16 @@
 // triangulation alone.
 //
 // Inputs: gramicidin (1GRM) and acetylcholinesterase (1EVE) at the defaults of `isocurate
-// features` for models (van der Waals density, blobbiness 1, 1 Å, regularized near the level);
-// GroEL (1OEL) as a 4 Å blurred density resampled onto 256³ at its documented level.
+// features` for models (van der Waals density, blobbiness 1, 1 Å, regularized near the level),
+// and at 0.5 Å with and without feature-sensitive sampling; GroEL (1OEL) as a 4 Å blurred
+// density on a grid of 256 samples along its longest side, at its documented level.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -85,14 +87,23 @@ const Input& input(const std::string& name) {
   if (name == "1GRM") in = modelInput("1GRM_gramicidinA_model1.pdb", 1.0);
   if (name == "1EVE") in = modelInput("1EVE_TcAChE_donepezil_withH.pdb", 1.0);
   if (name == "groel256") {
+    // Synthesized directly on a grid of ~256 samples along the longest side (a PL resampling of
+    // a coarser grid would add creases along its tetrahedra), regularized like a model.
+    const Model model = readModel(kData / "1OEL_GroEL_heptamer.pdb");
     DensityOptions d;
     d.mode = DensityMode::Blurred;
     d.resolution = 4.0;
-    d.spacing = 1.5;
-    in.padded = padVolume(resample(synthesizeDensity(readModel(kData / "1OEL_GroEL_heptamer.pdb"), d), 256));
-    in.iso = effectiveIsovalue(in.padded, defaultIsovalue(d));
-    in.spacing = in.padded.spacing().x;
+    d.spacing = 1.0;
+    const Volume box = densityGrid(model, d);
+    d.spacing = double(std::max({box.dims[0], box.dims[1], box.dims[2]}) - 1) / 255.0;
+    in.padded = padVolume(synthesizeDensity(model, d));
+    in.iso = defaultIsovalue(d);
+    regularizeNearIsovalue(in.padded, in.iso, 0.2);
+    in.iso = effectiveIsovalue(in.padded, in.iso);
+    in.spacing = d.spacing;
   }
+  if (name == "1GRM_0.5") in = modelInput("1GRM_gramicidinA_model1.pdb", 0.5);
+  if (name == "1EVE_0.5") in = modelInput("1EVE_TcAChE_donepezil_withH.pdb", 0.5);
   return cache.emplace(name, std::move(in)).first->second;
 }
 
@@ -129,7 +140,7 @@ double bareCgalSeconds(const std::vector<Vec3>& points, double& peakBytes) {
   return s;
 }
 
-void BM_Delaunay(benchmark::State& state, const std::string& name, double decimation) {
+void BM_Delaunay(benchmark::State& state, const std::string& name, double decimation, double sensitivity) {
   const Input& in = input(name);
   std::map<std::string, double> c;
   for (auto _ : state) {
@@ -139,6 +150,7 @@ void BM_Delaunay(benchmark::State& state, const std::string& name, double decima
     c["isosurface_s"] += seconds(t0);
     SamplingOptions so;
     so.decimation = decimation;
+    so.featureSensitivity = sensitivity;
     const RestrictedDelaunay rd = buildRestrictedDelaunay(in.padded, in.iso, mt, so);
     if (!rd.report.ok()) state.SkipWithError(rd.report.failure.c_str());
     t0 = std::chrono::steady_clock::now();
@@ -164,6 +176,9 @@ void BM_Delaunay(benchmark::State& state, const std::string& name, double decima
     c["labels_s"] += t.labels;
     c["refine_s"] += t.exportCells + t.labels + t.surface + t.refinement;
     c["samples"] = double(rd.del.points.size());
+    c["inserted"] = rd.report.insertedPoints;
+    c["guard_ok"] = rd.report.ok();
+    c["grid_voxels"] = double(in.padded.size());
     c["mt_vertices"] = double(mt.vertices.size());
     c["rounds"] = rd.report.rounds;
     c["features"] = double(fs.features.size());
@@ -184,8 +199,14 @@ void BM_Delaunay(benchmark::State& state, const std::string& name, double decima
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_Delaunay, 1GRM, std::string("1GRM"), 0.0)->Unit(benchmark::kSecond)->Iterations(2);
-BENCHMARK_CAPTURE(BM_Delaunay, 1EVE, std::string("1EVE"), 0.0)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Delaunay, groel256, std::string("groel256"), 0.0)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Delaunay, 1GRM, std::string("1GRM"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_Delaunay, 1EVE, std::string("1EVE"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Delaunay, groel256, std::string("groel256"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(1);
+// Issue 4's sampling target at 0.5 Å: all marching-tetrahedra vertices against feature-sensitive
+// decimation (--decimate 3 --feature-sensitivity 0.3).
+BENCHMARK_CAPTURE(BM_Delaunay, 1GRM_0.5_full, std::string("1GRM_0.5"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Delaunay, 1GRM_0.5_fs, std::string("1GRM_0.5"), 3.0, 0.3)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Delaunay, 1EVE_0.5_full, std::string("1EVE_0.5"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Delaunay, 1EVE_0.5_fs, std::string("1EVE_0.5"), 3.0, 0.3)->Unit(benchmark::kSecond)->Iterations(1);
 
 BENCHMARK_MAIN();

@@ -2,12 +2,14 @@
 // (DESIGN.md §4), within a voxel of the marching-tetrahedra surface, on analytic shapes and 1GRM.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <functional>
 
 #include "delaunay/delaunay.hpp"
+#include "delaunay/detail_sampling.hpp"
 #include "density/density.hpp"
 #include "flow/flow.hpp"
 #include "isosurface/isosurface.hpp"
@@ -158,4 +160,108 @@ TEST(RestrictedDelaunay, WithinOneVoxelOfTheIsosurfaceOnGramicidin) {
               int(a.isosurface.vertices.size()), h.aToB / d.spacing, h.bToA / d.spacing);
   EXPECT_LT(h.aToB, d.spacing);
   EXPECT_LT(h.bToA, d.spacing);
+}
+
+namespace {
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[std::size_t(q * double(v.size() - 1))];
+}
+
+}  // namespace
+
+// The local feature size estimate: on a ball of radius 8 it is the radius (curvature; the
+// thickness 16 is farther); in a hollow ball with a 4.5 Å shell it is half the shell.
+TEST(FeatureSensitiveSampling, LocalFeatureSizeOfKnownShapes) {
+  const double h = 0.5;
+  const Volume ball = sampleField([](Vec3 p) { return 8.0 - norm(p); }, 10, h, {0.13, 0.29, 0.07});
+  const double isoBall = effectiveIsovalue(ball, 0.0);
+  const Mesh mb = extractIsosurface(ball, isoBall);
+  const std::vector<double> lb = detail::localFeatureSize(mb, ball, isoBall, 20.0, h);
+  std::printf("ball r=8: lfs q05 %.2f median %.2f q95 %.2f\n", quantile(lb, 0.05), quantile(lb, 0.5), quantile(lb, 0.95));
+  EXPECT_NEAR(quantile(lb, 0.5), 8.0, 1.0);
+  EXPECT_GT(quantile(lb, 0.05), 4.0);
+  EXPECT_LE(quantile(lb, 1.0), 8.0 + h);  // half the 16 Å thickness, within the march step
+
+  const Volume shell = sampleField([](Vec3 p) { return std::min(9.0 - norm(p), norm(p) - 4.5); }, 11, h, {0.13, 0.29, 0.07});
+  const double isoShell = effectiveIsovalue(shell, 0.0);
+  const Mesh ms = extractIsosurface(shell, isoShell);
+  const std::vector<double> ls = detail::localFeatureSize(ms, shell, isoShell, 20.0, h);
+  std::printf("shell 4.5: lfs q05 %.2f median %.2f max %.2f\n", quantile(ls, 0.05), quantile(ls, 0.5), quantile(ls, 1.0));
+  EXPECT_LE(quantile(ls, 1.0), 2.25 + h);
+  EXPECT_GT(quantile(ls, 0.5), 2.25 - h);
+}
+
+// Feature-sensitive decimation on every shape at 0.5 Å: at most half the marching-tetrahedra
+// vertices (measured 2-14%), Σ_P passes its guard (refinement may insert) and lies within a
+// voxel of the isosurface.
+class FeatureSensitiveOnShape : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FeatureSensitiveOnShape, HalfTheSamplesSameTopology) {
+  ShapeOptions o;
+  o.kind = *parseShapeKind(GetParam());
+  o.size = 10;
+  o.spacing = 0.5;
+  o.rotationDeg = {30, 45, 60};
+  o.offset = {0.31, 0.17, 0.23};
+  const Shape s = makeShape(o);
+  const Volume v = padVolume(s.volume);
+  const double iso = effectiveIsovalue(v, s.isovalue);
+  const Mesh mt = extractIsosurface(v, iso);
+  SamplingOptions so;
+  so.decimation = 3;
+  so.featureSensitivity = 0.3;
+  const RestrictedDelaunay rd = buildRestrictedDelaunay(v, iso, mt, so);
+  ASSERT_TRUE(rd.report.ok()) << rd.report.failure;
+  const int samples = int(rd.del.points.size());
+  const HausdorffDistance d = hausdorffDistance(rd.surface, mt, 3);
+  std::printf("%-22s samples %6d initial %6d of MT %6d (%.0f%%), +%d in %d rounds, Hausdorff %.3f / %.3f voxel\n",
+              GetParam().c_str(), samples, rd.report.initialSamples, int(mt.vertices.size()),
+              100.0 * samples / mt.vertices.size(), rd.report.insertedPoints, rd.report.rounds, d.aToB / o.spacing,
+              d.bToA / o.spacing);
+  EXPECT_LE(samples, int(mt.vertices.size()) / 2);
+  EXPECT_LT(d.value(), o.spacing);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllShapes, FeatureSensitiveOnShape, ::testing::ValuesIn(shapeNames()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+// Gramicidin at 0.5 Å (the target case): feature-sensitive sampling with at most half
+// the marching-tetrahedra vertices passes the guard and finds the same channel as the full
+// sampling (measured: 19% of the vertices; volume 58.3 against 56.4 Å³).
+TEST(FeatureSensitiveSampling, GramicidinAtHalfAngstromKeepsTheChannel) {
+  DensityOptions d;
+  d.blobbiness = 1.0;
+  d.spacing = 0.5;
+  const Volume padded = padVolume(synthesizeDensity(readModel(std::string(ISOCURATE_SAMPLE_DIR) + "/1GRM.pdb"), d));
+  PipelineOptions po;
+  po.features.gridSpacing = d.spacing;
+  po.regularize = PipelineOptions::kAutoRegularize;
+  const SurfaceAnalysis full = analyzeSurface(padded, defaultIsovalue(d), po);
+  po.sampling.decimation = 3;
+  po.sampling.featureSensitivity = 0.3;
+  const SurfaceAnalysis sparse = analyzeSurface(padded, defaultIsovalue(d), po);
+  ASSERT_TRUE(full.restricted.report.ok()) << full.restricted.report.failure;
+  ASSERT_TRUE(sparse.restricted.report.ok()) << sparse.restricted.report.failure;
+  EXPECT_LE(sparse.restricted.del.points.size(), full.isosurface.vertices.size() / 2);
+  EXPECT_EQ(sparse.features.check.genus, full.features.check.genus);
+  auto significant = [](const FeatureSet& fs) {
+    std::vector<const Feature*> out;
+    for (const Feature& f : fs.features)
+      if (!f.noise) out.push_back(&f);
+    return out;
+  };
+  const auto a = significant(full.features), b = significant(sparse.features);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a[0]->type, b[0]->type);
+  EXPECT_EQ(a[0]->mouths.size(), b[0]->mouths.size());
+  EXPECT_NEAR(b[0]->volume, a[0]->volume, 0.1 * a[0]->volume);
+  EXPECT_LT(distance(a[0]->centroid, b[0]->centroid), 1.0);
 }

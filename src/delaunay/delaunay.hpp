@@ -49,10 +49,17 @@ struct RestrictedFacet {
 };
 
 struct SamplingOptions {
-  /// Feature-sensitive decimation of the marching-tetrahedra vertices before triangulation
-  /// (see sampling.cpp): a vertex is dropped when a kept vertex lies within
-  /// `decimation` × local size. 0 keeps every vertex.
+  /// Decimation of the (welded) marching-tetrahedra vertices before triangulation, in voxels:
+  /// a vertex is dropped when a kept vertex lies within its sample radius. 0 keeps every vertex.
+  /// Without `featureSensitivity` the radius is `decimation` everywhere (uniform Poisson disk).
   double decimation = 0.0;
+  /// Feature-sensitive sampling (paper [23]; see sampling.cpp): with ε > 0 the sample radius at
+  /// a vertex is min(decimation voxels, ε × lfs) where lfs estimates the local feature size
+  /// (radius of curvature, half the thickness of the solid and half the gap to the next sheet,
+  /// each measured along the normal): sparse on flat parts far from other sheets, dense in
+  /// narrow channels, thin walls and creases. Refinement and its topology guard restore what
+  /// the estimate misses.
+  double featureSensitivity = 0.0;
   /// Refinement criterion (a): a restricted facet whose surface Delaunay ball radius exceeds
   /// `sizeBound` voxels gets its Voronoi-edge/Σ crossing inserted.
   double sizeBound = 2.0;

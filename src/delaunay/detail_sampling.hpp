@@ -7,8 +7,18 @@
 
 namespace isocurate::detail {
 
-/// Marching-tetrahedra vertices, near-duplicates merged, optionally decimated.
-std::vector<Vec3> initialSamples(const Mesh& isosurface, double decimation, double voxel);
+/// Marching-tetrahedra vertices, near-duplicates merged, optionally decimated (uniformly, or
+/// feature-sensitively by localFeatureSize).
+std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, double iso,
+                                 const SamplingOptions& opt, double voxel);
+
+/// Estimated local feature size at every vertex of the marching-tetrahedra surface (Å), capped
+/// at `reach`: the smallest of the radius of curvature (from the normal turning between
+/// neighbours), half the distance along the inward normal to where the solid ends, and half the
+/// distance along the outward normal to the next sheet. Each bounds the distance to the medial
+/// axis from above for the direction it probes.
+std::vector<double> localFeatureSize(const Mesh& isosurface, const Volume& padded, double iso, double reach,
+                                     double voxel);
 
 struct ManifoldCheck {
   int badEdges = 0;     // edges of Σ_P not in exactly two triangles

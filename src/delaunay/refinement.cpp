@@ -39,7 +39,7 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
   SamplingReport& rep = rd.report;
   SamplingTimes& time = rep.times;
   std::vector<Vec3> points =
-      timed(time.initialSamples, [&] { return detail::initialSamples(isosurface, opt.decimation, voxel); });
+      timed(time.initialSamples, [&] { return detail::initialSamples(isosurface, padded, iso, opt, voxel); });
 
   rep.isosurfaceVertices = int(isosurface.vertices.size());
   rep.initialSamples = int(points.size());

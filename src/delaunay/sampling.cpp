@@ -95,20 +95,122 @@ std::pair<Vec3, Vec3> clipToGrid(const Interpolant& f, const Volume& v, Vec3 a, 
 
 }  // namespace
 
-std::vector<Vec3> initialSamples(const Mesh& isosurface, double decimation, double voxel) {
+/// Outward unit normals at the vertices: minus the gradient of the interpolant by central
+/// differences one voxel wide along the grid axes. The field is smoother over that stencil
+/// than the marching-tetrahedra facets are (their slivers turn the facet normals by tens of
+/// degrees), and curvature from normal differences needs smooth normals.
+std::vector<Vec3> vertexNormals(const Mesh& m, const Interpolant& f, const Volume& padded) {
+  std::vector<Vec3> n(m.vertices.size(), Vec3{});
+  const Mat3 inv = inverse(padded.axes);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m.vertices.size(), 4096), [&](const auto& r) {
+    for (std::size_t v = r.begin(); v != r.end(); ++v) {
+      const Vec3 g = f.toGrid(m.vertices[v]);
+      Vec3 d{};  // gradient in grid coordinates
+      for (int a = 0; a < 3; ++a) {
+        Vec3 e{};
+        e[a] = 1.0;
+        d[a] = 0.5 * (f.atGrid(g + e) - f.atGrid(g - e));
+      }
+      // World gradient = A^-T d for world = A g + origin.
+      const Vec3 w{dot(inv.col[0], d), dot(inv.col[1], d), dot(inv.col[2], d)};
+      if (squaredNorm(w) > 0) n[v] = normalized(w) * -1.0;
+    }
+  });
+  return n;
+}
+
+std::vector<double> localFeatureSize(const Mesh& m, const Volume& padded, double iso, double reach,
+                                     double voxel) {
+  const Interpolant f(padded);
+  const std::vector<Vec3> normal = vertexNormals(m, f, padded);
+  std::vector<double> lfs(m.vertices.size(), reach);
+  // Curvature: for points p, q on a sphere of radius R with exact normals |n_p - n_q| = |p - q| / R.
+  // Edges much shorter than a voxel (marching tetrahedra cut grid edges near their ends) carry
+  // mostly noise in their normals, so only edges of at least 0.3 voxel vote.
+  for (const auto& t : m.triangles)
+    for (int j = 0; j < 3; ++j) {
+      const int a = t[j], b = t[(j + 1) % 3];
+      const double len = distance(m.vertices[a], m.vertices[b]);
+      const double turn = norm(normal[a] - normal[b]);
+      if (len < 0.3 * voxel || turn <= 0) continue;
+      const double radius = len / turn;
+      lfs[a] = std::min(lfs[a], radius);
+      lfs[b] = std::min(lfs[b], radius);
+    }
+  // Thickness and gap: march along the normal (from half a voxel off the own sheet) to the
+  // first change of side; the medial axis lies at most half way there.
+  const double step = 0.25 * voxel;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m.vertices.size(), 1024), [&](const auto& r) {
+    for (std::size_t v = r.begin(); v != r.end(); ++v) {
+      if (squaredNorm(normal[v]) == 0) continue;
+      for (double sign : {-1.0, 1.0}) {  // inward: the solid ends; outward: the next sheet
+        const bool startInside = sign < 0;
+        for (double d = 0.5 * voxel; d <= 2 * lfs[v]; d += step)
+          if ((f(m.vertices[v] + normal[v] * (sign * d)) >= iso) != startInside) {
+            lfs[v] = std::min(lfs[v], 0.5 * d);
+            break;
+          }
+      }
+    }
+  });
+  return lfs;
+}
+
+std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, double iso,
+                                 const SamplingOptions& opt, double voxel) {
   // Merge near-duplicates first: marching-tetrahedra vertices on different grid edges can
   // nearly coincide next to a grid vertex whose value is just above the isovalue.
   PoissonFilter dedupe(0.1 * voxel);
   std::vector<Vec3> unique;
+  std::vector<int> source;  // index of each unique point's vertex
   unique.reserve(isosurface.vertices.size());
-  for (const Vec3& p : isosurface.vertices)
-    if (dedupe.tryKeep(p)) unique.push_back(p);
-  if (decimation <= 0) return unique;
-  PoissonFilter sparse(decimation * voxel);
-  std::vector<Vec3> kept;
-  for (const Vec3& p : unique)
-    if (sparse.tryKeep(p)) kept.push_back(p);
-  return kept;
+  for (int v = 0; v < int(isosurface.vertices.size()); ++v)
+    if (dedupe.tryKeep(isosurface.vertices[v])) unique.push_back(isosurface.vertices[v]), source.push_back(v);
+  if (opt.decimation <= 0) return unique;
+  const double rmax = opt.decimation * voxel;
+  if (opt.featureSensitivity <= 0) {
+    PoissonFilter sparse(rmax);
+    std::vector<Vec3> kept;
+    for (const Vec3& p : unique)
+      if (sparse.tryKeep(p)) kept.push_back(p);
+    return kept;
+  }
+  // Variable-radius Poisson disk: points in increasing radius (dense regions first); a point is
+  // dropped when a kept point lies within the kept point's radius (the smaller of the two), so
+  // narrow regions stay dense right up to their border.
+  const std::vector<double> lfs = localFeatureSize(isosurface, padded, iso, rmax / opt.featureSensitivity, voxel);
+  std::vector<double> radius(unique.size());
+  for (std::size_t k = 0; k < unique.size(); ++k) radius[k] = std::min(rmax, opt.featureSensitivity * lfs[source[k]]);
+  std::vector<int> order(unique.size());
+  for (int k = 0; k < int(order.size()); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return radius[a] < radius[b]; });
+  std::unordered_map<CellKey, std::vector<int>, CellKeyHash> grid;
+  std::vector<int> kept;
+  for (int k : order) {
+    const Vec3 p = unique[k];
+    const CellKey c = keyOf(p, rmax);
+    bool free = true;
+    for (std::int64_t dz = -1; dz <= 1 && free; ++dz)
+      for (std::int64_t dy = -1; dy <= 1 && free; ++dy)
+        for (std::int64_t dx = -1; dx <= 1 && free; ++dx) {
+          auto it = grid.find({c.x + dx, c.y + dy, c.z + dz});
+          if (it == grid.end()) continue;
+          for (int q : it->second)
+            if (squaredNorm(p - unique[q]) < radius[q] * radius[q]) {
+              free = false;
+              break;
+            }
+        }
+    if (!free) continue;
+    grid[c].push_back(k);
+    kept.push_back(k);
+  }
+  // Back to the marching-tetrahedra order (spatially coherent, deterministic).
+  std::sort(kept.begin(), kept.end());
+  std::vector<Vec3> out;
+  out.reserve(kept.size());
+  for (int k : kept) out.push_back(unique[k]);
+  return out;
 }
 
 ManifoldCheck checkManifold(const RestrictedDelaunay& rd) {
