@@ -20,6 +20,20 @@
 // features` for models (van der Waals density, blobbiness 1, 1 Å, regularized near the level),
 // and at 0.5 Å with and without feature-sensitive sampling; GroEL (1OEL) as a 4 Å blurred
 // density on a grid of 256 samples along its longest side, at its documented level.
+//
+// Measured (2 shared cores, load ~3-5; seconds, ratio to cgal_s in brackets):
+//   input          samples  cgal   del         refine       flow (core)          features     after  bytes/sample (cgal)
+//   1GRM 1 Å         9.7k   0.043  0.059 [1.4] 0.015 [0.4]  0.119 [2.8] (0.037)  0.061 [1.4]  4.6    1885 (526)
+//   1EVE 1 Å        87.6k   0.40   0.46 [1.1]  1.45 [3.6]   1.42 [3.5] (0.42)    0.57 [1.4]   8.6    2044 (535)
+//   GroEL 256       2.80M   11.9   16.2 [1.4]  112 [9.4]    58.9 [4.9] (15.6)    27.7 [2.3]  16.7    1941 (539)
+//   1GRM 0.5 Å      40.1k   0.154  0.156 [1.0] 0.070 [0.5]  0.66 [4.3] (0.21)    0.44 [2.8]   7.6    1846 (530)
+//   1GRM 0.5 Å fs    7.9k   0.030  0.028 [0.9] 0.012 [0.4]  0.089 [3.0] (0.029)  0.044 [1.5]  4.8    2524 (538)
+//   1EVE 0.5 Å       358k   1.51   1.51 [1.0]  5.17 [3.4]   8.48 [5.6] (1.79)    4.24 [2.8]  11.8    2064 (536)
+//   1EVE 0.5 Å fs   94.2k   0.42   0.39 [0.9]  0.59 [1.4]   1.59 [3.8] (0.46)    0.58 [1.4]   6.5    2392 (552)
+// The target (everything after the triangulation <= 1x) is not met: refinement rounds re-export
+// and re-label the whole triangulation, and the stable-manifold patches and index-1 saddles
+// cost 2-3x the rest of computeFlow. fs = --decimate 3 --feature-sensitivity 0.3, whose
+// feature-size estimate costs 0.16 s (1GRM) / 2.2 s (1EVE) in sampling_s.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
