@@ -49,16 +49,34 @@ struct RestrictedFacet {
 };
 
 struct SamplingOptions {
-  /// Feature-sensitive decimation of the marching-tetrahedra vertices before triangulation
-  /// (see sampling.cpp): a vertex is dropped when a kept vertex lies within
-  /// `decimation` × local size. 0 keeps every vertex.
+  /// Decimation of the (welded) marching-tetrahedra vertices before triangulation, in voxels:
+  /// a vertex is dropped when a kept vertex lies within its sample radius. 0 keeps every vertex.
+  /// Without `featureSensitivity` the radius is `decimation` everywhere (uniform Poisson disk).
   double decimation = 0.0;
+  /// Feature-sensitive sampling (paper [23]; see sampling.cpp): with ε > 0 the sample radius at
+  /// a vertex is min(decimation voxels, ε × lfs) where lfs estimates the local feature size
+  /// (radius of curvature, half the thickness of the solid and half the gap to the next sheet,
+  /// each measured along the normal): sparse on flat parts far from other sheets, dense in
+  /// narrow channels, thin walls and creases. Refinement and its topology guard restore what
+  /// the estimate misses.
+  double featureSensitivity = 0.0;
   /// Refinement criterion (a): a restricted facet whose surface Delaunay ball radius exceeds
   /// `sizeBound` voxels gets its Voronoi-edge/Σ crossing inserted.
   double sizeBound = 2.0;
   /// Refinement passes before giving up (the result then reports failure).
   int maxRounds = 10;
   ProgressFn progress;
+};
+
+/// Wall time of each part of buildRestrictedDelaunay (seconds, all rounds): for benchmarks and
+/// the CLI's timing lines. `triangulation` is CGAL's insertion alone.
+struct SamplingTimes {
+  double initialSamples = 0;  // welding and decimation of the marching-tetrahedra vertices
+  double triangulation = 0;   // Delaunay insertion (initial range + refinement batches)
+  double exportCells = 0;     // the triangulation copied into Tetrahedralization
+  double labels = 0;          // inside/outside classification of the cells
+  double surface = 0;         // Σ_P, its manifold check and topology
+  double refinement = 0;      // Voronoi-edge/Σ crossings to insert
 };
 
 /// What refinement did and whether Σ_P is what it must be.
@@ -73,6 +91,7 @@ struct SamplingReport {
   int targetComponents = 0, targetEuler = 0;  // of the isosurface
   int badEdges = 0, badVertices = 0;        // non-manifold edges / vertices left
   std::string failure;  // empty on success, else why the guard failed
+  SamplingTimes times;
   bool ok() const { return closedManifold && topologyMatches; }
 };
 
