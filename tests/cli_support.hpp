@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 /// A fresh directory named after the running test, removed afterwards.
 class TempDir {
  public:
-  explicit TempDir(const std::string& prefix) {
+  explicit TempDir(const std::string& prefix = "isocurate") {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     path_ = fs::temp_directory_path() /
             (prefix + "_" + info->test_suite_name() + "_" + info->name() + "_" + std::to_string(::getpid()));
@@ -53,12 +53,11 @@ struct RunResult {
   std::string out, err;
 };
 
-/// Runs `isocurate ARGS` (ARGS already shell-quoted where needed) with stdout and stderr
-/// redirected to files in `dir`.
-inline RunResult runCli(const std::string& args, const TempDir& dir) {
+/// Runs the shell command `cmd` with stdout and stderr redirected to files in `dir` (so
+/// neither is a terminal) and returns both with the exit status.
+inline RunResult runShell(const std::string& cmd, const TempDir& dir) {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string(ISOCURATE_BINARY) + " " + args + " > " + out.string() + " 2> " + err.string();
-  const int raw = std::system(cmd.c_str());
+  const int raw = std::system((cmd + " > " + shellQuote(out.string()) + " 2> " + shellQuote(err.string())).c_str());
   RunResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   r.out = readText(out);
@@ -66,6 +65,11 @@ inline RunResult runCli(const std::string& args, const TempDir& dir) {
   fs::remove(out);
   fs::remove(err);
   return r;
+}
+
+/// Runs `isocurate ARGS` (ARGS already shell-quoted where needed), as runShell does.
+inline RunResult runCli(const std::string& args, const TempDir& dir) {
+  return runShell(std::string(ISOCURATE_BINARY) + " " + args, dir);
 }
 
 /// Bad input: non-zero exit, nothing on stdout, one line on stderr holding `needle`.

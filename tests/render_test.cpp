@@ -20,11 +20,13 @@
 #include "pipeline/pipeline.hpp"
 #include "render/render.hpp"
 #include "synth/synth.hpp"
+#include "cli_support.hpp"
 
 namespace isocurate {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::TempDir;
 constexpr Rgb kBlack{0, 0, 0}, kWhite{255, 255, 255};
 
 /// Icosphere (vertices on the sphere): subdivided icosahedron, outward triangles.
@@ -318,21 +320,6 @@ TEST(Render, RejectsBadInput) {
 // ---------------------------------------------------------------------------------------------
 // PNG files and the CLI.
 
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("isocurate_render_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
-
 TEST(Png, RoundTripAndAtomicFailure) {
   TempDir dir;
   Image img;
@@ -351,24 +338,18 @@ TEST(Png, RoundTripAndAtomicFailure) {
   EXPECT_THROW(readPng(dir / "bad.png", w, h), InputError);
 }
 
-int runCli(const std::string& args, const TempDir& dir, std::string* out = nullptr) {
-  const std::string cmd = std::string(ISOCURATE_BINARY) + " " + args + " > " + (dir / "out.txt").string() + " 2> " +
-                          (dir / "err.txt").string();
-  const int raw = std::system(cmd.c_str());
-  if (out) {
-    std::ifstream in(dir / "out.txt");
-    std::stringstream s;
-    s << in.rdbuf();
-    *out = s.str();
-  }
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+/// Exit status of `isocurate ARGS`; its standard output in *out.
+int exitStatus(const std::string& args, const TempDir& dir, std::string* out = nullptr) {
+  const testing::RunResult r = testing::runCli(args, dir);
+  if (out) *out = r.out;
+  return r.status;
 }
 
 TEST(RenderCommand, GramicidinChannelPicture) {
   TempDir dir;
   const fs::path pdb = fs::path(ISOCURATE_SAMPLE_DIR) / "1GRM.pdb", png = dir / "x.png";
   std::string out;
-  ASSERT_EQ(runCli("render " + pdb.string() + " -o " + png.string() + " --size 320x240 --json", dir, &out), 0);
+  ASSERT_EQ(exitStatus("render " + pdb.string() + " -o " + png.string() + " --size 320x240 --json", dir, &out), 0);
   const auto j = nlohmann::json::parse(out);
   EXPECT_EQ(j["feature"], 1);
   EXPECT_EQ(j["mouths"], 2);  // the channel (DESIGN.md §9): looked down from one of its mouths
@@ -391,8 +372,8 @@ TEST(RenderCommand, GramicidinChannelPicture) {
 
   // The PLY the features command writes renders with the same automatic view.
   const fs::path ply = dir / "s.ply", png2 = dir / "y.png";
-  ASSERT_EQ(runCli("features " + pdb.string() + " --ply " + ply.string() + " -q", dir), 0);
-  ASSERT_EQ(runCli("render " + ply.string() + " -o " + png2.string() + " --size 320x240 --json", dir, &out), 0);
+  ASSERT_EQ(exitStatus("features " + pdb.string() + " --ply " + ply.string() + " -q", dir), 0);
+  ASSERT_EQ(exitStatus("render " + ply.string() + " -o " + png2.string() + " --size 320x240 --json", dir, &out), 0);
   const auto j2 = nlohmann::json::parse(out);
   EXPECT_EQ(j2["feature"], 1);
   EXPECT_EQ(j2["mouths"], 2);
@@ -402,9 +383,9 @@ TEST(RenderCommand, GramicidinChannelPicture) {
 TEST(RenderCommand, BadInputLeavesNoFile) {
   TempDir dir;
   const fs::path pdb = fs::path(ISOCURATE_SAMPLE_DIR) / "1GRM.pdb";
-  EXPECT_NE(runCli("render " + pdb.string() + " -o " + (dir / "x.jpg").string(), dir), 0);
-  EXPECT_NE(runCli("render " + pdb.string() + " -o " + (dir / "x.png").string() + " --size 10", dir), 0);
-  EXPECT_NE(runCli("render " + (dir / "none.pdb").string() + " -o " + (dir / "x.png").string(), dir), 0);
+  EXPECT_NE(exitStatus("render " + pdb.string() + " -o " + (dir / "x.jpg").string(), dir), 0);
+  EXPECT_NE(exitStatus("render " + pdb.string() + " -o " + (dir / "x.png").string() + " --size 10", dir), 0);
+  EXPECT_NE(exitStatus("render " + (dir / "none.pdb").string() + " -o " + (dir / "x.png").string(), dir), 0);
   EXPECT_FALSE(fs::exists(dir / "x.jpg"));
   EXPECT_FALSE(fs::exists(dir / "x.png"));
 }

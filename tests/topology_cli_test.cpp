@@ -15,59 +15,19 @@
 #include "isosurface/isosurface.hpp"
 #include "topology/topology.hpp"
 #include "volume/volume.hpp"
+#include "cli_support.hpp"
 
 namespace isocurate {
 namespace {
 
 namespace fs = std::filesystem;
 const fs::path kData = ISOCURATE_DATA_DIR;
+using testing::readText;
+using testing::RunResult;
+using testing::runCli;
+using testing::TempDir;
+using testing::expectOneLineError;
 
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / (std::string("isocurate_topology_") + info->name() + "_" +
-                                         std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
-
-struct RunResult {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-RunResult runCli(const std::string& args, const TempDir& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string(ISOCURATE_BINARY) + " " + args + " > " + out.string() +
-                          " 2> " + err.string();
-  const int raw = std::system(cmd.c_str());
-  RunResult r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = readText(out);
-  r.err = readText(err);
-  return r;
-}
-
-void expectOneLineError(const RunResult& r, const std::string& needle) {
-  EXPECT_NE(r.status, 0);
-  EXPECT_TRUE(r.out.empty()) << r.out;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
-}
 
 }  // namespace
 

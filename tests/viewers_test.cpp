@@ -19,6 +19,7 @@
 
 #include "common/error.hpp"
 #include "output/output.hpp"
+#include "cli_support.hpp"
 
 namespace isocurate {
 namespace {
@@ -32,49 +33,15 @@ const fs::path kHelpers = kSamples.parent_path() / "tests" / "viewers";
 const std::string kDebianPath = "PATH=/usr/bin:/bin";
 
 /// A fresh directory per test whose name holds a space, so quoting in the scripts is exercised.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / (std::string("isocurate viewers ") + info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
+struct TempDir : testing::TempDir {
+  TempDir() : testing::TempDir("isocurate viewers") {}
 };
+using testing::readText;
+using testing::RunResult;
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct RunResult {
-  int status = -1;
-  std::string out, err;
-};
-
-RunResult sh(const std::string& cmd, const TempDir& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const int raw = std::system((cmd + " > " + q(out) + " 2> " + q(err)).c_str());
-  RunResult r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = readText(out);
-  r.err = readText(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
-
-RunResult cli(const std::string& args, const TempDir& dir) { return sh(std::string(ISOCURATE_BINARY) + " " + args, dir); }
+std::string q(const fs::path& p) { return testing::shellQuote(p.string()); }
+RunResult sh(const std::string& cmd, const TempDir& dir) { return testing::runShell(cmd, dir); }
+RunResult cli(const std::string& args, const TempDir& dir) { return testing::runCli(args, dir); }
 
 /// A synthetic map (isovalue 0) from `isocurate synth`.
 fs::path synthMap(const std::string& shape, const std::string& options, const TempDir& dir) {

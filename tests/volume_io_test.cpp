@@ -27,32 +27,19 @@
 
 #include "common/error.hpp"
 #include "volume/volume.hpp"
+#include "cli_support.hpp"
 
 using namespace isocurate;
 namespace fs = std::filesystem;
+using isocurate::testing::RunResult;
+using isocurate::testing::runCli;
+using isocurate::testing::TempDir;
 
 namespace {
 
 const fs::path kData = ISOCURATE_DATA_DIR;
 
 // A fresh directory per test for the files it writes.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            (std::string("isocurate_io_") + info->test_suite_name() + "_" + info->name() + "_" +
-             std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
 
 void writeBytes(const fs::path& p, const std::string& bytes) {
   std::ofstream out(p, std::ios::binary);
@@ -1022,23 +1009,6 @@ TEST(ReadVti, BadFiles) {
 // The CLI: isocurate info.
 
 namespace {
-
-struct RunResult {
-  int status = -1;
-  std::string out, err;
-};
-
-RunResult runCli(const std::string& args, const TempDir& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string(ISOCURATE_BINARY) + " " + args + " > " + out.string() +
-                          " 2> " + err.string();
-  RunResult r;
-  const int raw = std::system(cmd.c_str());
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = readBytes(out);
-  r.err = readBytes(err);
-  return r;
-}
 
 }  // namespace
 
