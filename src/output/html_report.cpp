@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "common/atomic_file.hpp"
+#include "output/detail_markup.hpp"
 #include "output/output.hpp"
 #include "output/report_assets.hpp"
 
@@ -55,19 +56,6 @@ json rgb(const Rgb& c) { return json::array({c[0], c[1], c[2]}); }
 
 std::string lowerKind(NodeKind k) { return nodeKindName(k); }
 
-std::string htmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -244,7 +232,7 @@ std::string htmlReport(const HtmlReport& r) {
           "style-src 'unsafe-inline'; img-src data: blob:\">\n";
   page += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
   page += "<meta name=\"generator\" content=\"isocurate " + std::string(report_assets::kVersion) + "\">\n";
-  page += "<title>isocurate report: " + htmlEscape(r.title) + "</title>\n<style>";
+  page += "<title>isocurate report: " + detail::markupEscape(r.title) + "</title>\n<style>";
   page += report_assets::kStyle;
   page += "</style>\n</head>\n<body>\n<div id=\"app\"></div>\n<noscript>This report needs JavaScript.</noscript>\n";
   page += "<script type=\"application/json\" id=\"isocurate-data\">";

@@ -8,27 +8,12 @@
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "output/detail_markup.hpp"
 #include "output/output.hpp"
 
 namespace isocurate {
 namespace {
 
-/// XML attribute text: the five predefined entities, control characters dropped.
-std::string xmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        if (static_cast<unsigned char>(c) >= 0x20) out += c;
-    }
-  }
-  return out;
-}
 
 void requireFinite(const Marker& m) {
   if (!std::isfinite(m.position.x) || !std::isfinite(m.position.y) || !std::isfinite(m.position.z) ||
@@ -120,14 +105,14 @@ void writeMarkersCmm(const std::vector<MarkerSet>& sets, const std::filesystem::
   writeFileAtomically(path, [&](std::ostream& out) {
     out << "<marker_sets>\n";
     for (const MarkerSet& s : sets) {
-      out << "<marker_set name=\"" << xmlEscape(s.name) << "\">\n";
+      out << "<marker_set name=\"" << detail::markupEscape(s.name) << "\">\n";
       for (std::size_t i = 0; i < s.markers.size(); ++i) {
         const Marker& m = s.markers[i];
         out << fmt::format(
             "<marker id=\"{}\" x=\"{:.3f}\" y=\"{:.3f}\" z=\"{:.3f}\" r=\"{:.4f}\" g=\"{:.4f}\" b=\"{:.4f}\" "
             "radius=\"{:.3f}\" note=\"{}\"/>\n",
             i + 1, m.position.x, m.position.y, m.position.z, m.color[0] / 255.0, m.color[1] / 255.0,
-            m.color[2] / 255.0, m.radius, xmlEscape(m.note));
+            m.color[2] / 255.0, m.radius, detail::markupEscape(m.note));
       }
       out << "</marker_set>\n";
     }
