@@ -335,34 +335,35 @@ std::vector<RawArc> mergeTrees(std::size_t n, std::uint32_t* jParent, std::uint3
   auto isLeaf = [&](const MergeInfo& m) {
     return (m.up == 0 && m.down == 1) || (m.down == 0 && m.up == 1);
   };
-  std::vector<std::uint32_t> queue;
+  // The FIFO of leaves is a plain array of n entries: a vertex enters it at most once, when it
+  // becomes a leaf (its degrees only decrease, and a leaf's next decrement leaves it with none).
+  // Its pages become resident only as it fills, and a growing std::vector would copy itself
+  // (a transient 3x its size on noisy maps, where most vertices pass through the queue).
+  const auto queue = std::make_unique_for_overwrite<std::uint32_t[]>(n);
+  std::size_t tail = 0;
   for (std::size_t v = 0; v < n; ++v)
-    if (isLeaf(info[v])) queue.push_back(std::uint32_t(v));
+    if (isLeaf(info[v])) queue[tail++] = std::uint32_t(v);
   std::vector<RawArc> arcs;
   arcs.reserve(sums.size() + 2);  // one arc per node opened, one from the padding: no regrowth
   std::size_t head = 0, remaining = n;
   while (remaining > 1) {
-    if (head == queue.size()) throw std::logic_error("contour tree merge: no leaf left");
+    if (head == tail) throw std::logic_error("contour tree merge: no leaf left");
     // Two-stage prefetch: a leaf's own state 16 steps ahead, then, 8 steps ahead, the state of
     // the parent it will attach to (its parent pointers are in cache by then).
-    if (head + 16 < queue.size()) {
+    if (head + 16 < tail) {
       const std::uint32_t a = queue[head + 16];
       __builtin_prefetch(&info[a]);
       __builtin_prefetch(&jParent[a]);
       __builtin_prefetch(&sParent[a]);
       __builtin_prefetch(&slot[a]);
     }
-    if (head + 8 < queue.size()) {
+    if (head + 8 < tail) {
       const std::uint32_t a = queue[head + 8];
       const std::uint32_t p = info[a].up == 0 ? jParent[a] : sParent[a];
       if (p != kNone) {
         __builtin_prefetch(&info[p]);
         __builtin_prefetch(&slot[p]);
       }
-    }
-    if (head > (std::size_t(1) << 20) && head * 2 > queue.size()) {
-      queue.erase(queue.begin(), queue.begin() + std::ptrdiff_t(head));
-      head = 0;
     }
     const std::uint32_t v = queue[head++];
     MergeInfo& mv = info[v];
@@ -380,7 +381,10 @@ std::vector<RawArc> mergeTrees(std::size_t n, std::uint32_t* jParent, std::uint3
     mv.flags |= kGone;
     --remaining;
     MergeInfo& mw = info[w];
-    if (isLeaf(mw)) queue.push_back(w);
+    if (isLeaf(mw)) {
+      if (tail == n) throw std::logic_error("contour tree merge: a vertex became a leaf twice");
+      queue[tail++] = w;
+    }
 
     // The edge (v, w) of the augmented tree: which arc it belongs to.
     std::uint32_t a;
@@ -585,13 +589,24 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   auto nodeId = [&](std::uint32_t v) {
     return (info[v].flags & kPad) ? std::uint32_t(t.outside) : slotsJ[v].uf;
   };
+  // From here on an arc's ends are node ids, upper (smaller id) first: looked up once, not in
+  // every comparison of the sort (two scattered loads each, the bulk of this step on noisy maps).
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
+    for (std::size_t a = range.begin(); a != range.end(); ++a) {
+      RawArc& r = raw[a];
+      if (r.vertices < 0) continue;
+      const std::uint32_t s0 = nodeId(r.start), s1 = nodeId(r.end);
+      r.start = std::min(s0, s1);
+      r.end = std::max(s0, s1);
+    }
+  });
   // Arcs by (upper, lower): counting sort by upper node, then each node's few down-arcs.
   const std::size_t numNodes = nodeVertices.size() + 1;
   std::vector<std::uint32_t> start(numNodes + 1, 0);
   std::size_t kept = 0;
   for (const RawArc& r : raw) {
     if (r.vertices < 0) continue;
-    ++start[std::min(nodeId(r.start), nodeId(r.end)) + 1];
+    ++start[r.start + 1];
     ++kept;
   }
   if (kept != nodeVertices.size())
@@ -603,9 +618,9 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     for (std::size_t a = 0; a < raw.size(); ++a)
       if (raw[a].vertices >= 0)
-        sorted[fill[std::min(nodeId(raw[a].start), nodeId(raw[a].end))]++] = std::uint32_t(a);
+        sorted[fill[raw[a].start]++] = std::uint32_t(a);
   }
-  auto lowerOf = [&](std::uint32_t a) { return std::max(nodeId(raw[a].start), nodeId(raw[a].end)); };
+  auto lowerOf = [&](std::uint32_t a) { return raw[a].end; };
   for (std::size_t q = 0; q + 1 < start.size(); ++q)
     std::sort(sorted.begin() + start[q], sorted.begin() + start[q + 1],
               [&](std::uint32_t x, std::uint32_t y) { return lowerOf(x) < lowerOf(y); });
@@ -614,9 +629,8 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
     const RawArc& r = raw[sorted[q]];
     newId[sorted[q]] = std::uint32_t(q);
     ContourTreeArc& arc = t.arcs[q];
-    const std::uint32_t s0 = nodeId(r.start), s1 = nodeId(r.end);
-    arc.upper = int(std::min(s0, s1));
-    arc.lower = int(std::max(s0, s1));
+    arc.upper = int(r.start);
+    arc.lower = int(r.end);
     arc.vertices = r.vertices;
     arc.euler = r.top;
     // The contour encloses the side of the tree that does not hold Outside.
@@ -652,14 +666,16 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   slotsJ.reset();
   info.reset();
   t.nodes.resize(numNodes);
-  for (std::size_t q = 0; q < nodeVertices.size(); ++q) {
-    const auto c = g.coords(nodeVertices[q]);
-    ContourTreeNode& node = t.nodes[q];
-    node.grid = {c[0] - 1, c[1] - 1, c[2] - 1};
-    node.vertex = std::int64_t(volume.index(node.grid[0], node.grid[1], node.grid[2]));
-    node.value = volume.values[node.vertex];
-    node.position = volume.position(node.grid[0], node.grid[1], node.grid[2]);
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodeVertices.size()), [&](const auto& range) {
+    for (std::size_t q = range.begin(); q != range.end(); ++q) {
+      const auto c = g.coords(nodeVertices[q]);
+      ContourTreeNode& node = t.nodes[q];
+      node.grid = {c[0] - 1, c[1] - 1, c[2] - 1};
+      node.vertex = std::int64_t(volume.index(node.grid[0], node.grid[1], node.grid[2]));
+      node.value = volume.values[node.vertex];
+      node.position = volume.position(node.grid[0], node.grid[1], node.grid[2]);
+    }
+  });
   ContourTreeNode& root = t.nodes[t.outside];
   root.kind = NodeKind::Outside;
   root.value = g.padValue;
