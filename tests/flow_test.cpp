@@ -9,6 +9,7 @@
 #include <set>
 
 #include "delaunay/delaunay.hpp"
+#include "flow/detail_predicates.hpp"
 #include "flow/flow.hpp"
 
 using namespace isocurate;
@@ -50,6 +51,49 @@ void sortedTriangle(std::array<int, 3> v, std::set<std::array<int, 3>>& s) {
 }
 
 }  // namespace
+
+// The semi-static filters must give exactly CGAL's answer, ties included: on grid points
+// (full of co-spherical and co-circular configurations, where the exact value is 0) and on
+// near-ties one ulp away from them, where the double value is dominated by rounding.
+TEST(FlowComplex, DiametralFiltersMatchExactPredicates) {
+  const auto side = detail::Kernel().side_of_bounded_sphere_3_object();
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> grid(-3, 3);
+  std::uniform_real_distribution<double> uni(-50.0, 50.0);
+  std::uniform_int_distribution<int> kind(0, 2);
+  auto point = [&](int k) {
+    Vec3 p{double(grid(rng)), double(grid(rng)), double(grid(rng))};
+    if (k == 1) p = p * 0.5 + Vec3{17.25, -3.5, 40.0};  // grid ties away from the origin
+    if (k == 2) p = Vec3{uni(rng), uni(rng), uni(rng)};
+    return p;
+  };
+  auto nudge = [&](Vec3 p) {  // one ulp in a random coordinate, sometimes
+    const int c = int(rng() % 4);
+    if (c < 3) p[c] = std::nextafter(p[c], rng() % 2 ? 1e300 : -1e300);
+    return p;
+  };
+  int ballInside = 0, ballTies = 0, sphereInside = 0, sphereTies = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    const int k = kind(rng);
+    Vec3 p = point(k), q = point(k), r = point(k), x = point(k);
+    if (trial % 2) x = nudge(x), p = nudge(p);
+    using detail::toPoint;
+    const auto b = side(toPoint(p), toPoint(q), toPoint(x));
+    ASSERT_EQ(detail::insideDiametralBall(p, q, x), b == CGAL::ON_BOUNDED_SIDE) << trial;
+    ballInside += b == CGAL::ON_BOUNDED_SIDE;
+    ballTies += b == CGAL::ON_BOUNDARY;
+    if (CGAL::collinear(toPoint(p), toPoint(q), toPoint(r))) continue;
+    const auto s = side(toPoint(p), toPoint(q), toPoint(r), toPoint(x));
+    ASSERT_EQ(detail::insideDiametralSphere(p, q, r, x), s == CGAL::ON_BOUNDED_SIDE) << trial;
+    sphereInside += s == CGAL::ON_BOUNDED_SIDE;
+    sphereTies += s == CGAL::ON_BOUNDARY;
+  }
+  // The inputs exercised both answers and the ties.
+  EXPECT_GT(ballInside, 1000);
+  EXPECT_GT(ballTies, 1000);
+  EXPECT_GT(sphereInside, 1000);
+  EXPECT_GT(sphereTies, 1000);
+}
 
 TEST(FlowComplex, CriticalPointsMatchExactBruteForce) {
   for (unsigned seed : {1u, 2u, 3u}) {

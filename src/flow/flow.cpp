@@ -10,26 +10,24 @@
 
 #include "delaunay/detail_cgal.hpp"
 #include "flow/detail_manifolds.hpp"
+#include "flow/detail_predicates.hpp"
 
 namespace isocurate {
 namespace {
 
-using detail::Kernel;
 using detail::toPoint;
 
 /// Bit i set: the circumcenter of the cell lies strictly beyond the facet opposite vertex i.
 std::vector<std::uint8_t> beyondFacets(const Tetrahedralization& t) {
   std::vector<std::uint8_t> beyond(t.cells.size(), 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 4096), [&](const tbb::blocked_range<int>& r) {
-    const auto side = Kernel().side_of_bounded_sphere_3_object();
     for (int c = r.begin(); c != r.end(); ++c) {
       if (t.isInfinite(c)) continue;
       const auto& v = t.cells[c];
       std::uint8_t bits = 0;
       for (int i = 0; i < 4; ++i) {
         const auto& f = kOutwardFacet[i];
-        if (side(toPoint(t.points[v[f[0]]]), toPoint(t.points[v[f[1]]]), toPoint(t.points[v[f[2]]]),
-                 toPoint(t.points[v[i]])) == CGAL::ON_BOUNDED_SIDE)
+        if (detail::insideDiametralSphere(t.points[v[f[0]]], t.points[v[f[1]]], t.points[v[f[2]]], t.points[v[i]]))
           bits |= std::uint8_t(1u << i);
       }
       beyond[c] = bits;
@@ -132,10 +130,8 @@ std::vector<int> followFlow(const Tetrahedralization& t, std::vector<int>& flowT
 }
 
 bool triangleContainsCircumcenter(const Tetrahedralization& t, const std::array<int, 3>& v) {
-  const auto side = Kernel().side_of_bounded_sphere_3_object();
   for (int j = 0; j < 3; ++j)
-    if (side(toPoint(t.points[v[(j + 1) % 3]]), toPoint(t.points[v[(j + 2) % 3]]), toPoint(t.points[v[j]])) ==
-        CGAL::ON_BOUNDED_SIDE)
+    if (detail::insideDiametralBall(t.points[v[(j + 1) % 3]], t.points[v[(j + 2) % 3]], t.points[v[j]]))
       return false;
   return true;
 }

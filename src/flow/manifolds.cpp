@@ -2,10 +2,10 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <deque>
 
 #include "delaunay/detail_cgal.hpp"
 #include "flow/detail_manifolds.hpp"
+#include "flow/detail_predicates.hpp"
 
 namespace isocurate {
 namespace {
@@ -29,9 +29,14 @@ std::vector<InterfaceTriangle> interfaceTriangles(const Tetrahedralization& t, c
   return out;
 }
 
-/// For each interface triangle, the triangles of the same basin pair sharing an edge with it.
-std::vector<std::vector<int>> interfaceAdjacency(const Tetrahedralization& t, const std::vector<int>& basin,
-                                                 const std::vector<InterfaceTriangle>& tris) {
+/// For each interface triangle, the triangles of the same basin pair sharing an edge with it
+/// (compressed rows: the neighbours of k are list[start[k] .. start[k+1])).
+struct InterfaceAdjacency {
+  std::vector<int> start, list;
+};
+
+InterfaceAdjacency interfaceAdjacency(const Tetrahedralization& t, const std::vector<int>& basin,
+                                      const std::vector<InterfaceTriangle>& tris) {
   struct EdgeUse {
     int lo, hi, a, b, tri;
     auto key() const { return std::tie(lo, hi, a, b); }
@@ -48,34 +53,49 @@ std::vector<std::vector<int>> interfaceAdjacency(const Tetrahedralization& t, co
   std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
     return x.key() < y.key() || (x.key() == y.key() && x.tri < y.tri);
   });
-  std::vector<std::vector<int>> adj(tris.size());
-  for (std::size_t i = 0; i < uses.size();) {
-    std::size_t j = i;
-    while (j < uses.size() && uses[j].key() == uses[i].key()) ++j;
-    for (std::size_t p = i; p < j; ++p)
-      for (std::size_t q = i; q < j; ++q)
-        if (p != q) adj[uses[p].tri].push_back(uses[q].tri);
-    i = j;
-  }
+  // Two passes over the groups of equal edges: count, then fill in the same order.
+  InterfaceAdjacency adj;
+  adj.start.assign(tris.size() + 1, 0);
+  auto forPairs = [&](auto&& visit) {
+    for (std::size_t i = 0; i < uses.size();) {
+      std::size_t j = i;
+      while (j < uses.size() && uses[j].key() == uses[i].key()) ++j;
+      for (std::size_t p = i; p < j; ++p)
+        for (std::size_t q = i; q < j; ++q)
+          if (p != q) visit(uses[p].tri, uses[q].tri);
+      i = j;
+    }
+  };
+  forPairs([&](int from, int) { ++adj.start[from + 1]; });
+  for (std::size_t k = 0; k < tris.size(); ++k) adj.start[k + 1] += adj.start[k];
+  adj.list.resize(adj.start.back());
+  std::vector<int> fill(adj.start.begin(), adj.start.end() - 1);
+  forPairs([&](int from, int to) { adj.list[fill[from]++] = to; });
   return adj;
 }
 
-void addBlueEdges(FlowComplex& fc) {
-  std::vector<std::pair<int, int>> vertexSaddle;  // (sample, saddle)
+void addBlueEdges(FlowComplex& fc, int samples) {
+  // Saddles per sample (compressed rows), then per saddle p the saddles q > p met at its
+  // vertices, each once (stamp), sorted: the pairs come out sorted and unique.
+  std::vector<int> start(samples + 1, 0);
   for (const StableManifoldPatch& p : fc.patches)
-    for (int v : p.vertices) vertexSaddle.emplace_back(v, p.saddle);
-  std::sort(vertexSaddle.begin(), vertexSaddle.end());
-  vertexSaddle.erase(std::unique(vertexSaddle.begin(), vertexSaddle.end()), vertexSaddle.end());
+    for (int v : p.vertices) ++start[v + 1];
+  for (int v = 0; v < samples; ++v) start[v + 1] += start[v];
+  std::vector<int> saddlesAt(start.back()), fill(start.begin(), start.end() - 1);
+  for (const StableManifoldPatch& p : fc.patches)  // patches in saddle order: rows come out sorted
+    for (int v : p.vertices) saddlesAt[fill[v]++] = p.saddle;
+  std::vector<int> stamp(fc.patches.size(), -1), partners;
   std::vector<std::array<int, 2>> blue;
-  for (std::size_t i = 0; i < vertexSaddle.size();) {
-    std::size_t j = i;
-    while (j < vertexSaddle.size() && vertexSaddle[j].first == vertexSaddle[i].first) ++j;
-    for (std::size_t p = i; p < j; ++p)
-      for (std::size_t q = p + 1; q < j; ++q) blue.push_back({vertexSaddle[p].second, vertexSaddle[q].second});
-    i = j;
+  for (const StableManifoldPatch& p : fc.patches) {
+    partners.clear();
+    for (int v : p.vertices)
+      for (int k = start[v]; k < start[v + 1]; ++k) {
+        const int q = saddlesAt[k];
+        if (q > p.saddle && stamp[q] != p.saddle) stamp[q] = p.saddle, partners.push_back(q);
+      }
+    std::sort(partners.begin(), partners.end());
+    for (int q : partners) blue.push_back({p.saddle, q});
   }
-  std::sort(blue.begin(), blue.end());
-  blue.erase(std::unique(blue.begin(), blue.end()), blue.end());
   fc.graph.blue = std::move(blue);
 }
 
@@ -84,12 +104,12 @@ void addBlueEdges(FlowComplex& fc) {
 void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
   const Tetrahedralization& t = rd.del;
   const std::vector<InterfaceTriangle> tris = interfaceTriangles(t, fc.basin);
-  const std::vector<std::vector<int>> adj = interfaceAdjacency(t, fc.basin, tris);
+  const InterfaceAdjacency adj = interfaceAdjacency(t, fc.basin, tris);
   // Index of each interface triangle by (cell, facet) of either side.
   std::vector<int> byFacet(4 * t.cells.size(), -1);  // 4 × cell + facet -> interface triangle
   for (int k = 0; k < int(tris.size()); ++k) byFacet[4 * std::size_t(tris[k].cell) + tris[k].facet] = k;
   std::vector<int> owner(tris.size(), -1);
-  std::deque<int> queue;
+  std::vector<int> queue;  // breadth-first: read from `head`, append at the back
   fc.patches.assign(fc.saddles.size(), {});
   for (int s = 0; s < int(fc.saddles.size()); ++s) {
     IndexTwoSaddle& sd = fc.saddles[s];
@@ -108,11 +128,10 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
     queue.push_back(k);
   }
   // Breadth-first growth from all saddles at once: each triangle joins the first saddle to reach it.
-  while (!queue.empty()) {
-    const int k = queue.front();
-    queue.pop_front();
-    for (int m : adj[k])
-      if (owner[m] < 0) owner[m] = owner[k], queue.push_back(m);
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const int k = queue[head];
+    for (int e = adj.start[k]; e < adj.start[k + 1]; ++e)
+      if (const int m = adj.list[e]; owner[m] < 0) owner[m] = owner[k], queue.push_back(m);
   }
   for (int k = 0; k < int(tris.size()); ++k)
     if (owner[k] >= 0) fc.patches[owner[k]].triangles.push_back({tris[k].cell, tris[k].facet});
@@ -122,13 +141,15 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
     std::sort(p.vertices.begin(), p.vertices.end());
     p.vertices.erase(std::unique(p.vertices.begin(), p.vertices.end()), p.vertices.end());
   }
-  addBlueEdges(fc);
+  addBlueEdges(fc, int(t.points.size()));
 }
 
 std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
   const Tetrahedralization& t = rd.del;
   constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-  // Walks the ring of cells around edge (a, b) starting in cell c; calls visit(cell) on each.
+  // Walks the ring of cells around edge (a, b) starting in cell c, calling visit(cell, vertex)
+  // with each cell and the link vertex it adds (the one the walk moves towards), so every link
+  // vertex comes once. Stops early when visit returns false; returns whether it went round.
   auto walkRing = [&](int c, int a, int b, auto&& visit) {
     int cur = c;
     // Leave c across the facet opposite one of its two non-edge vertices.
@@ -136,36 +157,34 @@ std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
     for (int k = 0; k < 4; ++k)
       if (t.cells[c][k] != a && t.cells[c][k] != b) { cross = t.cells[c][k]; break; }
     for (int guard = 0; guard < 10000; ++guard) {
-      visit(cur);
       int local = -1, keep = -1;
       for (int k = 0; k < 4; ++k) {
         const int v = t.cells[cur][k];
         if (v == a || v == b) continue;
         if (v == cross) local = k; else keep = v;
       }
+      if (!visit(cur, keep)) return false;
       const int next = t.neighbors[cur][local];
       cross = keep;  // in the next cell, move away from the vertex shared with cur
       cur = next;
       if (cur == c) break;
     }
+    return true;
   };
   std::vector<std::vector<IndexOneSaddle>> perBlock((t.cellCount() + 4095) / 4096);
   tbb::parallel_for(0, int(perBlock.size()), [&](int blk) {
-    const auto side = detail::Kernel().side_of_bounded_sphere_3_object();
     for (int c = blk * 4096; c < std::min(t.cellCount(), (blk + 1) * 4096); ++c) {
       for (const auto& e : kEdges) {
         const int a = t.cells[c][e[0]], b = t.cells[c][e[1]];
         if (a < 0 || b < 0) continue;
-        int minCell = c;
-        walkRing(c, a, b, [&](int x) { minCell = std::min(minCell, x); });
-        if (minCell != c) continue;
-        bool gabriel = true, anyIn = false, anyOut = false;
-        const auto pa = detail::toPoint(t.points[a]), pb = detail::toPoint(t.points[b]);
-        walkRing(c, a, b, [&](int x) {
+        // Each edge once, from the lowest cell of its ring.
+        if (!walkRing(c, a, b, [&](int x, int) { return x >= c; })) continue;
+        // Gabriel: no link vertex strictly inside the diametral ball of ab.
+        const Vec3 pa = t.points[a], pb = t.points[b];
+        bool anyIn = false, anyOut = false;
+        const bool gabriel = walkRing(c, a, b, [&](int x, int v) {
           (rd.inside[x] ? anyIn : anyOut) = true;
-          for (int v : t.cells[x])
-            if (v >= 0 && v != a && v != b && side(pa, pb, detail::toPoint(t.points[v])) == CGAL::ON_BOUNDED_SIDE)
-              gabriel = false;
+          return v < 0 || !detail::insideDiametralBall(pa, pb, t.points[v]);
         });
         if (!gabriel) continue;
         IndexOneSaddle s;

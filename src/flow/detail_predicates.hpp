@@ -1,0 +1,126 @@
+#pragma once
+// Semi-static filters for the two diametral-sphere tests of the flow stage (DESIGN.md §5).
+//
+// Epick has no static filter for Side_of_bounded_sphere_3, so each call goes through interval
+// arithmetic (~600 instructions); these tests are most of computeFlow's time. Here the same
+// polynomial as CGAL's side_of_bounded_sphereC3 is evaluated in double, with an error bound
+// computed once by CGAL's own Static_filter_error for inputs scaled into [-1, 1] (the scheme of
+// CGAL's static filters, e.g. Side_of_oriented_sphere_3); only when the value is within the
+// bound does the call fall back to the exact predicate. The answer is therefore always the
+// exact one, ties (ON_BOUNDARY) included.
+#include <CGAL/Filtered_kernel/internal/Static_filters/Static_filter_error.h>
+#include <CGAL/determinant.h>
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <cmath>
+
+#include "delaunay/detail_cgal.hpp"
+
+namespace isocurate::detail {
+
+/// The constant 2 of the formulas: exact, degree 0 (no error, no scaling).
+template <class FT>
+FT exactTwo() {
+  return FT(2);
+}
+template <>
+inline CGAL::internal::Static_filter_error exactTwo<CGAL::internal::Static_filter_error>() {
+  return CGAL::internal::Static_filter_error(2.0, 0.0, 0);
+}
+
+/// CGAL's side_of_bounded_sphereC3(p, q, t) = sign((t-p)·(q-t)) on coordinates translated to t
+/// (pt = p - t, qt = q - t): positive iff t is strictly inside the ball with diameter pq.
+template <class FT>
+FT diametralBallValue(const FT& ptx, const FT& pty, const FT& ptz, const FT& qtx, const FT& qty, const FT& qtz) {
+  return (-ptx) * qtx + (-pty) * qty + (-ptz) * qtz;
+}
+
+/// CGAL's side_of_bounded_sphereC3(p, q, s, t) (t against the sphere whose equator is the
+/// circle pqs), the same operations on coordinates translated to s: positive iff t is
+/// strictly inside.
+template <class FT>
+FT diametralSphereValue(const FT& psx, const FT& psy, const FT& psz, const FT& qsx, const FT& qsy, const FT& qsz,
+                        const FT& tsx, const FT& tsy, const FT& tsz) {
+  const FT ps2 = psx * psx + psy * psy + psz * psz;
+  const FT qs2 = qsx * qsx + qsy * qsy + qsz * qsz;
+  const FT rsx = psy * qsz - psz * qsy;
+  const FT rsy = psz * qsx - psx * qsz;
+  const FT rsz = psx * qsy - psy * qsx;
+  const FT numX = ps2 * CGAL::determinant(qsy, qsz, rsy, rsz) - qs2 * CGAL::determinant(psy, psz, rsy, rsz);
+  const FT numY = ps2 * CGAL::determinant(qsx, qsz, rsx, rsz) - qs2 * CGAL::determinant(psx, psz, rsx, rsz);
+  const FT numZ = ps2 * CGAL::determinant(qsx, qsy, rsx, rsy) - qs2 * CGAL::determinant(psx, psy, rsx, rsy);
+  const FT den2 = exactTwo<FT>() * CGAL::determinant(psx, psy, psz, qsx, qsy, qsz, rsx, rsy, rsz);
+  // cmp_dist_to_pointC3((numX, -numY, numZ), ps·den2, ts·den2) as a difference: inside iff
+  // the centre is farther from p than from t.
+  const FT ax = numX - psx * den2, ay = -numY - psy * den2, az = numZ - psz * den2;
+  const FT bx = numX - tsx * den2, by = -numY - tsy * den2, bz = numZ - tsz * den2;
+  return (ax * ax + ay * ay + az * az) - (bx * bx + by * by + bz * bz);
+}
+
+/// Error bounds of the two polynomials above for translated inputs of absolute value <= 1
+/// (each carrying the rounding of its translation), by CGAL's Static_filter_error.
+struct DiametralEpsilon {
+  double ball, sphere;
+  static const DiametralEpsilon& get() {
+    static const DiametralEpsilon e = [] {
+      using F = CGAL::internal::Static_filter_error;
+      const F t(1.0, F::ulp() / 2);
+      const double ball = diametralBallValue(t, t, t, t, t, t).error();
+      const double sphere = diametralSphereValue(t, t, t, t, t, t, t, t, t).error();
+      // Margin for the rounding of eps × scale^degree (scale is a power of two).
+      return DiametralEpsilon{ball * (1 + 1e-6), sphere * (1 + 1e-6)};
+    }();
+    return e;
+  }
+};
+
+/// Smallest power of two strictly above m (a positive normal double): its exponent plus one,
+/// by the bits (ldexp/ilogb calls cost as much as the filtered test itself).
+inline double powerOfTwoAbove(double m) {
+  const auto bits = std::bit_cast<std::uint64_t>(m);
+  return std::bit_cast<double>((bits & 0x7ff0000000000000ull) + 0x0010000000000000ull);
+}
+
+/// Scale check shared by the filters: translated coordinates in [2^-40, 2^40) keep every
+/// intermediate far from underflow and overflow, so the static bound holds.
+inline bool filterScaleOk(double m) { return m >= 0x1p-40 && m < 0x1p40; }
+
+/// t strictly inside the ball with diameter pq (side_of_bounded_sphere(p, q, t) ==
+/// ON_BOUNDED_SIDE), exactly.
+inline bool insideDiametralBall(const Vec3& p, const Vec3& q, const Vec3& t) {
+  const double ptx = p.x - t.x, pty = p.y - t.y, ptz = p.z - t.z;
+  const double qtx = q.x - t.x, qty = q.y - t.y, qtz = q.z - t.z;
+  const double m = std::max({std::abs(ptx), std::abs(pty), std::abs(ptz), std::abs(qtx), std::abs(qty),
+                             std::abs(qtz)});
+  if (filterScaleOk(m)) {
+    const double s = powerOfTwoAbove(m);
+    const double bound = DiametralEpsilon::get().ball * (s * s);
+    const double v = diametralBallValue(ptx, pty, ptz, qtx, qty, qtz);
+    if (v > bound) return true;
+    if (v < -bound) return false;
+  }
+  return Kernel().side_of_bounded_sphere_3_object()(toPoint(p), toPoint(q), toPoint(t)) == CGAL::ON_BOUNDED_SIDE;
+}
+
+/// t strictly inside the sphere whose equator is the circumcircle of p, q, s
+/// (side_of_bounded_sphere(p, q, s, t) == ON_BOUNDED_SIDE), exactly.
+inline bool insideDiametralSphere(const Vec3& p, const Vec3& q, const Vec3& s, const Vec3& t) {
+  const double psx = p.x - s.x, psy = p.y - s.y, psz = p.z - s.z;
+  const double qsx = q.x - s.x, qsy = q.y - s.y, qsz = q.z - s.z;
+  const double tsx = t.x - s.x, tsy = t.y - s.y, tsz = t.z - s.z;
+  const double m = std::max({std::abs(psx), std::abs(psy), std::abs(psz), std::abs(qsx), std::abs(qsy),
+                             std::abs(qsz), std::abs(tsx), std::abs(tsy), std::abs(tsz)});
+  if (filterScaleOk(m)) {
+    const double sc = powerOfTwoAbove(m), s2 = sc * sc, s5 = s2 * s2 * sc;
+    const double bound = DiametralEpsilon::get().sphere * (s5 * s5);
+    const double v = diametralSphereValue(psx, psy, psz, qsx, qsy, qsz, tsx, tsy, tsz);
+    if (v > bound) return true;
+    if (v < -bound) return false;
+  }
+  return Kernel().side_of_bounded_sphere_3_object()(toPoint(p), toPoint(q), toPoint(s), toPoint(t)) ==
+         CGAL::ON_BOUNDED_SIDE;
+}
+
+}  // namespace isocurate::detail
