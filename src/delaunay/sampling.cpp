@@ -241,27 +241,33 @@ ManifoldCheck checkManifold(const RestrictedDelaunay& rd) {
   std::vector<int> fill(start.begin(), start.end() - 1), incident(start.back());
   for (int t = 0; t < int(m.triangles.size()); ++t)
     for (int v : m.triangles[t]) incident[fill[v]++] = t;
+  std::vector<std::pair<int, int>> link;  // reused: a hash map per vertex cost more than the test
   for (std::size_t v = 0; v < m.vertices.size(); ++v) {
     // Link edges (a -> b) in the triangles' orientation; a disk's link is one directed cycle.
-    std::unordered_map<int, int> next;
+    // The walk may start anywhere: it closes after exactly |link| steps iff the edges form a
+    // single cycle.
+    link.clear();
     bool ok = true;
     for (int k = start[v]; k < start[v + 1] && ok; ++k) {
       const auto& t = m.triangles[incident[k]];
       const int j = t[0] == int(v) ? 0 : (t[1] == int(v) ? 1 : 2);
-      ok = next.emplace(t[(j + 1) % 3], t[(j + 2) % 3]).second;
+      const int a = t[(j + 1) % 3];
+      for (const auto& e : link) ok = ok && e.first != a;
+      if (ok) link.emplace_back(a, t[(j + 2) % 3]);
     }
-    if (ok && !next.empty()) {
-      int steps = 0, cur = next.begin()->first;
+    if (ok && !link.empty()) {
+      const int first = link.front().first;
+      int steps = 0, cur = first;
       do {
-        auto it = next.find(cur);
-        if (it == next.end()) {
+        auto it = std::find_if(link.begin(), link.end(), [&](const auto& e) { return e.first == cur; });
+        if (it == link.end()) {
           ok = false;
           break;
         }
         cur = it->second;
         ++steps;
-      } while (cur != next.begin()->first && steps <= int(next.size()));
-      ok = ok && steps == int(next.size());
+      } while (cur != first && steps <= int(link.size()));
+      ok = ok && steps == int(link.size());
     }
     if (!ok) badSurfaceVertex[v] = 1;
   }
