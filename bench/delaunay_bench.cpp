@@ -30,6 +30,10 @@
 //   1GRM 0.5 Å fs    7.9k   0.030  0.028 [0.9] 0.012 [0.4]  0.089 [3.0] (0.029)  0.044 [1.5]  4.8    2524 (538)
 //   1EVE 0.5 Å       358k   1.51   1.51 [1.0]  5.17 [3.4]   8.48 [5.6] (1.79)    4.24 [2.8]  11.8    2064 (536)
 //   1EVE 0.5 Å fs   94.2k   0.42   0.39 [0.9]  0.59 [1.4]   1.59 [3.8] (0.46)    0.58 [1.4]   6.5    2392 (552)
+// After the flow filters (branch flowperf, same load; ratios to cgal_s of the same run):
+//   1GRM 1 Å   flow 1.7 -> 1.2, after 2.7 -> 2.9 (noise: cgal_s 0.073 vs 0.043)
+//   1EVE 1 Å   flow 3.3 -> 1.9 (1.21 s -> 0.64 s; core 0.36 -> 0.19), after 7.9 -> 6.6
+//   GroEL 256  flow 2.6, refine 7.0, features 2.3, after 11.8 (cgal_s 18.6 under load)
 // The target (everything after the triangulation <= 1x) is not met: refinement rounds re-export
 // and re-label the whole triangulation, and the stable-manifold patches and index-1 saddles
 // cost 2-3x the rest of computeFlow. fs = --decimate 3 --feature-sensitivity 0.3, whose
