@@ -19,19 +19,24 @@ void insertPoints(Delaunay& dt, const std::vector<Vec3>& points, int firstIndex)
   dt.insert(batch.begin(), batch.end());
 }
 
-Tetrahedralization exportTriangulation(Delaunay& dt, const std::vector<Vec3>& points) {
+Tetrahedralization exportTriangulation(Delaunay& dt, const std::vector<Vec3>& points,
+                                       std::vector<int>* previous) {
   Tetrahedralization t;
   t.points = points;
+  if (previous) previous->clear();
   int n = 0;
-  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) c->info() = n++;
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
+    if (previous) previous->push_back(c->info().index);
+    c->info().index = n++;
+  }
   t.cells.resize(n);
   t.neighbors.resize(n);
   for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
-    const int id = c->info();
+    const int id = c->info().index;
     for (int i = 0; i < 4; ++i) {
       const auto v = c->vertex(i);
       t.cells[id][i] = dt.is_infinite(v) ? Tetrahedralization::kInfinite : v->info();
-      t.neighbors[id][i] = c->neighbor(i)->info();
+      t.neighbors[id][i] = c->neighbor(i)->info().index;
     }
   }
   return t;
@@ -48,11 +53,19 @@ Vec3 circumcenter(const Tetrahedralization& t, int c) {
 }
 
 std::vector<std::uint8_t> labelCells(const Tetrahedralization& t, const Volume& padded, double iso) {
+  return relabelCells(t, padded, iso, {}, {});
+}
+
+std::vector<std::uint8_t> relabelCells(const Tetrahedralization& t, const Volume& padded, double iso,
+                                       const std::vector<int>& previous, const std::vector<std::uint8_t>& old) {
   const Interpolant f(padded);
   std::vector<std::uint8_t> inside(t.cells.size(), 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 4096), [&](const tbb::blocked_range<int>& r) {
-    for (int c = r.begin(); c != r.end(); ++c)
-      if (!t.isInfinite(c)) inside[c] = f(circumcenter(t, c)) >= iso ? 1 : 0;
+    for (int c = r.begin(); c != r.end(); ++c) {
+      if (t.isInfinite(c)) continue;
+      const int p = previous.empty() ? -1 : previous[c];
+      inside[c] = p >= 0 ? old[p] : f(circumcenter(t, c)) >= iso ? 1 : 0;
+    }
   });
   return inside;
 }

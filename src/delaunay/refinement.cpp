@@ -50,9 +50,12 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
   report(opt.progress, "Delaunay triangulation", 0.0);
   timed(time.triangulation, [&] { detail::insertPoints(dt, points, 0); });
   double sizeBound = opt.sizeBound * voxel;
+  std::vector<int> previous;  // each cell's index in the last round (−1: new)
   for (int round = 0;; ++round) {
-    rd.del = timed(time.exportCells, [&] { return detail::exportTriangulation(dt, points); });
-    rd.inside = timed(time.labels, [&] { return labelCells(rd.del, padded, iso); });
+    rd.del = timed(time.exportCells, [&] { return detail::exportTriangulation(dt, points, &previous); });
+    // A cell that survived the insertion has the same vertices, so the same circumcenter and
+    // label: only the cells of the conflict zones are evaluated again.
+    rd.inside = timed(time.labels, [&] { return relabelCells(rd.del, padded, iso, previous, rd.inside); });
     const auto t0 = std::chrono::steady_clock::now();
     extractRestrictedSurface(rd);
     const detail::ManifoldCheck check = detail::checkManifold(rd);
