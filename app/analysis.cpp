@@ -110,8 +110,9 @@ void printAnalysisHeader(std::FILE* out, const Analysis& a, const AnalysisOption
 
 void printTopologyCheck(std::FILE* out, const FeatureSet& fs) {
   const TopologyCheck& c = fs.check;
-  std::fprintf(out, "  topology   genus %d = tunnels %d + chamber-less %d + leftover %d; voids %d, enclosed cavities %d%s\n",
-               c.genus, c.tunnelTerm, c.chamberless, c.leftover, c.voidFeatures, c.enclosedCavities,
+  std::fprintf(out, "  topology   genus %d = tunnels %d + chamber-less %d + leftover %d; voids %d, enclosed cavities %d "
+               "(%d significant)%s\n",
+               c.genus, c.tunnelTerm, c.chamberless, c.leftover, c.voidFeatures, c.enclosedCavities, c.significantCavities,
                c.ok() ? "" : "  <-- MISMATCH");
   if (!c.leftoverReason.empty()) std::fprintf(out, "             leftover: %s\n", c.leftoverReason.c_str());
 }

@@ -52,6 +52,8 @@ void expectKnownAnswers(const ShapeRun& r, const std::string& label) {
   EXPECT_EQ(ck.outsideB1, r.shape.truth.genus);
   EXPECT_EQ(ck.leftover, 0) << ck.leftoverReason;
   EXPECT_EQ(ck.enclosedCavities, r.shape.truth.voids);
+  EXPECT_EQ(ck.significantCavities, r.shape.truth.voids);
+  EXPECT_EQ(ck.voidFeatures, ck.significantCavities);
   int named = 0;
   for (const ExpectedFeature& e : r.shape.truth.features) {
     if (e.ring) continue;  // a ring hole: chamber-less tunnel or 2-mouth tunnel, checked below
@@ -105,6 +107,21 @@ INSTANTIATE_TEST_SUITE_P(Shapes, ShapeFeatures,
                              if (c == '-') c = '_';
                            return n;
                          });
+
+// A cavity the cut-off fills is an artefact, not a void to account for (GroEL: 346 enclosed
+// cavities, 7 significant voids). The check counts the cavities holding a significant feature.
+TEST(Features, CavitiesBelowTheCutoffAreNotSignificant) {
+  const Shape shape = makeShape({.kind = ShapeKind::HollowBall});
+  const Volume padded = padVolume(shape.volume);
+  PipelineOptions po;
+  po.features.cutoff.minVolume = 1e9;  // everything is noise, the hollow ball's void included
+  const TopologyCheck ck = analyzeSurface(padded, shape.isovalue, po).features.check;
+  EXPECT_EQ(ck.enclosedCavities, 1);
+  EXPECT_EQ(ck.significantCavities, 0);
+  EXPECT_EQ(ck.voidFeatures, 0);
+  EXPECT_EQ(ck.leftover, 0);
+  EXPECT_TRUE(ck.ok());
+}
 
 TEST(Features, BallBlindHolesRankInSizeOrder) {
   const ShapeRun r = run(ShapeKind::BallWithBlindHoles, 1.0);

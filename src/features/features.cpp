@@ -171,6 +171,26 @@ std::vector<ChamberlessTunnel> chamberlessTunnels(const RestrictedDelaunay& rd, 
   return out;
 }
 
+/// Enclosed cavities (components of the outside complex, connected as cellSetHomology counts
+/// them: through the vertices of its cells, the infinite vertex included) that hold a cell of a
+/// significant feature.
+int significantCavities(const RestrictedDelaunay& rd, const std::vector<Feature>& features) {
+  const Tetrahedralization& t = rd.del;
+  const int infinite = int(t.points.size());
+  auto vid = [&](int v) { return v == Tetrahedralization::kInfinite ? infinite : v; };
+  UnionFind uf(infinite + 1);
+  for (int c = 0; c < t.cellCount(); ++c)
+    if (!rd.inside[c])
+      for (int i = 1; i < 4; ++i) uf.unite(vid(t.cells[c][0]), vid(t.cells[c][i]));
+  std::vector<int> roots;
+  for (const Feature& f : features)
+    if (!f.noise)
+      for (int c : f.cells)
+        if (const int r = uf.find(vid(t.cells[c][0])); r != uf.find(infinite)) roots.push_back(r);
+  std::sort(roots.begin(), roots.end());
+  return int(std::unique(roots.begin(), roots.end()) - roots.begin());
+}
+
 TopologyCheck checkTopology(const RestrictedDelaunay& rd, const std::vector<Feature>& features, int chamberless) {
   TopologyCheck ck;
   ck.genus = analyzeMesh(rd.surface).totalGenus();
@@ -184,6 +204,7 @@ TopologyCheck checkTopology(const RestrictedDelaunay& rd, const std::vector<Feat
   const CellSetHomology out = cellSetHomology(rd.del, outside);
   ck.outsideB1 = out.b1;
   ck.enclosedCavities = out.b0 - 1;
+  ck.significantCavities = significantCavities(rd, features);
   ck.leftover = ck.genus - ck.tunnelTerm - ck.chamberless;
   if (ck.leftover != 0) {
     int bridging = 0;

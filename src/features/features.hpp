@@ -84,10 +84,14 @@ struct TopologyCheck {
   int chamberless = 0;       // b1 of the background
   int leftover = 0;
   std::string leftoverReason;
-  int voidFeatures = 0;      // features with no mouth
+  int voidFeatures = 0;      // significant features with no mouth
   int enclosedCavities = 0;  // components of the outside complex not reaching infinity
+  /// Enclosed cavities holding a cell of a significant feature. The others are the sampling
+  /// artefacts the noise cut-off fills (on a protein, hundreds of tiny cavities below it), so the
+  /// void count is checked against these: one significant void per significant cavity.
+  int significantCavities = 0;
   int outsideB1 = 0;         // b1 of the outside complex: must equal the genus (Alexander)
-  bool ok() const { return leftover == 0 && voidFeatures == enclosedCavities && outsideB1 == genus; }
+  bool ok() const { return leftover == 0 && voidFeatures == significantCavities && outsideB1 == genus; }
 };
 
 struct FeatureSet {

@@ -148,7 +148,8 @@ json featureReport(const SurfaceAnalysis& a, const std::vector<MolecularAnnotati
           {"topology_check",
            {{"genus", ck.genus}, {"tunnel_term", ck.tunnelTerm}, {"chamberless", ck.chamberless},
             {"leftover", ck.leftover}, {"leftover_reason", ck.leftoverReason}, {"void_features", ck.voidFeatures},
-            {"enclosed_cavities", ck.enclosedCavities}, {"outside_b1", ck.outsideB1}, {"ok", ck.ok()}}},
+            {"enclosed_cavities", ck.enclosedCavities},
+            {"significant_cavities", ck.significantCavities}, {"outside_b1", ck.outsideB1}, {"ok", ck.ok()}}},
           {"chamberless_tunnels", chamberless},
           {"features", features},
           {"times", times}};
