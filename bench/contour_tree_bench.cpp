@@ -27,6 +27,7 @@
 #include "topology/detail_contour_tree.hpp"
 #include "topology/topology.hpp"
 #include "volume/volume.hpp"
+#include "bench_support.hpp"
 
 using namespace isocurate;
 
@@ -34,25 +35,6 @@ namespace {
 
 const std::filesystem::path kData = ISOCURATE_DATA_DIR;
 
-// Resample `src` onto an n³ grid spanning its box, with the PL interpolant.
-Volume resample(const Volume& src, int n) {
-  Volume out = makeVolume({n, n, n}, {1, 1, 1});
-  const Interpolant f(src);
-  const Vec3 scale{double(src.dims[0] - 1) / (n - 1), double(src.dims[1] - 1) / (n - 1),
-                   double(src.dims[2] - 1) / (n - 1)};
-  out.origin = src.origin;
-  out.axes = Mat3{{src.axes.col[0] * scale.x, src.axes.col[1] * scale.y, src.axes.col[2] * scale.z}};
-  tbb::parallel_for(0, n, [&](int k) {
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const Vec3 g{std::min(i * scale.x, double(src.dims[0] - 1)),
-                     std::min(j * scale.y, double(src.dims[1] - 1)),
-                     std::min(k * scale.z, double(src.dims[2] - 1))};
-        out.at(i, j, k) = float(f.atGrid(g));
-      }
-  });
-  return out;
-}
 
 const Volume& input(const std::string& name, int n) {
   static std::map<std::pair<std::string, int>, Volume> cache;
@@ -60,14 +42,14 @@ const Volume& input(const std::string& name, int n) {
   if (auto it = cache.find(key); it != cache.end()) return it->second;
   Volume v;
   if (name == "betaGal") {
-    v = resample(readMap(kData / "betaGal_cryoEM_3.54A_vox.mrc"), n);
+    v = bench::resampleCube(readMap(kData / "betaGal_cryoEM_3.54A_vox.mrc"), n);
   } else {
     const Model model = readModel(kData / "1OEL_GroEL_heptamer.pdb");
     DensityOptions opt;
     opt.mode = DensityMode::Blurred;
     opt.resolution = 4.0;
     opt.spacing = 1.5;
-    v = resample(synthesizeDensity(model, opt), n);
+    v = bench::resampleCube(synthesizeDensity(model, opt), n);
     if (name == "groel_noisy") {
       const ValueStats s = computeStats(v);
       std::mt19937 rng(1);
@@ -80,15 +62,6 @@ const Volume& input(const std::string& name, int n) {
 
 double seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-// Resident-set size and its high-water mark (bytes), the latter reset by clear_refs.
-std::size_t statusField(const char* field) {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind(field, 0) == 0) return std::stoull(line.substr(std::string(field).size())) * 1024;
-  return 0;
-}
-void resetPeak() { std::ofstream("/proc/self/clear_refs") << "5"; }
 
 // The floor: sort + one sweep, with the contour tree's own code.
 double floorSeconds(const Volume& v) {
@@ -113,13 +86,11 @@ void BM_ContourTree(benchmark::State& state, const std::string& name) {
   std::size_t nodes = 0;
   for (auto _ : state) {
     floorTotal += floorSeconds(v);
-    malloc_trim(0);  // return freed memory, so the high-water mark sees this call's peak
-    resetPeak();
-    const std::size_t before = statusField("VmRSS:");
+    const bench::PeakMemory peak;  // this call's peak, freed memory returned first
     const auto t0 = std::chrono::steady_clock::now();
     ContourTree t = computeContourTree(v);
     ctTotal += seconds(std::chrono::steady_clock::now() - t0);
-    bytes = std::max(bytes, double(statusField("VmHWM:")) - double(before));
+    bytes = std::max(bytes, peak.bytes());
     nodes = t.nodes.size();
     benchmark::DoNotOptimize(t.arcs.data());
   }

@@ -57,6 +57,7 @@
 #include "flow/flow.hpp"
 #include "isosurface/isosurface.hpp"
 #include "volume/volume.hpp"
+#include "bench_support.hpp"
 
 using namespace isocurate;
 
@@ -70,22 +71,6 @@ struct Input {
   double spacing = 1;
 };
 
-Volume resample(const Volume& src, int n) {
-  Volume out = makeVolume({n, n, n}, {1, 1, 1});
-  const Interpolant f(src);
-  const Vec3 scale{double(src.dims[0] - 1) / (n - 1), double(src.dims[1] - 1) / (n - 1),
-                   double(src.dims[2] - 1) / (n - 1)};
-  out.origin = src.origin;
-  out.axes = Mat3{{src.axes.col[0] * scale.x, src.axes.col[1] * scale.y, src.axes.col[2] * scale.z}};
-  tbb::parallel_for(0, n, [&](int k) {
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        out.at(i, j, k) = float(f.atGrid({std::min(i * scale.x, double(src.dims[0] - 1)),
-                                          std::min(j * scale.y, double(src.dims[1] - 1)),
-                                          std::min(k * scale.z, double(src.dims[2] - 1))}));
-  });
-  return out;
-}
 
 /// The `isocurate features` defaults for a model: vdW, blobbiness 1, regularized (0.2).
 Input modelInput(const char* file, double spacing) {
@@ -129,31 +114,17 @@ double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::size_t statusField(const char* field) {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind(field, 0) == 0) return std::stoull(line.substr(std::string(field).size())) * 1024;
-  return 0;
-}
-/// Starts a peak measurement: returns the resident set now, with the high-water mark reset.
-double startPeak() {
-  malloc_trim(0);
-  std::ofstream("/proc/self/clear_refs") << "5";
-  return double(statusField("VmRSS:"));
-}
-double peakSince(double before) { return double(statusField("VmHWM:")) - before; }
 
 double bareCgalSeconds(const std::vector<Vec3>& points, double& peakBytes) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   std::vector<K::Point_3> pts;
   pts.reserve(points.size());
   for (const Vec3& p : points) pts.emplace_back(p.x, p.y, p.z);
-  const double before = startPeak();
+  const bench::PeakMemory peak;
   const auto t0 = std::chrono::steady_clock::now();
   CGAL::Delaunay_triangulation_3<K> dt(pts.begin(), pts.end());
   const double s = seconds(t0);
-  peakBytes = peakSince(before);
+  peakBytes = peak.bytes();
   benchmark::DoNotOptimize(dt.number_of_cells());
   return s;
 }
@@ -162,7 +133,7 @@ void BM_Delaunay(benchmark::State& state, const std::string& name, double decima
   const Input& in = input(name);
   std::map<std::string, double> c;
   for (auto _ : state) {
-    const double before = startPeak();
+    const bench::PeakMemory peak;
     auto t0 = std::chrono::steady_clock::now();
     const Mesh mt = extractIsosurface(in.padded, in.iso);
     c["isosurface_s"] += seconds(t0);
@@ -179,7 +150,7 @@ void BM_Delaunay(benchmark::State& state, const std::string& name, double decima
     t0 = std::chrono::steady_clock::now();
     const FeatureSet fs = detectFeatures(rd, fc, fo);
     c["features_s"] += seconds(t0);
-    c["peak_bytes_per_sample"] = std::max(c["peak_bytes_per_sample"], peakSince(before) / rd.del.points.size());
+    c["peak_bytes_per_sample"] = std::max(c["peak_bytes_per_sample"], peak.bytes() / rd.del.points.size());
     FlowOptions core;
     core.computePatches = core.computeIndexOneSaddles = false;
     t0 = std::chrono::steady_clock::now();

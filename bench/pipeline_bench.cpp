@@ -25,6 +25,7 @@
 #include "flow/flow.hpp"
 #include "isosurface/isosurface.hpp"
 #include "pipeline/pipeline.hpp"
+#include "bench_support.hpp"
 
 using namespace isocurate;
 namespace fs = std::filesystem;
@@ -33,13 +34,6 @@ namespace {
 
 const fs::path kData = ISOCURATE_DATA_DIR;
 
-std::size_t statusField(const char* field) {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind(field, 0) == 0) return std::stoull(line.substr(std::string(field).size())) * 1024;
-  return 0;
-}
 
 /// Times one step and records its peak memory above the resident size at its start.
 class Steps {
@@ -47,13 +41,11 @@ class Steps {
   explicit Steps(benchmark::State& s) : state_(s) {}
   template <class F>
   auto run(const char* name, F&& f) {
-    malloc_trim(0);
-    std::ofstream("/proc/self/clear_refs") << "5";  // reset the high-water mark
-    const std::size_t before = statusField("VmRSS:");
+    const bench::PeakMemory peak;
     const auto t0 = std::chrono::steady_clock::now();
     auto result = f();
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double mb = (double(statusField("VmHWM:")) - double(before)) / 1e6;
+    const double mb = peak.bytes() / 1e6;
     add(std::string(name) + "_s", s);
     add(std::string(name) + "_MB", mb);
     return result;
