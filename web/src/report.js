@@ -42,7 +42,7 @@ function summary(data) {
     el('div', {
       class: ck.ok ? '' : 'warn',
       text: `topology check: genus ${ck.genus} = tunnels ${ck.tunnel_term} + chamber-less ${ck.chamberless} + leftover ${ck.leftover}; ` +
-        `voids ${ck.void_features}, enclosed cavities ${ck.enclosed_cavities}${ck.ok ? '' : ' — MISMATCH'}`,
+        `voids ${ck.void_features}, enclosed cavities ${ck.enclosed_cavities} (${ck.significant_cavities} significant)${ck.ok ? '' : ' — MISMATCH'}`,
     }),
     data.features.sampling.ok ? null : el('div', { class: 'warn', text: `sampling: ${data.features.sampling.failure}` }),
   );
