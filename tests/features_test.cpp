@@ -2,6 +2,7 @@
 // ranking, noise, and the genus accounting, over shapes, spacings, rotations and noise.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -181,4 +182,59 @@ TEST(Features, PocketSolidIsTheRegionCappedAtTheMouth) {
     for (double t : {-0.25 * opening, 0.0, 0.25 * opening})
       EXPECT_FALSE(solid.contains(e.center - e.axis * t + side * (e.radius + 2 * spacing)));
   }
+}
+
+namespace {
+
+/// Checks the principal tunnel's invariants and returns it.
+const PrincipalTunnel& expectPrincipal(const Feature& f) {
+  const PrincipalTunnel& p = f.principal;
+  EXPECT_TRUE(p.found());
+  for (int m : p.mouths) {
+    EXPECT_GE(m, 0);
+    EXPECT_LT(m, int(f.mouths.size()));
+  }
+  EXPECT_NE(p.mouths[0], p.mouths[1]);
+  EXPECT_EQ(p.bottleneckRadius, f.bottleneckRadius);
+  EXPECT_GT(p.volume, 0);
+  EXPECT_LE(p.volume, f.volume * (1 + 1e-12));
+  EXPECT_FALSE(p.maxima.empty());
+  EXPECT_LE(p.maxima.size(), f.maxima.size());
+  EXPECT_NEAR(norm(p.axis), 1.0, 1e-9);
+  return p;
+}
+
+double angleDeg(Vec3 a, Vec3 b) { return std::acos(std::clamp(dot(normalized(a), normalized(b)), -1.0, 1.0)) * 180 / std::numbers::pi; }
+
+}  // namespace
+
+// Issue 5: the principal tunnel follows the widest mouth-to-mouth path. In the Y channel it joins
+// two of the three arms and points from one mouth to the other (the channel between them).
+TEST(Features, PrincipalTunnelOfTheYChannelJoinsTwoArms) {
+  const ShapeRun r = run(ShapeKind::YChannelBlock, 1.0, {20, 35, 10});
+  const Feature* f = match(r.a.features, r.shape.truth.features.front());
+  ASSERT_NE(f, nullptr);
+  ASSERT_EQ(f->type, FeatureType::Tunnel);
+  ASSERT_EQ(f->mouths.size(), 3u);
+  ASSERT_TRUE(f->principal.found());
+  const PrincipalTunnel& p = expectPrincipal(*f);
+  const Vec3 between = f->mouths[p.mouths[1]].centroid - f->mouths[p.mouths[0]].centroid;
+  EXPECT_LT(angleDeg(p.axis, between), 20.0);
+  // The third arm's direction (centre to its mouth) is across the principal axis, not along it.
+  const int third = 3 - p.mouths[0] - p.mouths[1];
+  EXPECT_GT(angleDeg(p.axis, f->mouths[third].centroid - f->centroid), 45.0);
+  EXPECT_LT(angleDeg(p.axis, f->mouths[third].centroid - f->centroid), 135.0);
+}
+
+TEST(Features, PrincipalTunnelOfTheThroughHoleIsAlongTheHole) {
+  const ShapeRun r = run(ShapeKind::ThroughHoleBlock, 1.0, {47, 12, 63});
+  const ExpectedFeature& e = r.shape.truth.features.front();
+  const Feature* f = match(r.a.features, e);
+  ASSERT_NE(f, nullptr);
+  ASSERT_EQ(f->type, FeatureType::Tunnel);
+  ASSERT_TRUE(f->principal.found());
+  const PrincipalTunnel& p = expectPrincipal(*f);
+  const double angle = angleDeg(p.axis, e.axis);
+  EXPECT_LT(std::min(angle, 180 - angle), 15.0);
+  EXPECT_GT(p.volume, 0.5 * f->volume);  // a single straight channel: most of the region
 }

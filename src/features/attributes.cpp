@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <cstdint>
 #include <limits>
 #include <unordered_map>
 
@@ -80,6 +81,8 @@ std::vector<Vec3> wallPoints(const RestrictedDelaunay& rd, const Feature& f) {
 }
 
 struct PathResult {
+  std::array<int, 2> mouths{-1, -1};  // indices into Feature::mouths; -1: no path
+  std::vector<int> cells;             // the path's cells
   double bottleneck = 0;
   std::vector<ProfilePoint> profile;
   double length = 0;
@@ -146,6 +149,7 @@ PathResult widestPath(const RestrictedDelaunay& rd, const FlowComplex& fc, const
     if (mu >= 0 && mv >= 0) from = mu, to = mv, r.bottleneck = edges[e].w;
   }
   if (from < 0) return r;
+  r.mouths = {from - firstMouth, to - firstMouth};
   std::vector<int> prevNode(nodes, -1), prevEdge(nodes, -1);
   std::deque<int> q{from};
   prevNode[from] = from;
@@ -160,6 +164,7 @@ PathResult widestPath(const RestrictedDelaunay& rd, const FlowComplex& fc, const
     const Edge& e = edges[prevEdge[v]];
     if (v < firstMouth) {
       const int c = f.cells[v];
+      r.cells.push_back(c);
       rev.push_back({0, circumradius(t, c), circumcenter(t, c)});
     }
     rev.push_back({0, e.w, e.at});
@@ -169,6 +174,37 @@ PathResult widestPath(const RestrictedDelaunay& rd, const FlowComplex& fc, const
     r.profile[k].distance = r.profile[k - 1].distance + distance(r.profile[k].position, r.profile[k - 1].position);
   r.length = r.profile.empty() ? 0 : r.profile.back().distance;
   return r;
+}
+
+/// The principal tunnel of a path (see PrincipalTunnel): flood the cluster's maxima from the
+/// path's through type-A saddles with h >= the bottleneck.
+PrincipalTunnel principalTunnel(const RestrictedDelaunay& rd, const FlowComplex& fc, const Feature& f,
+                                const PathResult& path) {
+  PrincipalTunnel p;
+  p.mouths = path.mouths;
+  p.bottleneckRadius = path.bottleneck;
+  std::unordered_map<int, int> local;  // maximum -> index in f.maxima
+  for (int k = 0; k < int(f.maxima.size()); ++k) local.emplace(f.maxima[k], k);
+  UnionFind uf(int(f.maxima.size()));
+  for (int s : f.saddles) {
+    const IndexTwoSaddle& sd = fc.saddles[s];
+    // Exterior: both sides outside, so both maxima belong to this cluster unless one is m∞
+    // (a type B/C saddle on a mouth).
+    if (sd.location != Location::Exterior || sd.h < path.bottleneck) continue;
+    const auto a = local.find(sd.maxima[0]), b = local.find(sd.maxima[1]);
+    if (a != local.end() && b != local.end()) uf.unite(a->second, b->second);
+  }
+  std::vector<std::uint8_t> rootOnPath(f.maxima.size(), 0);
+  for (int c : path.cells) rootOnPath[uf.find(local.at(fc.basin[c]))] = 1;
+  std::unordered_map<int, bool> in;  // maximum -> in the sub-cluster
+  for (int k = 0; k < int(f.maxima.size()); ++k) {
+    in[f.maxima[k]] = rootOnPath[uf.find(k)];
+    if (in[f.maxima[k]]) p.maxima.push_back(f.maxima[k]);
+  }
+  for (int c : f.cells)
+    if (in.at(fc.basin[c])) p.volume += cellVolume(rd.del, c);
+  p.axis = normalized(path.profile.back().position - path.profile.front().position);
+  return p;
 }
 
 }  // namespace
@@ -186,6 +222,7 @@ void measureFeature(const RestrictedDelaunay& rd, const FlowComplex& fc, const S
   }
   if (f.type == FeatureType::Tunnel) {
     PathResult best = widestPath(rd, fc, si, f);
+    if (best.mouths[0] >= 0) f.principal = principalTunnel(rd, fc, f, best);
     f.bottleneckRadius = best.bottleneck;
     f.profile = std::move(best.profile);
     f.length = best.length;

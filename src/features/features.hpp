@@ -36,6 +36,21 @@ struct ProfilePoint {
   Vec3 position{};
 };
 
+/// The channel inside a tunnel feature (issue 5): a region that merges several channels and
+/// side pockets (GroEL 1OEL: one feature, 46 mouths) has no meaningful principal axis, but its
+/// widest mouth-to-mouth path picks the real channel. The sub-cluster is the path's maxima and
+/// every maximum reachable from them through the cluster's exterior saddles between two finite
+/// maxima (type A, Rule 2) at least as wide as the path's bottleneck: cut there, 1OEL's feature
+/// keeps exactly its 2 channel mouths.
+struct PrincipalTunnel {
+  std::array<int, 2> mouths{-1, -1};  // indices into Feature::mouths joined by the widest path
+  double bottleneckRadius = 0;        // Å: the path's bottleneck (= Feature::bottleneckRadius)
+  std::vector<int> maxima;            // the sub-cluster (indices into FlowComplex), sorted
+  double volume = 0;                  // Å³: the sub-cluster's cells
+  Vec3 axis{};                        // unit: first to last profile point (the path direction)
+  bool found() const { return mouths[0] >= 0; }
+};
+
 struct Feature {
   int id = 0;  // rank by importance, 1 = most important
   FeatureType type = FeatureType::Pocket;
@@ -61,6 +76,7 @@ struct Feature {
   Vec3 centroid{};
   Vec3 axis{};                 // principal axis (unit) of the region
   std::vector<ProfilePoint> profile;  // tunnels: radius along the widest mouth-to-mouth path
+  PrincipalTunnel principal;  // tunnels with a mouth-to-mouth path; else !found()
 
   double importance = 0;
   bool noise = false;  // the active cut-off would fill it

@@ -89,6 +89,11 @@ json featureJson(const Feature& f, const MolecularAnnotation* mol, const Model* 
             {"wall_triangles", f.wall.size()},
             {"wall_components", f.wallComponents},
             {"profile", profile}};
+  if (f.principal.found()) {
+    const PrincipalTunnel& p = f.principal;
+    j["principal"] = {{"mouths", {p.mouths[0], p.mouths[1]}}, {"bottleneck_radius", p.bottleneckRadius},
+                      {"maxima", p.maxima.size()}, {"volume", p.volume}, {"axis", vec(p.axis)}};
+  }
   if (mol && model) {
     json residues = json::array();
     for (const LiningResidue& r : mol->residues)
