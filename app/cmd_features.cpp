@@ -45,6 +45,15 @@ void printTable(std::FILE* out, const FeatureSet& fs, const std::vector<Molecula
       if (f.type == FeatureType::Tunnel)
         std::fprintf(out, "       van der Waals bottleneck (HOLE-style): %.2f A\n", mol[k].vdwBottleneckRadius);
     }
+    // A many-mouthed tunnel: name the channel inside it (the widest mouth-to-mouth passage).
+    if (!f.noise && f.principal.found() && f.mouths.size() > 2) {
+      const PrincipalTunnel& p = f.principal;
+      std::fprintf(out,
+                   "       principal tunnel: between the mouths of %.1f and %.1f A^2, bottleneck %.2f A, %.1f A^3, "
+                   "axis (%.3f, %.3f, %.3f)\n",
+                   f.mouths[p.mouths[0]].area, f.mouths[p.mouths[1]].area, p.bottleneckRadius, p.volume, p.axis.x,
+                   p.axis.y, p.axis.z);
+    }
   }
   for (const ChamberlessTunnel& c : fs.chamberless)
     std::fprintf(out, "  chamber-less tunnel: throat bottleneck %.2f A\n", c.bottleneckRadius);
