@@ -15,6 +15,7 @@
 #include "isosurface/isosurface.hpp"
 #include "pipeline/pipeline.hpp"
 #include "synth/synth.hpp"
+#include "shape_params.hpp"
 
 using namespace isocurate;
 
@@ -137,12 +138,7 @@ TEST_P(RestrictedDelaunayOnShape, WithinOneVoxelOfTheIsosurface) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllShapes, RestrictedDelaunayOnShape, ::testing::ValuesIn(shapeNames()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string n = info.param;
-                           for (char& c : n)
-                             if (c == '-') c = '_';
-                           return n;
-                         });
+                         isocurate::testing::ShapeParamName());
 
 // Gramicidin through the pipeline defaults of `isocurate features` (van der Waals density,
 // blobbiness 1, 1 Å, regularized near the isovalue): Σ_P within one voxel of its isosurface.
@@ -225,12 +221,7 @@ TEST_P(FeatureSensitiveOnShape, HalfTheSamplesSameTopology) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllShapes, FeatureSensitiveOnShape, ::testing::ValuesIn(shapeNames()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string n = info.param;
-                           for (char& c : n)
-                             if (c == '-') c = '_';
-                           return n;
-                         });
+                         isocurate::testing::ShapeParamName());
 
 // Gramicidin at 0.5 Å (the target case): feature-sensitive sampling with at most half
 // the marching-tetrahedra vertices passes the guard and finds the same channel as the full

@@ -9,6 +9,7 @@
 #include "curation/curation.hpp"
 #include "pipeline/pipeline.hpp"
 #include "synth/synth.hpp"
+#include "shape_params.hpp"
 
 using namespace isocurate;
 
@@ -102,12 +103,7 @@ INSTANTIATE_TEST_SUITE_P(Shapes, ShapeFeatures,
                                            ShapeKind::ThroughHoleBlock, ShapeKind::BlindHoleBlock,
                                            ShapeKind::HollowBall, ShapeKind::YChannelBlock,
                                            ShapeKind::BallWithBlindHoles),
-                         [](const auto& info) {
-                           std::string n = shapeName(info.param);
-                           for (char& c : n)
-                             if (c == '-') c = '_';
-                           return n;
-                         });
+                         isocurate::testing::ShapeParamName());
 
 // A cavity the cut-off fills is an artefact, not a void to account for (GroEL: 346 enclosed
 // cavities, 7 significant voids). The check counts the cavities holding a significant feature.

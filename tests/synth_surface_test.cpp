@@ -5,6 +5,7 @@
 
 #include "isosurface/isosurface.hpp"
 #include "synth/synth.hpp"
+#include "shape_params.hpp"
 
 using namespace isocurate;
 
@@ -55,9 +56,4 @@ TEST_P(SynthSurface, HasTheTruthsTopologyAreaAndVolume) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllShapes, SynthSurface, ::testing::ValuesIn(shapeNames()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string n = info.param;
-                           for (char& c : n)
-                             if (c == '-') c = '_';
-                           return n;
-                         });
+                         isocurate::testing::ShapeParamName());
