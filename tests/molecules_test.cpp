@@ -4,6 +4,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "curation/curation.hpp"
 #include "density/density.hpp"
@@ -134,4 +137,45 @@ TEST(Molecules, CuratingAcetylcholinesteraseKeepsAClosedManifoldAndTheGorge) {
   for (const Feature& f : r.a.features.features)
     if (!f.noise)
       for (int c : f.cells) ASSERT_FALSE(cu.filled[c]);
+}
+
+// GroEL (1OEL: one heptameric ring, 7 chains): the central channel is a tunnel along the 7-fold
+// axis. The ring's side windows are genuine passages that Rule 2 joins to the channel's cluster,
+// so the feature has many mouths; its principal tunnel (widest mouth-to-mouth passage, its
+// sub-cluster above the bottleneck) is the channel. ~25 s: the largest structure we test.
+TEST(Molecules, GroelCentralChannelIsATunnelAlongTheSevenFoldAxis) {
+  const MoleculeRun r = analyzeModel("1OEL_GroEL_heptamer.pdb");
+  expectSoundSurface(r.a);
+  // The 7-fold axis: normal of the plane of the chain centroids (their smallest principal axis).
+  std::map<std::string, std::pair<Vec3, int>> chains;
+  for (const Atom& at : r.model.atoms) {
+    auto& [sum, n] = chains[at.chain];
+    sum += at.position;
+    ++n;
+  }
+  ASSERT_EQ(chains.size(), 7u);
+  Vec3 c{};
+  std::vector<Vec3> centroids;
+  for (const auto& [id, sn] : chains) centroids.push_back(sn.first / double(sn.second));
+  for (const Vec3& p : centroids) c += p / 7.0;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : centroids) {
+    const Eigen::Vector3d e(p.x - c.x, p.y - c.y, p.z - c.z);
+    cov += e * e.transpose();
+  }
+  const Eigen::Vector3d n = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0);
+  const Vec3 fold = normalized(Vec3{n.x(), n.y(), n.z()});
+
+  const Feature& top = r.a.features.features.front();
+  ASSERT_FALSE(top.noise);
+  ASSERT_EQ(top.type, FeatureType::Tunnel);
+  ASSERT_TRUE(top.principal.found());
+  EXPECT_LT(angleDeg(top.principal.axis, fold), 20.0);
+  // The channel passes through the ring's middle: both principal mouths lie near the axis.
+  for (int m : top.principal.mouths) {
+    const Vec3 d = top.mouths[m].centroid - c;
+    EXPECT_LT(norm(d - fold * dot(d, fold)), 15.0) << "mouth " << m;
+  }
+  EXPECT_GT(top.principal.bottleneckRadius, 10.0);  // the channel is ~45 Å wide
+  EXPECT_LT(top.principal.volume, top.volume);
 }
