@@ -10,8 +10,7 @@ namespace isocurate::cli {
 
 void addAnalysisOptions(CLI::App& cmd, AnalysisOptions& o) {
   o.model.density.blobbiness = 1.0;
-  cmd.add_option("input", o.input, "Map (.mrc .map .ccp4 [.gz], .vti) or model (.pdb .ent .cif .mmcif [.gz])")
-      ->required();
+  addInputArgument(cmd, o.input);
   cmd.add_option("--iso", o.iso, "Isovalue (default: models their density's level, maps mean + SIGMA x rms)");
   cmd.add_option("--sigma", o.sigma, "Maps without --iso: isovalue in rms above the mean")->capture_default_str();
   addModelOptions(cmd, o.model);
@@ -87,6 +86,18 @@ Analysis runAnalysis(AnalysisOptions& o) {
     std::fprintf(stderr, "isocurate: WARNING: %s; features below are computed on a surface that is not what it "
                          "must be (try a finer --spacing or a smoother density)\n", r.failure.c_str());
   return a;
+}
+
+std::FILE* openSummary(const Analysis& a, const AnalysisOptions& o, const nlohmann::json& j, bool topologyCheck) {
+  if (o.common.json) {
+    printJson(j);
+    return nullptr;
+  }
+  if (o.common.quiet) return nullptr;
+  std::FILE* out = humanStream(o.common);
+  printAnalysisHeader(out, a, o);
+  if (topologyCheck) printTopologyCheck(out, a.result.features);
+  return out;
 }
 
 void printAnalysisHeader(std::FILE* out, const Analysis& a, const AnalysisOptions& o) {

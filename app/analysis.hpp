@@ -41,4 +41,9 @@ Analysis runAnalysis(AnalysisOptions& opt);
 void printAnalysisHeader(std::FILE* out, const Analysis& a, const AnalysisOptions& opt);
 void printTopologyCheck(std::FILE* out, const FeatureSet& fs);
 
+/// The result of an analysis command: with --json, `j` on standard output and nullptr; with
+/// --quiet, nullptr; else the summary stream, the analysis header (and, with `topologyCheck`,
+/// the topology-check line) already printed on it, for the command to continue.
+std::FILE* openSummary(const Analysis& a, const AnalysisOptions& o, const nlohmann::json& j, bool topologyCheck);
+
 }  // namespace isocurate::cli

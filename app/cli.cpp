@@ -10,6 +10,13 @@
 
 namespace isocurate::cli {
 
+void addInputArgument(CLI::App& cmd, std::string& input) {
+  cmd.add_option("input", input,
+                 "Map (.mrc .map .ccp4 [.gz], .vti) or atomic model (.pdb .ent .cif .mmcif [.gz]; its "
+                 "density is synthesized, protein atoms only by default)")
+      ->required();
+}
+
 void addCommonOptions(CLI::App& cmd, CommonOptions& opt) {
   cmd.add_flag("--json", opt.json, "Print the machine-readable result on standard output");
   cmd.add_flag("-q,--quiet", opt.quiet, "No progress or summary on standard error");

@@ -16,6 +16,9 @@ struct CommonOptions {
 };
 void addCommonOptions(CLI::App& cmd, CommonOptions& opt);
 
+/// The required positional INPUT of the commands that take a map or a model.
+void addInputArgument(CLI::App& cmd, std::string& input);
+
 /// Progress to stderr, only when stderr is a terminal and not quiet: "stage  42%  1.3 s".
 ProgressFn terminalProgress(const CommonOptions& opt);
 

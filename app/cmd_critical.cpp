@@ -32,13 +32,8 @@ void run(CriticalArgs& args) {
     writeMesh(a.result.restricted.surface, args.ply, *meshFormatFromPath(args.ply), attr);
   }
   const nlohmann::json j = criticalReport(a.result, false);
-  if (args.analysis.common.json) {
-    printJson(j);
-    return;
-  }
-  if (args.analysis.common.quiet) return;
-  std::FILE* out = humanStream(args.analysis.common);
-  printAnalysisHeader(out, a, args.analysis);
+  std::FILE* out = openSummary(a, args.analysis, j, false);
+  if (!out) return;
   const auto& c = j["critical_points"];
   std::fprintf(out, "  minima     %d (the samples)\n", c["minima"].get<int>());
   for (const char* k : {"index1_saddles", "index2_saddles"})

@@ -63,14 +63,8 @@ void run(CurateArgs& args) {
     full["curation"] = j;
     writeFileAtomically(args.report, [&](std::ostream& o) { o << full.dump(1) << '\n'; }, false);
   }
-  if (args.analysis.common.json) {
-    printJson(j);
-    return;
-  }
-  if (args.analysis.common.quiet) return;
-  std::FILE* out = humanStream(args.analysis.common);
-  printAnalysisHeader(out, a, args.analysis);
-  printTopologyCheck(out, fs);
+  std::FILE* out = openSummary(a, args.analysis, j, true);
+  if (!out) return;
   int kept = 0;
   for (const Feature& f : fs.features) kept += std::find(ids.begin(), ids.end(), f.id) == ids.end();
   std::fprintf(out, "  curation   filled %zu features (%d cells), kept %d\n", ids.size(), cu.filledCells, kept);

@@ -78,14 +78,8 @@ void run(FeaturesArgs& args) {
     const PolyData pd = args.viewers.vtp.empty() ? PolyData{} : featurePolyData(a.result.restricted, a.result.features);
     wrote = writeViewerFiles(args.viewers, a, scene, &pd);
   }
-  if (args.analysis.common.json) {
-    printJson(report);
-    return;
-  }
-  if (args.analysis.common.quiet) return;
-  std::FILE* out = humanStream(args.analysis.common);
-  printAnalysisHeader(out, a, args.analysis);
-  printTopologyCheck(out, a.result.features);
+  std::FILE* out = openSummary(a, args.analysis, report, true);
+  if (!out) return;
   printTable(out, a.result.features, mol, args.all);
   if (!args.report.empty()) std::fprintf(out, "\n  wrote      %s\n", args.report.c_str());
   if (!args.ply.empty()) std::fprintf(out, "  wrote      %s (tunnel wall yellow, mouth red; pocket wall green, mouth purple)\n", args.ply.c_str());

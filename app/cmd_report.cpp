@@ -126,21 +126,16 @@ void run(ReportArgs& args) {
   r.parameters = parameters(a, args.analysis, args, persistence, automatic);
   writeHtmlReport(args.output, r);
 
-  if (args.analysis.common.json) {
-    printJson({{"output", args.output},
-               {"isovalue", a.result.isovalue},
-               {"features", a.result.features.features.size()},
-               {"triangles", a.result.restricted.surface.triangles.size()},
-               {"spectrum_rows", rows.size()},
-               {"tree_arcs", tree.arcs.size()},
-               {"tree_arcs_drawn", simplified.arcs.size()},
-               {"tree_min_persistence", persistence}});
-    return;
-  }
-  if (args.analysis.common.quiet) return;
-  std::FILE* out = humanStream(args.analysis.common);
-  printAnalysisHeader(out, a, args.analysis);
-  printTopologyCheck(out, a.result.features);
+  const nlohmann::json summary{{"output", args.output},
+                               {"isovalue", a.result.isovalue},
+                               {"features", a.result.features.features.size()},
+                               {"triangles", a.result.restricted.surface.triangles.size()},
+                               {"spectrum_rows", rows.size()},
+                               {"tree_arcs", tree.arcs.size()},
+                               {"tree_arcs_drawn", simplified.arcs.size()},
+                               {"tree_min_persistence", persistence}};
+  std::FILE* out = openSummary(a, args.analysis, summary, true);
+  if (!out) return;
   std::fprintf(out, "  features   %zu (see the report's table)\n", a.result.features.features.size());
   // The automatic threshold sits just above a branch's persistence; just above 0 (the flat
   // branches of a model's density) reads better as "> 0" than as a denormal.

@@ -210,8 +210,7 @@ void addSelectCommand(CLI::App& app) {
       "significant components, genus, cavities and points inside; prints the admissible "
       "intervals and the recommended isovalue");
   auto args = std::make_shared<SelectArgs>();
-  cmd->add_option("input", args->input, "Map (.mrc .map .ccp4 [.gz], .vti) or atomic model (.pdb .cif [.gz]), made into a density")
-      ->required();
+  addInputArgument(*cmd, args->input);
   cmd->add_option("--components", args->components, "Exactly this many significant surface components");
   cmd->add_option("--min-components", args->minComponents, "At least this many");
   cmd->add_option("--max-components", args->maxComponents, "At most this many");

@@ -132,8 +132,7 @@ void addSpectrumCommand(CLI::App& app) {
       "area and enclosed volume, for the whole level set and its largest contour (from the "
       "contour tree and one sweep, no surface extraction)");
   auto args = std::make_shared<SpectrumArgs>();
-  cmd->add_option("input", args->input, "Map (.mrc .map .ccp4 [.gz], .vti) or atomic model (.pdb .cif [.gz]), made into a density")
-      ->required();
+  addInputArgument(*cmd, args->input);
   cmd->add_option("-o,--output", args->output, "Write the table as CSV");
   cmd->add_option("--samples", args->samples,
                   "Number of isovalues evenly spaced over the data range (default 50)");

@@ -238,10 +238,7 @@ void addSurfaceCommand(CLI::App& app) {
       "Extract the isosurface of a map or of an atomic model's density (closed: the volume is "
       "padded), report its topology and write it as a mesh");
   auto args = std::make_shared<SurfaceArgs>();
-  cmd->add_option("input", args->input,
-                  "Map (.mrc .map .ccp4 [.gz], .vti) or atomic model (.pdb .ent .cif .mmcif [.gz]; "
-                  "its van der Waals-like density is synthesized, protein atoms only)")
-      ->required();
+  addInputArgument(*cmd, args->input);
   cmd->add_option("-o,--output", args->output,
                   "Mesh to write: .ply (binary; --ascii for text), .obj, .off or .stl. Without "
                   "it only the report is printed");

@@ -3,24 +3,10 @@
 #include <map>
 #include <numeric>
 
+#include "common/union_find.hpp"
 #include "features/features.hpp"
 
 namespace isocurate::detail {
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  bool unite(int a, int b) {
-    a = find(a), b = find(b);
-    if (a == b) return false;
-    parent[std::max(a, b)] = std::min(a, b);
-    return true;
-  }
-};
 
 /// Lookup from a triangle of Del(P), given as (cell, facet) from either side, to a saddle.
 class SaddleIndex {

@@ -38,7 +38,6 @@ double circumradius(const Tetrahedralization& t, int c) {
 
 namespace {
 
-using detail::UnionFind;
 
 /// Rule 2 (unconditional, DESIGN.md §7): finite exterior maxima joined by an exterior index-2
 /// saddle whose two sides flow to them. Returns the clusters, each a sorted list of maxima.

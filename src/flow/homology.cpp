@@ -4,25 +4,11 @@
 #include <algorithm>
 #include <numeric>
 
+#include "common/union_find.hpp"
 #include "flow/flow.hpp"
 
 namespace isocurate {
 namespace {
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  bool unite(int a, int b) {
-    a = find(a), b = find(b);
-    if (a == b) return false;
-    parent[std::max(a, b)] = std::min(a, b);
-    return true;
-  }
-};
 
 template <class Key>
 long long countUnique(std::vector<Key>& keys) {

@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/union_find.hpp"
 #include "isosurface/detail_edges.hpp"
 #include "isosurface/isosurface.hpp"
 
@@ -75,20 +76,6 @@ EdgeTable buildEdgeTable(const Mesh& mesh) {
 }  // namespace detail
 
 namespace {
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);  // root = smallest member
-  }
-};
 
 /// Labels from a union-find over triangles: by decreasing size, ties by smallest first triangle.
 std::vector<int> labelComponents(UnionFind& uf, std::size_t nt) {

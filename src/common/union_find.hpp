@@ -1,0 +1,28 @@
+#pragma once
+// Union-find over 0..n-1 with path halving. The root of a set is its smallest member, so labels
+// derived from roots are deterministic and ordered by first occurrence (mesh components, wall
+// patches, cavities rely on it).
+#include <algorithm>
+#include <cstddef>
+#include <numeric>
+#include <vector>
+
+namespace isocurate {
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  /// Joins the sets of a and b; false when they were already one.
+  bool unite(int a, int b) {
+    a = find(a), b = find(b);
+    if (a == b) return false;
+    parent[std::max(a, b)] = std::min(a, b);
+    return true;
+  }
+};
+
+}  // namespace isocurate
