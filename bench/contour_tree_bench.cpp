@@ -69,11 +69,11 @@ double floorSeconds(const Volume& v) {
   const auto t0 = std::chrono::steady_clock::now();
   const detail::PaddedGrid g(v, detail::defaultPadValue(s.min, s.max));
   detail::VertexOrder ord = detail::sortVertices(g);
-  auto slots = std::make_unique_for_overwrite<detail::SweepSlot[]>(g.n);
+  auto slots = detail::makeBuffer<detail::SweepSlot>(g.n);
   detail::initSweepSlots(ord, g.n, slots.get());
   ord.rank.reset();
-  auto parent = std::make_unique_for_overwrite<std::uint32_t[]>(g.n);
-  auto degree = std::make_unique_for_overwrite<std::uint8_t[]>(g.n);
+  auto parent = detail::makeBuffer<std::uint32_t>(g.n);
+  auto degree = detail::makeBuffer<std::uint8_t>(g.n);
   detail::joinSweep(g, ord, slots.get(), parent.get(), degree.get(), nullptr);
   benchmark::DoNotOptimize(parent[g.n / 2]);
   return seconds(std::chrono::steady_clock::now() - t0);
@@ -83,12 +83,18 @@ void BM_ContourTree(benchmark::State& state, const std::string& name) {
   const int n = int(state.range(0));
   const Volume& v = input(name, n);
   double floorTotal = 0, ctTotal = 0, bytes = 0;
+  // Phase split from the stage's own progress marks: 0.2 sorted, 0.6 swept, 0.8 merged, 1.0 done.
+  std::map<double, double> phaseEnd;
   std::size_t nodes = 0;
   for (auto _ : state) {
     floorTotal += floorSeconds(v);
     const bench::PeakMemory peak;  // this call's peak, freed memory returned first
     const auto t0 = std::chrono::steady_clock::now();
-    ContourTree t = computeContourTree(v);
+    ContourTreeOptions opt;
+    opt.progress = [&](std::string_view, double f) {
+      phaseEnd[f] += seconds(std::chrono::steady_clock::now() - t0);
+    };
+    ContourTree t = computeContourTree(v, opt);
     ctTotal += seconds(std::chrono::steady_clock::now() - t0);
     bytes = std::max(bytes, peak.bytes());
     nodes = t.nodes.size();
@@ -99,6 +105,10 @@ void BM_ContourTree(benchmark::State& state, const std::string& name) {
   state.counters["ct_s"] = ctTotal / it;
   state.counters["ratio"] = ctTotal / floorTotal;
   state.counters["nodes"] = double(nodes);
+  state.counters["sort_s"] = phaseEnd[0.2] / it;
+  state.counters["sweeps_s"] = (phaseEnd[0.6] - phaseEnd[0.2]) / it;
+  state.counters["merge_s"] = (phaseEnd[0.8] - phaseEnd[0.6]) / it;
+  state.counters["output_s"] = (phaseEnd[1.0] - phaseEnd[0.8]) / it;
   state.counters["bytes_per_voxel"] = bytes / double(v.size());
 }
 

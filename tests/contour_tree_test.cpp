@@ -151,7 +151,7 @@ TEST(ContourTree, SingleBumpIsOneArc) {
   expectWellFormed(t, v);
   ASSERT_EQ(t.nodes.size(), 2u);
   EXPECT_EQ(t.nodes[0].kind, NodeKind::Maximum);
-  EXPECT_EQ(t.nodes[0].grid, (std::array<int, 3>{6, 5, 6}));
+  EXPECT_EQ(t.grid(0), (std::array<int, 3>{6, 5, 6}));
   EXPECT_EQ(t.arcs[0].genus(), 0);
   EXPECT_TRUE(t.arcs[0].enclosesUpper);
   EXPECT_EQ(t.arcs[0].vertices, std::int64_t(v.size()) - 1);
@@ -168,15 +168,15 @@ TEST(ContourTree, TwoBumpsJoinAtTheirSaddle) {
   EXPECT_EQ(t.nodes[0].kind, NodeKind::Maximum);
   EXPECT_EQ(t.nodes[1].kind, NodeKind::Maximum);
   EXPECT_EQ(t.nodes[2].kind, NodeKind::Join);
-  EXPECT_EQ(t.nodes[0].grid, (std::array<int, 3>{5, 6, 6}));
-  EXPECT_EQ(t.nodes[1].grid, (std::array<int, 3>{15, 6, 6}));
+  EXPECT_EQ(t.grid(0), (std::array<int, 3>{5, 6, 6}));
+  EXPECT_EQ(t.grid(1), (std::array<int, 3>{15, 6, 6}));
   // The saddle lies between the bumps, near the minimum of f along the segment.
   double best = INFINITY, xs = 0;
   for (double s = 0; s <= 1; s += 1e-4) {
     const double val = f(a + (b - a) * s);
     if (val < best) best = val, xs = (a + (b - a) * s).x;
   }
-  EXPECT_NEAR(t.nodes[2].position.x, xs, 1.01);
+  EXPECT_NEAR(t.position(2).x, xs, 1.01);
   EXPECT_NEAR(t.nodes[2].value, best, 0.02 * best);
   const double mid = 0.5 * (t.nodes[2].value + t.nodes[1].value);
   EXPECT_EQ(t.arcsCrossing(mid).size(), 2u);
@@ -333,7 +333,7 @@ TEST(ContourTree, ObliqueAxesAndNegativeValues) {
   const Volume padded = paddedLikeTree(v);
   for (int q = 0; q < 30; ++q) expectMatchesOracle(t, padded, -9.0 + 0.3 * q);
   expectMatchesOracle(t, padded, 0.0);
-  EXPECT_EQ(t.nodes[0].position, v.position(t.nodes[0].grid[0], t.nodes[0].grid[1], t.nodes[0].grid[2]));
+  EXPECT_EQ(t.position(0), v.position(t.grid(0)[0], t.grid(0)[1], t.grid(0)[2]));
 }
 
 TEST(ContourTree, DegenerateInputs) {

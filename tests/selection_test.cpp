@@ -108,7 +108,7 @@ TEST(Selection, ContainsPointAndTargets) {
   const SimplifiedTree s = simplifyContourTree(t, 1.0, {.minPersistence = 0.1});
   // Both big maxima inside: the isovalue cannot exceed the lower of their values.
   SelectionConstraints c;
-  c.containsPoints = {t.nodes[0].position, t.nodes[1].position, Vec3{14.4, 8.0, 8.0}};
+  c.containsPoints = {t.position(0), t.position(1), Vec3{14.4, 8.0, 8.0}};
   const Interpolant f(v);
   const double bound = std::min({f(c.containsPoints[0]), f(c.containsPoints[1]), f(c.containsPoints[2])});
   const Selection sel = selectIsovalue(v, t, s, c, SelectionObjective::ClosestToValue, 1.0);

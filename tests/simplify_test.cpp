@@ -136,7 +136,7 @@ TEST(Simplify, VolumePrunesASharpSpikeThatPersistenceKeeps) {
   const SimplifiedTree s = simplifyContourTree(t, 2.0, byVolume);
   EXPECT_EQ(s.prunedBranches, 1);
   ASSERT_EQ(s.arcs.size(), 1u);
-  EXPECT_EQ(t.nodes[s.arcs[0].upper].grid, (std::array<int, 3>{10, 10, 10}));
+  EXPECT_EQ(t.grid(s.arcs[0].upper), (std::array<int, 3>{10, 10, 10}));
   EXPECT_THROW(simplifyContourTree(t, 0.0, byVolume), std::invalid_argument);
 }
 

@@ -132,11 +132,12 @@ json contourTreeJson(const ContourTree& tree, const SimplifiedTree& simplified, 
   json nodes = json::array();
   for (int n : simplified.nodes) {
     const ContourTreeNode& v = tree.nodes[n];
+    const Vec3 p = tree.position(n);
     index.emplace(n, int(nodes.size()));
     nodes.push_back({{"node", n},
                      {"kind", lowerKind(v.kind)},
                      {"value", v.value},
-                     {"position", json::array({v.position.x, v.position.y, v.position.z})}});
+                     {"position", json::array({p.x, p.y, p.z})}});
   }
   json arcs = json::array();
   int chosen = -1;

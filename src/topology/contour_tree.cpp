@@ -1,6 +1,7 @@
 // The contour tree (paper §2.1; Carr, Snoeyink & Axen 2003) on the Freudenthal triangulation of
 // the padded grid, reduced to its critical nodes, augmented with the Euler characteristic of the
 // contour each arc carries (Pascucci & Cole-McLaughlin 2003).
+#include <sys/mman.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
@@ -75,6 +76,15 @@ const std::array<std::int8_t, 1 << 14>& linkEulerTable() {
   return table;
 }
 
+void* mapPages(std::size_t bytes) {
+  void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED) throw std::bad_alloc();
+  return p;
+}
+void unmapPages(void* p, std::size_t bytes) {
+  if (p) munmap(p, bytes);
+}
+
 namespace {
 
 // Stable LSD radix sort of 64-bit words by their high 32 bits (the order key of the value); the
@@ -82,13 +92,12 @@ namespace {
 // order of simulation of simplicity. Hand-written because neither TBB (comparison sort,
 // tbb::parallel_sort: 1.3 s for 2^24 keys here) nor Boost (spreadsort: single-threaded, 0.76 s)
 // matches a two-core radix pass (0.67 s) on this machine.
-void radixSortHighWord(std::vector<std::uint64_t>& a) {
+void radixSortHighWord(std::uint64_t* a, std::size_t n) {
   constexpr int kBits = 11, kBuckets = 1 << kBits;
-  const std::size_t n = a.size();
   if (n < 2) return;
-  std::vector<std::uint64_t> tmp(n);
-  std::uint64_t* src = a.data();
-  std::uint64_t* dst = tmp.data();
+  const Buffer<std::uint64_t> tmp = makeBuffer<std::uint64_t>(n);
+  std::uint64_t* src = a;
+  std::uint64_t* dst = tmp.get();
   const std::size_t chunks = n < (std::size_t(1) << 16) ? 1 : 16;
   const std::size_t chunkSize = (n + chunks - 1) / chunks;
   std::vector<std::array<std::size_t, kBuckets>> count(chunks);
@@ -123,7 +132,7 @@ void radixSortHighWord(std::vector<std::uint64_t>& a) {
     });
     std::swap(src, dst);
   }
-  if (src != a.data()) std::memcpy(a.data(), src, n * sizeof(std::uint64_t));
+  if (src != a) std::memcpy(a, src, n * sizeof(std::uint64_t));
 }
 
 // Union-find with randomized linking (the root of higher pseudo-random priority wins) and path
@@ -209,8 +218,8 @@ inline void forNeighbours(const PaddedGrid& g, std::uint32_t v, bool pad, Fn&& f
 VertexOrder sortVertices(const PaddedGrid& g) {
   const Volume& vol = *g.volume;
   VertexOrder out;
-  out.order = std::make_unique_for_overwrite<std::uint32_t[]>(g.n);
-  out.rank = std::make_unique_for_overwrite<std::uint32_t[]>(g.n);
+  out.order = makeBuffer<std::uint32_t>(g.n);
+  out.rank = makeBuffer<std::uint32_t>(g.n);
   // Padding first, by index: it is below every sample.
   std::size_t r = 0;
   for (int k = 0; k < g.nz; ++k)
@@ -225,7 +234,7 @@ VertexOrder sortVertices(const PaddedGrid& g) {
   out.numPad = r;
   {
     const int dx = vol.dims[0], dy = vol.dims[1], dz = vol.dims[2];
-    std::vector<std::uint64_t> keys(vol.size());
+    const Buffer<std::uint64_t> keys = makeBuffer<std::uint64_t>(vol.size());
     tbb::parallel_for(0, dz, [&](int k) {
       for (int j = 0; j < dy; ++j) {
         const std::size_t base = vol.index(0, j, k);
@@ -234,8 +243,8 @@ VertexOrder sortVertices(const PaddedGrid& g) {
           keys[base + i] = (std::uint64_t(orderedKey(vol.values[base + i])) << 32) | (p0 + i);
       }
     });
-    radixSortHighWord(keys);
-    tbb::parallel_for(std::size_t(0), keys.size(), [&](std::size_t q) {
+    radixSortHighWord(keys.get(), vol.size());
+    tbb::parallel_for(std::size_t(0), vol.size(), [&](std::size_t q) {
       out.order[out.numPad + q] = std::uint32_t(keys[q]);
     });
   }
@@ -277,21 +286,28 @@ void splitSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots,
 
 namespace {
 
-// Per-vertex state of the merge, packed so that one cache line serves every test on a vertex.
-struct MergeInfo {
+// Per-vertex state of the merge in one 16-byte record, so that every test and update on a vertex
+// touches one cache line (the merge is bound by the latency of scattered loads; four separate
+// arrays cost four misses per vertex). `id`: the node id of a node; for a regular vertex the arc
+// it continues, set when the arc reaches it and kept after its removal (its segmentation label).
+struct alignas(16) MergeVertex {
+  std::uint32_t jParent, sParent;  // augmented join / split tree parents (kNone at the roots)
+  std::uint32_t id;
   std::uint8_t up, down;  // remaining join-tree children, split-tree children
   std::uint8_t flags;
   std::int8_t linkEuler;
 };
+static_assert(sizeof(MergeVertex) == 16);
 constexpr std::uint8_t kGone = 1, kNode = 2, kPad = 4;
 
 struct RawArc {
   std::uint32_t start = kNone, end = kNone;  // padded vertices: where opened, where it ends
-  std::int64_t vertices = 0;
+  std::uint32_t vertices = 0;                // regular vertices (< 2^31)
   int chi = 0;  // χ of the contour at the arc's frontier (it changes at regular vertices by δ)
   int top = 0;  // χ just below the upper end: the arc's Euler characteristic
   bool upward = false;          // opened at its lower end
   bool outsideAtStart = false;  // the part of the tree peeled before the start holds Outside
+  bool dropped = false;         // joined into another arc at the last vertex
 };
 
 struct NodeSums {
@@ -300,12 +316,48 @@ struct NodeSums {
 };
 
 inline int delta(std::int8_t linkEuler) { return 2 * (1 - linkEuler); }
+inline bool isLeaf(const MergeVertex& m) { return (m.up == 0 && m.down == 1) || (m.down == 0 && m.up == 1); }
+
+// The first vertex not yet removed from x on down the join tree (kJoin) or up the split tree,
+// with path compression: removed vertices are spliced out of both trees lazily.
+template <bool kJoin>
+std::uint32_t skipRemoved(MergeVertex* m, std::uint32_t x) {
+  auto parent = [&](std::uint32_t y) -> std::uint32_t& { return kJoin ? m[y].jParent : m[y].sParent; };
+  std::uint32_t r = x;
+  while (r != kNone && (m[r].flags & kGone)) r = parent(r);
+  while (x != r) {
+    const std::uint32_t p = parent(x);
+    parent(x) = r;
+    x = p;
+  }
+  return r;
+}
+
+// The FIFO of leaves is a plain array of n entries: a vertex enters it at most once, when it
+// becomes a leaf (its degrees only decrease, and a leaf's next decrement leaves it with none).
+// Its pages become resident only as it fills, and a growing std::vector would copy itself
+// (a transient 3x its size on noisy maps, where most vertices pass through the queue). The
+// initial leaves are gathered per chunk in parallel, in index order (deterministic).
+std::size_t initialLeaves(std::size_t n, const MergeVertex* m, std::uint32_t* queue) {
+  const std::size_t chunks = 64, size = (n + chunks - 1) / chunks;
+  std::vector<std::size_t> count(chunks + 1, 0);
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    for (std::size_t v = c * size, e = std::min(n, v + size); v < e; ++v) count[c + 1] += isLeaf(m[v]);
+  });
+  for (std::size_t c = 0; c < chunks; ++c) count[c + 1] += count[c];
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    std::size_t at = count[c];
+    for (std::size_t v = c * size, e = std::min(n, v + size); v < e; ++v)
+      if (isLeaf(m[v])) queue[at++] = std::uint32_t(v);
+  });
+  return count[chunks];
+}
 
 // Carr–Snoeyink–Axen merge of the augmented join and split trees: repeatedly remove a leaf of
 // the contour tree (an upper leaf: no join-tree children and one split-tree child; or the
 // mirror) and emit its edge. Deleted vertices are skipped lazily, union-find style, when a parent
 // pointer is followed, which splices them out of the other tree. Leaves wait in a FIFO whose
-// upcoming entries are prefetched (the merge is bound by the latency of scattered loads).
+// upcoming entries are prefetched.
 //
 // The minimal tree is built on the fly. A vertex's contour-tree degrees are its join-tree
 // up-degree and split-tree down-degree, known before the merge, so nodes are known; a regular
@@ -318,69 +370,33 @@ inline int delta(std::int8_t linkEuler) { return 2 * (1 - linkEuler); }
 //   Σ χ(contours just below) = Σ χ(contours just above) + δ(v),  δ(v) = 2 (1 - χ(UL(v))).
 // The padding is one Outside node whose only arc carries the sphere around the whole box
 // (χ = 2), so its boundary links (not spheres) never enter.
-std::vector<RawArc> mergeTrees(std::size_t n, std::uint32_t* jParent, std::uint32_t* sParent,
-                               MergeInfo* info, SweepSlot* slot, SweepSlot* label,
-                               std::vector<NodeSums>& sums, std::uint32_t& last) {
-  // slot[v].rank: rank; slot[v].uf: the open arc of a regular vertex, the node id of a node.
-  auto skip = [&](std::uint32_t* parent, std::uint32_t x) {
-    std::uint32_t r = x;
-    while (r != kNone && (info[r].flags & kGone)) r = parent[r];
-    while (x != r) {
-      const std::uint32_t p = parent[x];
-      parent[x] = r;
-      x = p;
-    }
-    return r;
-  };
-  auto isLeaf = [&](const MergeInfo& m) {
-    return (m.up == 0 && m.down == 1) || (m.down == 0 && m.up == 1);
-  };
-  // The FIFO of leaves is a plain array of n entries: a vertex enters it at most once, when it
-  // becomes a leaf (its degrees only decrease, and a leaf's next decrement leaves it with none).
-  // Its pages become resident only as it fills, and a growing std::vector would copy itself
-  // (a transient 3x its size on noisy maps, where most vertices pass through the queue).
-  const auto queue = std::make_unique_for_overwrite<std::uint32_t[]>(n);
-  std::size_t tail = 0;
-  for (std::size_t v = 0; v < n; ++v)
-    if (isLeaf(info[v])) queue[tail++] = std::uint32_t(v);
+std::vector<RawArc> mergeTrees(std::size_t n, MergeVertex* m, std::vector<NodeSums>& sums,
+                               std::uint32_t& last) {
+  const auto queue = makeBuffer<std::uint32_t>(n);
+  std::size_t tail = initialLeaves(n, m, queue.get());
   std::vector<RawArc> arcs;
   arcs.reserve(sums.size() + 2);  // one arc per node opened, one from the padding: no regrowth
   std::size_t head = 0, remaining = n;
   while (remaining > 1) {
     if (head == tail) throw std::logic_error("contour tree merge: no leaf left");
-    // Two-stage prefetch: a leaf's own state 16 steps ahead, then, 8 steps ahead, the state of
+    // Two-stage prefetch: a leaf's record 16 steps ahead, then, 8 steps ahead, the record of
     // the parent it will attach to (its parent pointers are in cache by then).
-    if (head + 16 < tail) {
-      const std::uint32_t a = queue[head + 16];
-      __builtin_prefetch(&info[a]);
-      __builtin_prefetch(&jParent[a]);
-      __builtin_prefetch(&sParent[a]);
-      __builtin_prefetch(&slot[a]);
-    }
+    if (head + 16 < tail) __builtin_prefetch(&m[queue[head + 16]]);
     if (head + 8 < tail) {
-      const std::uint32_t a = queue[head + 8];
-      const std::uint32_t p = info[a].up == 0 ? jParent[a] : sParent[a];
-      if (p != kNone) {
-        __builtin_prefetch(&info[p]);
-        __builtin_prefetch(&slot[p]);
-      }
+      const MergeVertex& a = m[queue[head + 8]];
+      const std::uint32_t p = a.up == 0 ? a.jParent : a.sParent;
+      if (p != kNone) __builtin_prefetch(&m[p]);
     }
     const std::uint32_t v = queue[head++];
-    MergeInfo& mv = info[v];
+    MergeVertex& mv = m[v];
     if ((mv.flags & kGone) || !isLeaf(mv)) continue;
-    std::uint32_t w;
-    if (mv.up == 0) {  // upper leaf: its edge goes down the join tree
-      w = skip(jParent, jParent[v]);
-      if (w == kNone) throw std::logic_error("contour tree merge: upper leaf without parent");
-      --info[w].up;
-    } else {  // lower leaf: up the split tree
-      w = skip(sParent, sParent[v]);
-      if (w == kNone) throw std::logic_error("contour tree merge: lower leaf without parent");
-      --info[w].down;
-    }
+    const bool upperLeaf = mv.up == 0;  // its edge goes down the join tree, else up the split tree
+    const std::uint32_t w = upperLeaf ? skipRemoved<true>(m, mv.jParent) : skipRemoved<false>(m, mv.sParent);
+    if (w == kNone) throw std::logic_error("contour tree merge: a leaf without parent");
+    MergeVertex& mw = m[w];
+    if (upperLeaf) --mw.up; else --mw.down;
     mv.flags |= kGone;
     --remaining;
-    MergeInfo& mw = info[w];
     if (isLeaf(mw)) {
       if (tail == n) throw std::logic_error("contour tree merge: a vertex became a leaf twice");
       queue[tail++] = w;
@@ -397,11 +413,11 @@ std::vector<RawArc> mergeTrees(std::size_t n, std::uint32_t* jParent, std::uint3
       arc.chi = 2;
       arc.outsideAtStart = true;
     } else if (mv.flags & kNode) {
-      const NodeSums& ns = sums[slot[v].uf];
+      const NodeSums& ns = sums[mv.id];
       a = std::uint32_t(arcs.size());
       RawArc& arc = arcs.emplace_back();
       arc.start = v;
-      arc.upward = slot[w].rank > slot[v].rank;
+      arc.upward = !upperLeaf;
       arc.outsideAtStart = ns.outside;
       if (arc.upward) {
         arc.chi = ns.top - delta(mv.linkEuler) - ns.bottom;
@@ -410,16 +426,15 @@ std::vector<RawArc> mergeTrees(std::size_t n, std::uint32_t* jParent, std::uint3
         arc.top = arc.chi;
       }
     } else {
-      a = slot[v].uf;
+      a = mv.id;
       RawArc& arc = arcs[a];
-      label[v].uf = a;
       ++arc.vertices;
       arc.chi += arc.upward ? -delta(mv.linkEuler) : delta(mv.linkEuler);
     }
     RawArc& arc = arcs[a];
     arc.end = w;
     if (mw.flags & kNode) {
-      NodeSums& ns = sums[slot[w].uf];
+      NodeSums& ns = sums[mw.id];
       if (arc.upward) {
         ns.top += arc.chi;
         arc.top = arc.chi;
@@ -431,13 +446,183 @@ std::vector<RawArc> mergeTrees(std::size_t n, std::uint32_t* jParent, std::uint3
       if (arc.chi != 2)
         throw std::logic_error("contour tree: the contour around the box is not a sphere");
     } else {
-      slot[w].uf = a;
+      mw.id = a;
     }
   }
   last = kNone;
   for (std::size_t v = 0; v < n && last == kNone; ++v)
-    if (!(info[v].flags & kGone)) last = std::uint32_t(v);
+    if (!(m[v].flags & kGone)) last = std::uint32_t(v);
   return arcs;
+}
+
+// Sorts the vertices, runs the join and split sweeps (one per core) and returns the merge
+// records, with the node vertices (by decreasing rank) flagged and numbered. Peak memory is the
+// sweeps' state (~31 bytes/sample) or, while the records are filled, ~35 bytes/sample.
+Buffer<MergeVertex> sweepJoinAndSplit(const PaddedGrid& g, bool genusNodes, const ProgressFn& progress,
+                                      std::vector<std::uint32_t>& nodeVertices) {
+  const std::size_t n = g.n;
+  VertexOrder ord = sortVertices(g);
+  auto slotsJ = makeBuffer<SweepSlot>(n);
+  auto slotsS = makeBuffer<SweepSlot>(n);
+  initSweepSlots(ord, n, slotsJ.get());
+  initSweepSlots(ord, n, slotsS.get());
+  ord.rank.reset();
+  report(progress, "contour tree", 0.2);
+
+  auto jParent = makeBuffer<std::uint32_t>(n);
+  auto sParent = makeBuffer<std::uint32_t>(n);
+  auto upDeg = makeBuffer<std::uint8_t>(n);
+  auto downDeg = makeBuffer<std::uint8_t>(n);
+  auto linkEuler = makeBuffer<std::int8_t>(n);
+  // The two sweeps are independent: one per core. Each lists the data vertices that may be
+  // nodes, in its sweep order.
+  std::vector<std::uint32_t> joinCritical, splitCritical;
+  tbb::parallel_invoke(
+      [&] { joinSweep(g, ord, slotsJ.get(), jParent.get(), upDeg.get(), linkEuler.get(), &joinCritical); },
+      [&] { splitSweep(g, ord, slotsS.get(), sParent.get(), downDeg.get(), &splitCritical); });
+  ord.order.reset();
+  slotsS.reset();
+
+  // Nodes, by decreasing rank: the vertices critical in the join or split tree (contour-tree
+  // up-degree = join-tree up-degree, down-degree = split-tree down-degree) and, optionally,
+  // regular vertices where the contour's genus changes (δ ≠ 0). Both lists are sorted already.
+  auto rank = [&](std::uint32_t v) { return slotsJ[v].rank; };
+  auto isNode = [&](std::uint32_t v) {
+    return upDeg[v] != 1 || downDeg[v] != 1 || (genusNodes && linkEuler[v] != 1);
+  };
+  nodeVertices.clear();
+  nodeVertices.reserve(joinCritical.size() + splitCritical.size());
+  for (std::size_t a = 0, b = splitCritical.size(); a < joinCritical.size() || b > 0;) {
+    std::uint32_t v;
+    if (b == 0 || (a < joinCritical.size() && rank(joinCritical[a]) > rank(splitCritical[b - 1])))
+      v = joinCritical[a++];
+    else
+      v = splitCritical[--b];
+    if (!nodeVertices.empty() && nodeVertices.back() == v) continue;
+    if (isNode(v)) nodeVertices.push_back(v);
+  }
+  std::vector<std::uint32_t>().swap(joinCritical);
+  std::vector<std::uint32_t>().swap(splitCritical);
+  nodeVertices.shrink_to_fit();  // reserved for both lists: ~5 bytes/sample on noisy maps
+
+  auto merge = makeBuffer<MergeVertex>(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
+    for (std::size_t v = range.begin(); v != range.end(); ++v)
+      merge[v] = {jParent[v], sParent[v], kNone, upDeg[v], downDeg[v],
+                  std::uint8_t(rank(std::uint32_t(v)) < ord.numPad ? kPad : 0), linkEuler[v]};
+  });
+  for (std::size_t q = 0; q < nodeVertices.size(); ++q) {
+    merge[nodeVertices[q]].flags |= kNode;
+    merge[nodeVertices[q]].id = std::uint32_t(q);
+  }
+  return merge;
+}
+
+/// When the merge's last vertex is regular, the two arcs that met there are one.
+struct LastJoin {
+  std::uint32_t dropped = kNone, kept = kNone;
+};
+
+// Checks the equation left over at the last vertex (Σ of every δ), and if the last vertex is
+// regular, joins the two arcs that met there.
+LastJoin closeLastVertex(MergeVertex* m, std::uint32_t last, const std::vector<NodeSums>& sums,
+                         std::vector<RawArc>& raw) {
+  if (last == kNone || (m[last].flags & kPad)) return {};
+  MergeVertex& ml = m[last];
+  if (ml.flags & kNode) {
+    const NodeSums& ns = sums[ml.id];
+    if (ns.top != ns.bottom + delta(ml.linkEuler))
+      throw std::logic_error("contour tree: Euler characteristics do not balance at the last node");
+    return {};
+  }
+  std::uint32_t found[2] = {kNone, kNone};
+  int count = 0;
+  for (std::size_t a = 0; a < raw.size(); ++a)
+    if (raw[a].end == last && count < 2) found[count++] = std::uint32_t(a);
+  if (count != 2) throw std::logic_error("contour tree: regular last vertex without two arcs");
+  if (raw[found[0]].upward) std::swap(found[0], found[1]);  // found[0] comes from above
+  RawArc& keep = raw[found[0]];
+  RawArc& drop = raw[found[1]];
+  if (keep.upward || !drop.upward || drop.chi != keep.chi + delta(ml.linkEuler) ||
+      keep.outsideAtStart == drop.outsideAtStart)
+    throw std::logic_error("contour tree: the two arcs meeting at the last vertex disagree");
+  keep.end = drop.start;
+  keep.vertices += drop.vertices + 1;
+  drop.dropped = true;
+  ml.id = found[0];
+  return {found[1], found[0]};
+}
+
+// Replaces each arc's end vertices by node ids (the padding is the Outside node), upper first.
+void resolveArcEnds(const MergeVertex* m, std::uint32_t outside, std::vector<RawArc>& raw) {
+  auto nodeId = [&](std::uint32_t v) { return (m[v].flags & kPad) ? outside : m[v].id; };
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
+    for (std::size_t a = range.begin(); a != range.end(); ++a) {
+      RawArc& r = raw[a];
+      if (r.dropped) continue;
+      const std::uint32_t s0 = nodeId(r.start), s1 = nodeId(r.end);
+      r.start = std::min(s0, s1);
+      r.end = std::max(s0, s1);
+    }
+  });
+}
+
+// Per sample: kNodeLabel | node id, or the raw id of the arc holding it.
+std::vector<std::uint32_t> rawLabels(const PaddedGrid& g, const MergeVertex* m, const LastJoin& joined) {
+  const Volume& volume = *g.volume;
+  std::vector<std::uint32_t> label(volume.size());
+  tbb::parallel_for(0, volume.dims[2], [&](int k) {
+    for (int j = 0; j < volume.dims[1]; ++j) {
+      const std::size_t base = volume.index(0, j, k), p0 = g.fromVolume(0, j, k);
+      for (int i = 0; i < volume.dims[0]; ++i) {
+        const MergeVertex& mv = m[p0 + i];
+        label[base + i] = (mv.flags & kNode) ? (ContourTree::kNodeLabel | mv.id)
+                          : mv.id == joined.dropped ? joined.kept
+                                                    : mv.id;
+      }
+    }
+  });
+  return label;
+}
+
+// The arcs in (upper, lower) order (counting sort by upper node, then each node's few
+// down-arcs), with their Euler characteristics checked. Returns the new id of each raw arc.
+std::vector<std::uint32_t> sortArcs(const std::vector<RawArc>& raw, std::size_t numNodes,
+                                    std::vector<ContourTreeArc>& arcs) {
+  std::vector<std::uint32_t> start(numNodes + 1, 0);
+  std::size_t kept = 0;
+  for (const RawArc& r : raw) {
+    if (r.dropped) continue;
+    ++start[r.start + 1];
+    ++kept;
+  }
+  if (kept + 1 != numNodes)
+    throw std::logic_error("contour tree: " + std::to_string(kept) + " arcs for " +
+                           std::to_string(numNodes) + " nodes");
+  for (std::size_t q = 0; q < numNodes; ++q) start[q + 1] += start[q];
+  std::vector<std::uint32_t> sorted(kept), newId(raw.size(), kNone);
+  for (std::size_t a = 0; a < raw.size(); ++a)
+    if (!raw[a].dropped) sorted[start[raw[a].start]++] = std::uint32_t(a);
+  // start[q] is now the end of node q's range, i.e. the beginning of node q + 1's.
+  for (std::size_t q = 0, b = 0; q < numNodes; b = start[q++])
+    std::sort(sorted.begin() + b, sorted.begin() + start[q],
+              [&](std::uint32_t x, std::uint32_t y) { return raw[x].end < raw[y].end; });
+  arcs.resize(kept);
+  for (std::size_t q = 0; q < kept; ++q) {
+    const RawArc& r = raw[sorted[q]];
+    newId[sorted[q]] = std::uint32_t(q);
+    ContourTreeArc& arc = arcs[q];
+    arc.upper = int(r.start);
+    arc.lower = int(r.end);
+    arc.vertices = r.vertices;
+    arc.euler = r.top;
+    // The contour encloses the side of the tree that does not hold Outside.
+    arc.enclosesUpper = r.outsideAtStart ? r.upward : !r.upward;
+    if (arc.euler > 2 || (arc.euler & 1))
+      throw std::logic_error("contour tree: arc " + std::to_string(q) +
+                             " has an impossible Euler characteristic " + std::to_string(arc.euler));
+  }
+  return newId;
 }
 
 NodeKind kindOf(int up, int down) {
@@ -482,206 +667,53 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
     throw std::invalid_argument("contour tree: the volume has too many samples (more than 2^31 padded)");
 
   const PaddedGrid g(volume, defaultPadValue(stats.min, stats.max));
-  const std::size_t n = g.n;
   report(opt.progress, "contour tree", 0.0);
-
-  VertexOrder ord = sortVertices(g);
-  auto slotsJ = std::make_unique_for_overwrite<SweepSlot[]>(n);
-  auto slotsS = std::make_unique_for_overwrite<SweepSlot[]>(n);
-  initSweepSlots(ord, n, slotsJ.get());
-  initSweepSlots(ord, n, slotsS.get());
-  ord.rank.reset();
-  report(opt.progress, "contour tree", 0.2);
-
-  auto jParent = std::make_unique_for_overwrite<std::uint32_t[]>(n);
-  auto sParent = std::make_unique_for_overwrite<std::uint32_t[]>(n);
-  std::unique_ptr<MergeInfo[]> info;
-  std::vector<std::uint32_t> joinCritical, splitCritical;
-  {
-    auto upDeg = std::make_unique_for_overwrite<std::uint8_t[]>(n);
-    auto downDeg = std::make_unique_for_overwrite<std::uint8_t[]>(n);
-    auto linkEuler = std::make_unique_for_overwrite<std::int8_t[]>(n);
-    // The two sweeps are independent: one per core. Each lists the data vertices that may be
-    // nodes, in its sweep order.
-    tbb::parallel_invoke(
-        [&] {
-          joinSweep(g, ord, slotsJ.get(), jParent.get(), upDeg.get(), linkEuler.get(),
-                    &joinCritical);
-        },
-        [&] { splitSweep(g, ord, slotsS.get(), sParent.get(), downDeg.get(), &splitCritical); });
-    ord.order.reset();  // before the merge state: peak memory stays at the sweeps' ~31 bytes
-    info = std::make_unique_for_overwrite<MergeInfo[]>(n);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
-      for (std::size_t v = range.begin(); v != range.end(); ++v)
-        info[v] = {upDeg[v], downDeg[v], std::uint8_t(slotsJ[v].rank < ord.numPad ? kPad : 0),
-                   linkEuler[v]};
-    });
-  }
-  report(opt.progress, "contour tree", 0.6);
-  auto rank = [&](std::uint32_t v) { return slotsJ[v].rank; };
-
-  // Nodes, by decreasing rank: the vertices critical in the join or split tree (contour-tree
-  // up-degree = join-tree up-degree, down-degree = split-tree down-degree) and, optionally,
-  // regular vertices where the contour's genus changes (δ ≠ 0). Both lists are sorted already.
   std::vector<std::uint32_t> nodeVertices;
-  {
-    nodeVertices.reserve(joinCritical.size() + splitCritical.size());
-    std::size_t a = 0, b = splitCritical.size();
-    auto isNode = [&](std::uint32_t v) {
-      const MergeInfo& m = info[v];
-      return m.up != 1 || m.down != 1 || (opt.genusNodes && m.linkEuler != 1);
-    };
-    while (a < joinCritical.size() || b > 0) {
-      std::uint32_t v;
-      if (b == 0 || (a < joinCritical.size() && rank(joinCritical[a]) > rank(splitCritical[b - 1])))
-        v = joinCritical[a++];
-      else
-        v = splitCritical[--b];
-      if (!nodeVertices.empty() && nodeVertices.back() == v) continue;
-      if (isNode(v)) nodeVertices.push_back(v);
-    }
-    std::vector<std::uint32_t>().swap(joinCritical);
-    std::vector<std::uint32_t>().swap(splitCritical);
-  }
-  for (std::uint32_t v : nodeVertices) info[v].flags |= kNode;
+  Buffer<MergeVertex> merge = sweepJoinAndSplit(g, opt.genusNodes, opt.progress, nodeVertices);
+  report(opt.progress, "contour tree", 0.6);
 
-  // slotsJ.uf: the node id of each node (the open arc of other vertices during the merge);
-  // slotsS.uf: the arc of each regular vertex.
-  for (std::size_t q = 0; q < nodeVertices.size(); ++q) slotsJ[nodeVertices[q]].uf = std::uint32_t(q);
   std::vector<NodeSums> sums(nodeVertices.size());
   std::uint32_t last = kNone;
-  std::vector<RawArc> raw = mergeTrees(n, jParent.get(), sParent.get(), info.get(), slotsJ.get(),
-                                       slotsS.get(), sums, last);
-  jParent.reset();
-  sParent.reset();
-  // Check the equation left over at the last vertex (Σ of every δ), and if the last vertex is
-  // regular, join the two arcs that met there.
-  std::vector<std::uint32_t> alias(raw.size());
-  std::iota(alias.begin(), alias.end(), 0u);
-  if (last != kNone && (info[last].flags & kNode)) {
-    const NodeSums& ns = sums[slotsJ[last].uf];
-    if (ns.top != ns.bottom + delta(info[last].linkEuler))
-      throw std::logic_error("contour tree: Euler characteristics do not balance at the last node");
-  } else if (last != kNone && !(info[last].flags & kPad)) {
-    int found[2] = {-1, -1}, m = 0;
-    for (std::size_t a = 0; a < raw.size(); ++a)
-      if (raw[a].end == last && m < 2) found[m++] = int(a);
-    if (m != 2) throw std::logic_error("contour tree: regular last vertex without two arcs");
-    if (raw[found[0]].upward) std::swap(found[0], found[1]);  // found[0] comes from above
-    RawArc& keep = raw[found[0]];
-    RawArc& drop = raw[found[1]];
-    if (keep.upward || !drop.upward || drop.chi != keep.chi + delta(info[last].linkEuler) ||
-        keep.outsideAtStart == drop.outsideAtStart)
-      throw std::logic_error("contour tree: the two arcs meeting at the last vertex disagree");
-    keep.end = drop.start;
-    keep.vertices += drop.vertices + 1;
-    slotsS[last].uf = std::uint32_t(found[0]);
-    alias[found[1]] = std::uint32_t(found[0]);
-    drop.vertices = -1;  // dropped
-  }
+  std::vector<RawArc> raw = mergeTrees(g.n, merge.get(), sums, last);
+  const LastJoin joined = closeLastVertex(merge.get(), last, sums, raw);
+  std::vector<NodeSums>().swap(sums);
   report(opt.progress, "contour tree", 0.8);
 
   ContourTree t;
   t.dims = volume.dims;
+  t.origin = volume.origin;
+  t.axes = volume.axes;
   t.minValue = stats.min;
   t.maxValue = stats.max;
   t.outside = int(nodeVertices.size());
-  auto nodeId = [&](std::uint32_t v) {
-    return (info[v].flags & kPad) ? std::uint32_t(t.outside) : slotsJ[v].uf;
-  };
   // From here on an arc's ends are node ids, upper (smaller id) first: looked up once, not in
-  // every comparison of the sort (two scattered loads each, the bulk of this step on noisy maps).
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
-    for (std::size_t a = range.begin(); a != range.end(); ++a) {
-      RawArc& r = raw[a];
-      if (r.vertices < 0) continue;
-      const std::uint32_t s0 = nodeId(r.start), s1 = nodeId(r.end);
-      r.start = std::min(s0, s1);
-      r.end = std::max(s0, s1);
+  // every comparison of the sort. The labels take the raw arc ids while the merge records are
+  // alive and are renumbered once the arcs are sorted: the records go first (16 bytes/sample).
+  resolveArcEnds(merge.get(), std::uint32_t(t.outside), raw);
+  if (opt.labelVertices) t.vertexLabel = rawLabels(g, merge.get(), joined);
+  merge.reset();
+  const std::vector<std::uint32_t> newId = sortArcs(raw, nodeVertices.size() + 1, t.arcs);
+  std::vector<RawArc>().swap(raw);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, t.vertexLabel.size()), [&](const auto& range) {
+    for (std::size_t q = range.begin(); q != range.end(); ++q) {
+      std::uint32_t& l = t.vertexLabel[q];
+      if (!(l & ContourTree::kNodeLabel)) l = newId[l];
     }
   });
-  // Arcs by (upper, lower): counting sort by upper node, then each node's few down-arcs.
-  const std::size_t numNodes = nodeVertices.size() + 1;
-  std::vector<std::uint32_t> start(numNodes + 1, 0);
-  std::size_t kept = 0;
-  for (const RawArc& r : raw) {
-    if (r.vertices < 0) continue;
-    ++start[r.start + 1];
-    ++kept;
-  }
-  if (kept != nodeVertices.size())
-    throw std::logic_error("contour tree: " + std::to_string(kept) + " arcs for " +
-                           std::to_string(numNodes) + " nodes");
-  for (std::size_t q = 0; q < numNodes; ++q) start[q + 1] += start[q];
-  std::vector<std::uint32_t> sorted(kept), newId(raw.size());
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t a = 0; a < raw.size(); ++a)
-      if (raw[a].vertices >= 0)
-        sorted[fill[raw[a].start]++] = std::uint32_t(a);
-  }
-  auto lowerOf = [&](std::uint32_t a) { return raw[a].end; };
-  for (std::size_t q = 0; q + 1 < start.size(); ++q)
-    std::sort(sorted.begin() + start[q], sorted.begin() + start[q + 1],
-              [&](std::uint32_t x, std::uint32_t y) { return lowerOf(x) < lowerOf(y); });
-  t.arcs.resize(kept);
-  for (std::size_t q = 0; q < kept; ++q) {
-    const RawArc& r = raw[sorted[q]];
-    newId[sorted[q]] = std::uint32_t(q);
-    ContourTreeArc& arc = t.arcs[q];
-    arc.upper = int(r.start);
-    arc.lower = int(r.end);
-    arc.vertices = r.vertices;
-    arc.euler = r.top;
-    // The contour encloses the side of the tree that does not hold Outside.
-    arc.enclosesUpper = r.outsideAtStart ? r.upward : !r.upward;
-    if (arc.euler > 2 || (arc.euler & 1))
-      throw std::logic_error("contour tree: arc " + std::to_string(q) +
-                             " has an impossible Euler characteristic " + std::to_string(arc.euler));
-  }
-  for (std::size_t a = 0; a < raw.size(); ++a) newId[a] = newId[alias[a]];
-  // Free the merge's leftovers before the per-sample labels and the node list are allocated.
-  std::vector<RawArc>().swap(raw);
-  std::vector<NodeSums>().swap(sums);
-  std::vector<std::uint32_t>().swap(sorted);
-  std::vector<std::uint32_t>().swap(start);
-  std::vector<std::uint32_t>().swap(alias);
   report(opt.progress, "contour tree", 0.9);
 
-  if (opt.labelVertices) {
-    t.vertexLabel.resize(volume.size());
-    tbb::parallel_for(0, volume.dims[2], [&](int k) {
-      for (int j = 0; j < volume.dims[1]; ++j)
-        for (int i = 0; i < volume.dims[0]; ++i) {
-          const std::uint32_t v = std::uint32_t(g.fromVolume(i, j, k));
-          t.vertexLabel[volume.index(i, j, k)] =
-              (info[v].flags & kNode) ? (ContourTree::kNodeLabel | slotsJ[v].uf)
-                                      : newId[slotsS[v].uf];
-        }
-    });
-  }
-
-  std::vector<std::uint32_t>().swap(newId);
-  slotsS.reset();
-  slotsJ.reset();
-  info.reset();
-  t.nodes.resize(numNodes);
+  t.nodes.resize(nodeVertices.size() + 1);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodeVertices.size()), [&](const auto& range) {
     for (std::size_t q = range.begin(); q != range.end(); ++q) {
-      const auto c = g.coords(nodeVertices[q]);
       ContourTreeNode& node = t.nodes[q];
-      node.grid = {c[0] - 1, c[1] - 1, c[2] - 1};
-      node.vertex = std::int64_t(volume.index(node.grid[0], node.grid[1], node.grid[2]));
-      node.value = volume.values[node.vertex];
-      node.position = volume.position(node.grid[0], node.grid[1], node.grid[2]);
+      node.vertex = std::int32_t(g.toVolumeIndex(nodeVertices[q]));
+      node.value = volume.values[std::size_t(node.vertex)];
     }
   });
   ContourTreeNode& root = t.nodes[t.outside];
   root.kind = NodeKind::Outside;
   root.value = g.padValue;
   root.vertex = -1;
-  root.grid = {-1, -1, -1};
-  root.position = volume.position(-1, -1, -1);
   for (const auto& arc : t.arcs) {
     ++t.nodes[arc.upper].downDegree;
     ++t.nodes[arc.lower].upDegree;
@@ -692,5 +724,4 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   report(opt.progress, "contour tree", 1.0);
   return t;
 }
-
 }  // namespace isocurate

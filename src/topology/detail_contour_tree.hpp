@@ -1,15 +1,34 @@
 #pragma once
 // Internal to the topology stage (and its benchmark): the building blocks of the contour tree.
 #include <cstdint>
+#include <algorithm>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 #include "topology/detail_grid.hpp"
 
 namespace isocurate::detail {
 
+/// Per-vertex arrays straight from the kernel (mmap), without an initializing pass: freeing one
+/// returns its pages at once. Through malloc, arrays of a 128³ grid (8-17 MB) land on the heap
+/// once glibc's dynamic mmap threshold has risen, and freed ones then stay resident: the peak
+/// was 100 bytes/sample there against 64 on 256³ (measured with the contour tree benchmark).
+void* mapPages(std::size_t bytes);  // throws std::bad_alloc
+void unmapPages(void* p, std::size_t bytes);
 template <class T>
-using Buffer = std::unique_ptr<T[]>;  // uninitialized per-vertex arrays (no zeroing pass)
+struct PageDeleter {
+  std::size_t bytes = 0;
+  void operator()(T* p) const { unmapPages(p, bytes); }
+};
+template <class T>
+using Buffer = std::unique_ptr<T[], PageDeleter<T>>;
+template <class T>
+Buffer<T> makeBuffer(std::size_t n) {
+  static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>);
+  const std::size_t bytes = std::max<std::size_t>(1, n) * sizeof(T);
+  return Buffer<T>(static_cast<T*>(mapPages(bytes)), PageDeleter<T>{bytes});
+}
 
 /// The simulation-of-simplicity order of the padded grid's vertices: padding first (by index),
 /// then the data by (value, index). order[r] = vertex of rank r; rank[order[r]] = r.

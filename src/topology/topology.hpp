@@ -41,14 +41,15 @@ enum class NodeKind : std::uint8_t {
 };
 const char* nodeKindName(NodeKind kind);
 
+/// 16 bytes: noisy maps have a node for every second sample, so the node list is a large share of
+/// the tree's memory. Grid coordinates and positions are derived (ContourTree::grid/position).
 struct ContourTreeNode {
+  double value = 0;          // f at the vertex; for Outside the padding value (below the data)
+  std::int32_t vertex = -1;  // Volume::index of the vertex (volumes have < 2^31 samples); -1: Outside
   NodeKind kind = NodeKind::Maximum;
-  double value = 0;           // f at the vertex; for Outside the padding value (below the data)
-  std::int64_t vertex = -1;   // Volume::index of the vertex; -1 for Outside
-  std::array<int, 3> grid{};  // grid coordinates of the vertex (Outside: {-1,-1,-1})
-  Vec3 position{};            // world position of the vertex
-  int upDegree = 0, downDegree = 0;
+  std::uint8_t upDegree = 0, downDegree = 0;  // at most the 14 neighbours' components
 };
+static_assert(sizeof(ContourTreeNode) == 16);
 
 struct ContourTreeArc {
   int upper = -1, lower = -1;  // node ids; (value, vertex) of upper > that of lower
@@ -62,6 +63,8 @@ struct ContourTreeArc {
 
 struct ContourTree {
   std::array<int, 3> dims{0, 0, 0};  // of the (unpadded) volume
+  Vec3 origin{0, 0, 0};              // of the volume: node positions are origin + axes * grid
+  Mat3 axes{};
   double minValue = 0, maxValue = 0;  // data range
   /// Nodes by decreasing (value, vertex): node 0 is the global maximum, the last is Outside.
   std::vector<ContourTreeNode> nodes;
@@ -78,6 +81,18 @@ struct ContourTree {
   std::span<const int> arcsAt(int node) const {
     return {adjacency.data() + adjacencyStart[node],
             std::size_t(adjacencyStart[node + 1] - adjacencyStart[node])};
+  }
+  /// Grid coordinates of a node's vertex ({-1, -1, -1} for Outside, a corner of the padding).
+  std::array<int, 3> grid(int node) const {
+    const std::int32_t v = nodes[node].vertex;
+    if (v < 0) return {-1, -1, -1};
+    const std::int64_t slab = std::int64_t(dims[0]) * dims[1];
+    return {int(v % dims[0]), int(v % slab / dims[0]), int(v / slab)};
+  }
+  /// World position of a node's vertex.
+  Vec3 position(int node) const {
+    const auto g = grid(node);
+    return origin + axes * Vec3{double(g[0]), double(g[1]), double(g[2])};
   }
   double upperValue(int arc) const { return nodes[arcs[arc].upper].value; }
   double lowerValue(int arc) const { return nodes[arcs[arc].lower].value; }
@@ -113,7 +128,7 @@ struct ContourTreeOptions {
 /// not copied): join and split trees by sorting and union-find sweeps over the Freudenthal
 /// 14-neighbourhood, run concurrently, merged by Carr–Snoeyink–Axen, reduced to the critical
 /// nodes (plus Genus nodes), the padding collapsed into the Outside root. Deterministic.
-/// Peak memory about 30 bytes per sample. Throws std::invalid_argument for an empty volume, a
+/// Peak memory 36-43 bytes per sample (contour_tree_bench). Throws std::invalid_argument for an empty volume, a
 /// non-finite sample, or more than 2^32 - 2 padded samples.
 ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& opt = {});
 
