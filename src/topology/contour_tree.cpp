@@ -1,6 +1,7 @@
 // The contour tree (paper §2.1; Carr, Snoeyink & Axen 2003) on the Freudenthal triangulation of
 // the padded grid, reduced to its critical nodes, augmented with the Euler characteristic of the
 // contour each arc carries (Pascucci & Cole-McLaughlin 2003).
+#include <malloc.h>
 #include <sys/mman.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
@@ -83,6 +84,10 @@ void* mapPages(std::size_t bytes) {
 }
 void unmapPages(void* p, std::size_t bytes) {
   if (p) munmap(p, bytes);
+}
+void releasePages(void* p, std::size_t bytes) {
+  const std::size_t page = 4096, end = bytes / page * page;  // whole pages of [p, p + bytes)
+  if (end > 0) madvise(p, end, MADV_DONTNEED);
 }
 
 namespace {
@@ -263,7 +268,7 @@ void initSweepSlots(const VertexOrder& ord, std::size_t n, SweepSlot* slots) {
 
 void joinSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots,
                std::uint32_t* parent, std::uint8_t* upDegree, std::int8_t* linkEuler,
-               std::vector<std::uint32_t>* candidates) {
+               CandidateList* candidates) {
   const auto& table = linkEulerTable();
   sweep<true>(g, ord, slots, parent, upDegree,
               [&](std::uint32_t v, std::size_t r, unsigned count, unsigned mask) {
@@ -277,7 +282,7 @@ void joinSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots,
 
 void splitSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots,
                 std::uint32_t* parent, std::uint8_t* downDegree,
-                std::vector<std::uint32_t>* candidates) {
+                CandidateList* candidates) {
   sweep<false>(g, ord, slots, parent, downDegree,
                [&](std::uint32_t v, std::size_t r, unsigned count, unsigned) {
                  if (candidates && r >= ord.numPad && count != 1) candidates->push_back(v);
@@ -377,8 +382,12 @@ std::vector<RawArc> mergeTrees(std::size_t n, MergeVertex* m, std::vector<NodeSu
   std::vector<RawArc> arcs;
   arcs.reserve(sums.size() + 2);  // one arc per node opened, one from the padding: no regrowth
   std::size_t head = 0, remaining = n;
+  // The FIFO's consumed front is handed back as the head advances (the queue's pages are
+  // mmapped): only the window of waiting leaves stays resident, not 4 bytes per sample.
+  constexpr std::size_t kReleaseEvery = std::size_t(1) << 18;
   while (remaining > 1) {
     if (head == tail) throw std::logic_error("contour tree merge: no leaf left");
+    if ((head & (kReleaseEvery - 1)) == 0 && head > 0) releasePages(queue.get(), (head - 64) * sizeof(std::uint32_t));
     // Two-stage prefetch: a leaf's record 16 steps ahead, then, 8 steps ahead, the record of
     // the parent it will attach to (its parent pointers are in cache by then).
     if (head + 16 < tail) __builtin_prefetch(&m[queue[head + 16]]);
@@ -457,7 +466,7 @@ std::vector<RawArc> mergeTrees(std::size_t n, MergeVertex* m, std::vector<NodeSu
 
 // Sorts the vertices, runs the join and split sweeps (one per core) and returns the merge
 // records, with the node vertices (by decreasing rank) flagged and numbered. Peak memory is the
-// sweeps' state (~31 bytes/sample) or, while the records are filled, ~35 bytes/sample.
+// sweeps' state (~31 bytes/sample plus the candidate lists).
 Buffer<MergeVertex> sweepJoinAndSplit(const PaddedGrid& g, bool genusNodes, const ProgressFn& progress,
                                       std::vector<std::uint32_t>& nodeVertices) {
   const std::size_t n = g.n;
@@ -476,7 +485,7 @@ Buffer<MergeVertex> sweepJoinAndSplit(const PaddedGrid& g, bool genusNodes, cons
   auto linkEuler = makeBuffer<std::int8_t>(n);
   // The two sweeps are independent: one per core. Each lists the data vertices that may be
   // nodes, in its sweep order.
-  std::vector<std::uint32_t> joinCritical, splitCritical;
+  CandidateList joinCritical, splitCritical;
   tbb::parallel_invoke(
       [&] { joinSweep(g, ord, slotsJ.get(), jParent.get(), upDeg.get(), linkEuler.get(), &joinCritical); },
       [&] { splitSweep(g, ord, slotsS.get(), sParent.get(), downDeg.get(), &splitCritical); });
@@ -491,7 +500,6 @@ Buffer<MergeVertex> sweepJoinAndSplit(const PaddedGrid& g, bool genusNodes, cons
     return upDeg[v] != 1 || downDeg[v] != 1 || (genusNodes && linkEuler[v] != 1);
   };
   nodeVertices.clear();
-  nodeVertices.reserve(joinCritical.size() + splitCritical.size());
   for (std::size_t a = 0, b = splitCritical.size(); a < joinCritical.size() || b > 0;) {
     std::uint32_t v;
     if (b == 0 || (a < joinCritical.size() && rank(joinCritical[a]) > rank(splitCritical[b - 1])))
@@ -501,15 +509,24 @@ Buffer<MergeVertex> sweepJoinAndSplit(const PaddedGrid& g, bool genusNodes, cons
     if (!nodeVertices.empty() && nodeVertices.back() == v) continue;
     if (isNode(v)) nodeVertices.push_back(v);
   }
-  std::vector<std::uint32_t>().swap(joinCritical);
-  std::vector<std::uint32_t>().swap(splitCritical);
-  nodeVertices.shrink_to_fit();  // reserved for both lists: ~5 bytes/sample on noisy maps
+  CandidateList().swap(joinCritical);
+  CandidateList().swap(splitCritical);
+  nodeVertices.shrink_to_fit();
+  malloc_trim(0);  // the lists' freed blocks sit inside the heap: hand their pages back now
+
+  slotsJ.reset();  // before the records: the peak stays at the sweeps'
 
   auto merge = makeBuffer<MergeVertex>(n);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
-    for (std::size_t v = range.begin(); v != range.end(); ++v)
-      merge[v] = {jParent[v], sParent[v], kNone, upDeg[v], downDeg[v],
-                  std::uint8_t(rank(std::uint32_t(v)) < ord.numPad ? kPad : 0), linkEuler[v]};
+  tbb::parallel_for(0, g.nz, [&](int k) {
+    for (int j = 0; j < g.ny; ++j) {
+      const bool padRow = k == 0 || j == 0 || k == g.nz - 1 || j == g.ny - 1;
+      for (int i = 0; i < g.nx; ++i) {
+        const std::size_t v = g.index(i, j, k);
+        const bool pad = padRow || i == 0 || i == g.nx - 1;
+        merge[v] = {jParent[v], sParent[v], kNone, upDeg[v], downDeg[v], std::uint8_t(pad ? kPad : 0),
+                    linkEuler[v]};
+      }
+    }
   });
   for (std::size_t q = 0; q < nodeVertices.size(); ++q) {
     merge[nodeVertices[q]].flags |= kNode;

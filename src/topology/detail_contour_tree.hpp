@@ -2,6 +2,7 @@
 // Internal to the topology stage (and its benchmark): the building blocks of the contour tree.
 #include <cstdint>
 #include <algorithm>
+#include <deque>
 #include <memory>
 #include <type_traits>
 #include <vector>
@@ -16,6 +17,7 @@ namespace isocurate::detail {
 /// was 100 bytes/sample there against 64 on 256³ (measured with the contour tree benchmark).
 void* mapPages(std::size_t bytes);  // throws std::bad_alloc
 void unmapPages(void* p, std::size_t bytes);
+void releasePages(void* p, std::size_t bytes);  // drops the whole pages of [p, p + bytes); they read as 0
 template <class T>
 struct PageDeleter {
   std::size_t bytes = 0;
@@ -48,6 +50,10 @@ inline constexpr std::uint32_t kRoot = 0x80000000u;
 /// Largest padded grid the sweeps handle (31-bit vertex ids).
 inline constexpr std::size_t kMaxSweepVertices = std::size_t(kRoot) - 2;
 
+/// Vertices listed by a sweep. On noisy maps half the vertices are listed: a deque grows in
+/// blocks, without a vector's doubling slack and reallocation copy (~8 bytes/sample at the peak).
+using CandidateList = std::deque<std::uint32_t>;
+
 /// Fills slots[v].rank from the order (the union-find part is set by the sweep).
 void initSweepSlots(const VertexOrder& order, std::size_t n, SweepSlot* slots);
 
@@ -60,13 +66,13 @@ void initSweepSlots(const VertexOrder& order, std::size_t n, SweepSlot* slots);
 /// up-degree != 1 or upper-link χ != 1: those that may be contour-tree nodes.
 void joinSweep(const PaddedGrid& grid, const VertexOrder& order, SweepSlot* slots,
                std::uint32_t* parent, std::uint8_t* upDegree, std::int8_t* linkEuler,
-               std::vector<std::uint32_t>* candidates = nullptr);
+               CandidateList* candidates = nullptr);
 
 /// Split tree by the mirror sweep from the bottom: parent[v] = the vertex above v in the
 /// augmented split tree (kNone for the global maximum), downDegree[v] = components merged.
 /// `candidates` (optional) receives the data vertices with down-degree != 1, in sweep order.
 void splitSweep(const PaddedGrid& grid, const VertexOrder& order, SweepSlot* slots,
                 std::uint32_t* parent, std::uint8_t* downDegree,
-                std::vector<std::uint32_t>* candidates = nullptr);
+                CandidateList* candidates = nullptr);
 
 }  // namespace isocurate::detail
