@@ -276,7 +276,7 @@ void joinSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots,
                 const std::int8_t chi = table[mask];
                 linkEuler[v] = chi;
                 if (candidates && r >= ord.numPad && (count != 1 || chi != 1))
-                  candidates->push_back(v);
+                  candidates->push_back(std::uint32_t(r) | (count != 1 ? kJoinCritical : 0));
               });
 }
 
@@ -284,8 +284,8 @@ void splitSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots,
                 std::uint32_t* parent, std::uint8_t* downDegree,
                 CandidateList* candidates) {
   sweep<false>(g, ord, slots, parent, downDegree,
-               [&](std::uint32_t v, std::size_t r, unsigned count, unsigned) {
-                 if (candidates && r >= ord.numPad && count != 1) candidates->push_back(v);
+               [&](std::uint32_t, std::size_t r, unsigned count, unsigned) {
+                 if (candidates && r >= ord.numPad && count != 1) candidates->push_back(std::uint32_t(r));
                });
 }
 
@@ -464,6 +464,34 @@ std::vector<RawArc> mergeTrees(std::size_t n, MergeVertex* m, std::vector<NodeSu
   return arcs;
 }
 
+// Nodes, by decreasing rank: the vertices critical in the join or split tree (contour-tree
+// up-degree = join-tree up-degree, down-degree = split-tree down-degree) and, optionally,
+// regular vertices where the contour's genus changes (δ ≠ 0). Both lists are sorted by rank
+// (the join list descending) and consumed, so that their blocks are freed as they go.
+std::vector<std::uint32_t> nodeList(const VertexOrder& ord, CandidateList& join, CandidateList& split,
+                                    bool genusNodes) {
+  std::vector<std::uint32_t> nodes;
+  while (!join.empty() || !split.empty()) {
+    const std::uint32_t j = join.empty() ? kNone : join.front(), jr = j & ~kJoinCritical;
+    const std::uint32_t sr = split.empty() ? kNone : split.back();
+    std::uint32_t r;
+    bool node;
+    if (sr == kNone || (j != kNone && jr > sr)) {
+      r = jr;
+      node = (j & kJoinCritical) || genusNodes;  // else χ != 1 only: a genus change
+      join.pop_front();
+    } else {
+      r = sr;
+      node = true;
+      split.pop_back();
+      if (j != kNone && jr == sr) join.pop_front();
+    }
+    if (node) nodes.push_back(ord.order[r]);
+  }
+  nodes.shrink_to_fit();
+  return nodes;
+}
+
 // Sorts the vertices, runs the join and split sweeps (one per core) and returns the merge
 // records, with the node vertices (by decreasing rank) flagged and numbered. Peak memory is the
 // sweeps' state (~31 bytes/sample plus the candidate lists).
@@ -483,38 +511,17 @@ Buffer<MergeVertex> sweepJoinAndSplit(const PaddedGrid& g, bool genusNodes, cons
   auto upDeg = makeBuffer<std::uint8_t>(n);
   auto downDeg = makeBuffer<std::uint8_t>(n);
   auto linkEuler = makeBuffer<std::int8_t>(n);
-  // The two sweeps are independent: one per core. Each lists the data vertices that may be
-  // nodes, in its sweep order.
+  // The two sweeps are independent: one per core. Each lists the ranks of the data vertices
+  // that may be nodes, in its sweep order.
   CandidateList joinCritical, splitCritical;
   tbb::parallel_invoke(
       [&] { joinSweep(g, ord, slotsJ.get(), jParent.get(), upDeg.get(), linkEuler.get(), &joinCritical); },
       [&] { splitSweep(g, ord, slotsS.get(), sParent.get(), downDeg.get(), &splitCritical); });
-  ord.order.reset();
+  slotsJ.reset();  // the ranks the node list needs are in the candidate lists
   slotsS.reset();
-
-  // Nodes, by decreasing rank: the vertices critical in the join or split tree (contour-tree
-  // up-degree = join-tree up-degree, down-degree = split-tree down-degree) and, optionally,
-  // regular vertices where the contour's genus changes (δ ≠ 0). Both lists are sorted already.
-  auto rank = [&](std::uint32_t v) { return slotsJ[v].rank; };
-  auto isNode = [&](std::uint32_t v) {
-    return upDeg[v] != 1 || downDeg[v] != 1 || (genusNodes && linkEuler[v] != 1);
-  };
-  nodeVertices.clear();
-  for (std::size_t a = 0, b = splitCritical.size(); a < joinCritical.size() || b > 0;) {
-    std::uint32_t v;
-    if (b == 0 || (a < joinCritical.size() && rank(joinCritical[a]) > rank(splitCritical[b - 1])))
-      v = joinCritical[a++];
-    else
-      v = splitCritical[--b];
-    if (!nodeVertices.empty() && nodeVertices.back() == v) continue;
-    if (isNode(v)) nodeVertices.push_back(v);
-  }
-  CandidateList().swap(joinCritical);
-  CandidateList().swap(splitCritical);
-  nodeVertices.shrink_to_fit();
+  nodeVertices = nodeList(ord, joinCritical, splitCritical, genusNodes);
+  ord.order.reset();
   malloc_trim(0);  // the lists' freed blocks sit inside the heap: hand their pages back now
-
-  slotsJ.reset();  // before the records: the peak stays at the sweeps'
 
   auto merge = makeBuffer<MergeVertex>(n);
   tbb::parallel_for(0, g.nz, [&](int k) {

@@ -53,6 +53,7 @@ inline constexpr std::size_t kMaxSweepVertices = std::size_t(kRoot) - 2;
 /// Vertices listed by a sweep. On noisy maps half the vertices are listed: a deque grows in
 /// blocks, without a vector's doubling slack and reallocation copy (~8 bytes/sample at the peak).
 using CandidateList = std::deque<std::uint32_t>;
+inline constexpr std::uint32_t kJoinCritical = 0x80000000u;  // flag on a join candidate's rank
 
 /// Fills slots[v].rank from the order (the union-find part is set by the sweep).
 void initSweepSlots(const VertexOrder& order, std::size_t n, SweepSlot* slots);
@@ -62,15 +63,17 @@ void initSweepSlots(const VertexOrder& order, std::size_t n, SweepSlot* slots);
 /// parent[v] = the vertex below v in the augmented join tree (kNone for the global minimum);
 /// upDegree[v] = number of components joined at v. linkEuler (optional) receives χ of each
 /// vertex's upper link (its 14-bit upper-neighbour mask is known here at no extra cost).
-/// `candidates` (optional, needs linkEuler) receives, in sweep order, the data vertices with
-/// up-degree != 1 or upper-link χ != 1: those that may be contour-tree nodes.
+/// `candidates` (optional, needs linkEuler) receives, in sweep order, the RANKS of the data
+/// vertices with up-degree != 1 (flagged kJoinCritical) or upper-link χ != 1: those that may be
+/// contour-tree nodes. Ranks, not vertices: two rank-sorted lists merge without lookups.
 void joinSweep(const PaddedGrid& grid, const VertexOrder& order, SweepSlot* slots,
                std::uint32_t* parent, std::uint8_t* upDegree, std::int8_t* linkEuler,
                CandidateList* candidates = nullptr);
 
 /// Split tree by the mirror sweep from the bottom: parent[v] = the vertex above v in the
 /// augmented split tree (kNone for the global maximum), downDegree[v] = components merged.
-/// `candidates` (optional) receives the data vertices with down-degree != 1, in sweep order.
+/// `candidates` (optional) receives the ranks of the data vertices with down-degree != 1, in
+/// sweep order (ascending).
 void splitSweep(const PaddedGrid& grid, const VertexOrder& order, SweepSlot* slots,
                 std::uint32_t* parent, std::uint8_t* downDegree,
                 CandidateList* candidates = nullptr);
