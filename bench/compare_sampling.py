@@ -1,0 +1,133 @@
+#!/usr/bin/env python3
+"""Compares the significant features of sparse samplings to the full sampling (issue 4).
+
+Runs `isocurate features INPUT --spacing S --json` once with every marching-tetrahedra vertex
+and once per sparse setting, matches every significant feature of the full run to one of the
+sparse run (greedily by centroid distance among unused features) and prints a table: kept
+fraction, guard, matched/unmatched, and the per-feature class, mouths and volume ratio.
+
+A full feature is matched when a sparse significant feature has the same class and mouth count,
+its centroid within --max-distance Å and its volume within --volume-tolerance. Unmatched
+features are printed with their nearest sparse feature (noise included) and what differs.
+
+  bench/compare_sampling.py --isocurate build/isocurate data/1GRM.pdb \
+      --sparse "--decimate 3 --feature-sensitivity 0.3" --sparse "--decimate 4 --feature-sensitivity 0.3"
+Exit status 1 when some setting fails (guard, kept fraction above --max-kept or an unmatched
+feature on either side), so the script can gate a parameter choice.
+"""
+import argparse
+import json
+import math
+import shlex
+import subprocess
+import sys
+import time
+
+
+def run(exe, inp, spacing, extra):
+    cmd = [exe, "features", inp, "--spacing", str(spacing), "--json", "--quiet", "--all"] + shlex.split(extra)
+    t0 = time.monotonic()
+    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    j = json.loads(out)
+    j["wall_s"] = time.monotonic() - t0
+    return j
+
+
+def significant(j):
+    return [f for f in j["features"] if not f["noise"]]
+
+
+def dist(a, b):
+    return math.dist(a["centroid"], b["centroid"])
+
+
+def differences(f, g, max_distance, tol):
+    """What keeps full feature f and sparse feature g from matching (empty: they match)."""
+    why = []
+    if f["type"] != g["type"]:
+        why.append(f"class {f['type']}->{g['type']}")
+    if len(f["mouths"]) != len(g["mouths"]):
+        why.append(f"mouths {len(f['mouths'])}->{len(g['mouths'])}")
+    if dist(f, g) > max_distance:
+        why.append(f"centroid {dist(f, g):.1f} A")
+    ratio = g["volume"] / f["volume"]
+    if abs(ratio - 1) > tol:
+        why.append(f"volume x{ratio:.2f}")
+    if g["noise"]:
+        why.append("noise")
+    return why
+
+
+def match(full, sparse, max_distance, tol):
+    """Pairs (f, g or None, reasons) for every significant full feature, and the unused sparse ones."""
+    pairs, used = [], set()
+    cands = sorted(((dist(f, g), i, k) for i, f in enumerate(full) for k, g in enumerate(sparse)), key=lambda t: t[0])
+    taken = {}
+    for d, i, k in cands:
+        if i in taken or k in used:
+            continue
+        if not differences(full[i], sparse[k], max_distance, tol):
+            taken[i] = k
+            used.add(k)
+    return taken, [k for k in range(len(sparse)) if k not in used]
+
+
+def summary(j):
+    s = j["sampling"]
+    return s["samples"] / s["isosurface_vertices"], s["initial_samples"] / s["isosurface_vertices"], s["ok"]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("input")
+    ap.add_argument("--isocurate", default="build/isocurate")
+    ap.add_argument("--spacing", type=float, default=0.5)
+    ap.add_argument("--sparse", action="append", default=[], help="options of one sparse run (repeatable)")
+    ap.add_argument("--max-distance", type=float, default=2.0, help="centroid distance of a match (A)")
+    ap.add_argument("--volume-tolerance", type=float, default=0.15, help="relative volume difference of a match")
+    ap.add_argument("--max-kept", type=float, default=0.5, help="kept fraction (final samples / MT vertices)")
+    ap.add_argument("--full-json", help="reuse this full-sampling JSON instead of running it")
+    args = ap.parse_args()
+    if args.full_json:
+        full = json.load(open(args.full_json))
+        full.setdefault("wall_s", float("nan"))
+    else:
+        full = run(args.isocurate, args.input, args.spacing, "")
+    fsig = significant(full)
+    kf, _, ok = summary(full)
+    print(f"{args.input} at {args.spacing} A: full sampling {full['sampling']['samples']} samples, guard "
+          f"{'ok' if ok else 'FAILED'}, {len(fsig)} significant features, {full['wall_s']:.1f} s")
+    failed = False
+    for extra in args.sparse or ["--decimate 3 --feature-sensitivity 0.3"]:
+        sp = run(args.isocurate, args.input, args.spacing, extra)
+        ssig = significant(sp)
+        kept, initial, guard = summary(sp)
+        taken, extra_sparse = match(fsig, ssig, args.max_distance, args.volume_tolerance)
+        good = guard and kept <= args.max_kept and len(taken) == len(fsig) and not extra_sparse
+        failed |= not good
+        print(f"\n[{extra}] kept {kept:.1%} (initial {initial:.1%}, +{sp['sampling']['inserted_points']} inserted "
+              f"in {sp['sampling']['rounds']} rounds), guard {'ok' if guard else 'FAILED'}, matched {len(taken)}/"
+              f"{len(fsig)}, unmatched sparse {len(extra_sparse)}, {sp['wall_s']:.1f} s  "
+              f"{'PASS' if good else 'FAIL'}")
+        print(f"  {'id':>3} {'class':7} {'m':>2} {'volume':>8} | {'id':>3} {'class':7} {'m':>2} {'volume':>8} "
+              f"{'ratio':>6} {'dist':>5}  note")
+        for i, f in enumerate(fsig):
+            k = taken.get(i)
+            g = ssig[k] if k is not None else min(sp["features"], key=lambda g: dist(f, g), default=None)
+            note = "" if k is not None else "UNMATCHED: " + (", ".join(differences(f, g, args.max_distance,
+                                                                                    args.volume_tolerance))
+                                                            if g else "no sparse feature")
+            right = (f"{g['id']:>3} {g['type']:7} {len(g['mouths']):>2} {g['volume']:8.1f} "
+                     f"{g['volume'] / f['volume']:6.2f} {dist(f, g):5.1f}") if g else ""
+            print(f"  {f['id']:>3} {f['type']:7} {len(f['mouths']):>2} {f['volume']:8.1f} | {right}  {note}")
+        for k in extra_sparse:
+            g = ssig[k]
+            f = min(full["features"], key=lambda f: dist(f, g))
+            print(f"  sparse-only #{g['id']} {g['type']} {len(g['mouths'])} mouths {g['volume']:.1f} A^3; nearest "
+                  f"full #{f['id']} {f['type']} {f['volume']:.1f}{' (noise)' if f['noise'] else ''} at "
+                  f"{dist(f, g):.1f} A")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
