@@ -12,8 +12,10 @@ features are printed with their nearest sparse feature (noise included) and what
 
   bench/compare_sampling.py --isocurate build/isocurate data/1GRM.pdb \
       --sparse "--decimate 3 --feature-sensitivity 0.3" --sparse "--decimate 4 --feature-sensitivity 0.3"
-Exit status 1 when some setting fails (guard, kept fraction above --max-kept or an unmatched
-feature on either side), so the script can gate a parameter choice.
+Exit status 1 when some sparse setting fails (guard, kept fraction above --max-kept or an
+unmatched feature on either side), so the script can gate a parameter choice. --shift-control
+adds the full sampling of the model moved by half a voxel: the differences a sparse sampling
+should not exceed, since no sampling can be more faithful than the grid allows.
 """
 import argparse
 import json
@@ -21,6 +23,7 @@ import math
 import shlex
 import subprocess
 import sys
+import tempfile
 import time
 
 
@@ -30,6 +33,22 @@ def run(exe, inp, spacing, extra):
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     j = json.loads(out)
     j["wall_s"] = time.monotonic() - t0
+    return j
+
+
+def shifted_run(exe, inp, spacing):
+    """Full sampling of the model translated by half a voxel along every axis, centroids moved
+    back: the same molecule on a shifted grid, i.e. how stable the features are at all."""
+    shift = 0.5 * spacing
+    with tempfile.NamedTemporaryFile("w", suffix=".pdb", delete=False) as out:
+        for line in open(inp):
+            if line.startswith(("ATOM", "HETATM")):
+                xyz = [float(line[30 + 8 * a:38 + 8 * a]) + shift for a in range(3)]
+                line = line[:30] + "".join(f"{c:8.3f}" for c in xyz) + line[54:]
+            out.write(line)
+    j = run(exe, out.name, spacing, "")
+    for f in j["features"]:
+        f["centroid"] = [c - shift for c in f["centroid"]]
     return j
 
 
@@ -86,7 +105,11 @@ def main():
     ap.add_argument("--max-distance", type=float, default=2.0, help="centroid distance of a match (A)")
     ap.add_argument("--volume-tolerance", type=float, default=0.15, help="relative volume difference of a match")
     ap.add_argument("--max-kept", type=float, default=0.5, help="kept fraction (final samples / MT vertices)")
-    ap.add_argument("--full-json", help="reuse this full-sampling JSON instead of running it")
+    ap.add_argument("--full-json", help="reuse this full-sampling JSON (run with --all) instead of running it")
+    ap.add_argument("--sparse-json", action="append", default=[],
+                    help="compare this JSON (run with --all) too, e.g. a control such as a shifted grid")
+    ap.add_argument("--shift-control", action="store_true",
+                    help="also compare the full sampling of the model moved by half a voxel (PDB input only)")
     args = ap.parse_args()
     if args.full_json:
         full = json.load(open(args.full_json))
@@ -98,13 +121,23 @@ def main():
     print(f"{args.input} at {args.spacing} A: full sampling {full['sampling']['samples']} samples, guard "
           f"{'ok' if ok else 'FAILED'}, {len(fsig)} significant features, {full['wall_s']:.1f} s")
     failed = False
-    for extra in args.sparse or ["--decimate 3 --feature-sensitivity 0.3"]:
-        sp = run(args.isocurate, args.input, args.spacing, extra)
+    runs = [(extra, None) for extra in args.sparse] + [(path, path) for path in args.sparse_json]
+    if args.shift_control:
+        runs.append(("control: full sampling, model moved by half a voxel", "shift"))
+    for extra, path in runs or [("--decimate 3 --feature-sensitivity 0.3", None)]:
+        if path == "shift":
+            sp = shifted_run(args.isocurate, args.input, args.spacing)
+        elif path:
+            sp = json.load(open(path))
+            sp.setdefault("wall_s", float("nan"))
+        else:
+            sp = run(args.isocurate, args.input, args.spacing, extra)
         ssig = significant(sp)
         kept, initial, guard = summary(sp)
         taken, extra_sparse = match(fsig, ssig, args.max_distance, args.volume_tolerance)
-        good = guard and kept <= args.max_kept and len(taken) == len(fsig) and not extra_sparse
-        failed |= not good
+        control = path == "shift"
+        good = guard and (control or kept <= args.max_kept) and len(taken) == len(fsig) and not extra_sparse
+        failed |= not good and not control
         print(f"\n[{extra}] kept {kept:.1%} (initial {initial:.1%}, +{sp['sampling']['inserted_points']} inserted "
               f"in {sp['sampling']['rounds']} rounds), guard {'ok' if guard else 'FAILED'}, matched {len(taken)}/"
               f"{len(fsig)}, unmatched sparse {len(extra_sparse)}, {sp['wall_s']:.1f} s  "

@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <unordered_map>
-#include <unordered_set>
 
 #include "delaunay/detail_cgal.hpp"
 #include "delaunay/detail_sampling.hpp"
@@ -18,36 +16,81 @@ struct CellKey {
   std::int64_t x, y, z;
   bool operator==(const CellKey&) const = default;
 };
-struct CellKeyHash {
-  std::size_t operator()(const CellKey& k) const {
-    return std::size_t(k.x * 73856093) ^ std::size_t(k.y * 19349663) ^ std::size_t(k.z * 83492791);
-  }
-};
 CellKey keyOf(Vec3 p, double h) {
   return {std::int64_t(std::floor(p.x / h)), std::int64_t(std::floor(p.y / h)), std::int64_t(std::floor(p.z / h))};
 }
 
+/// Point indices bucketed by cubic cell of side h: an open-addressing table cell -> last point
+/// added, the points of a cell chained through `next`. 4x4x4 blocks of cells take consecutive
+/// slots, so the spatially coherent queries of marching-tetrahedra vertices stay in cache
+/// (std::unordered_map's node chasing cost 20% of the sparse path on 1EVE at 0.5 A).
+class CellGrid {
+ public:
+  explicit CellGrid(double h) : h_(h) { rehash(1 << 12); }
+  CellKey key(Vec3 p) const { return keyOf(p, h_); }
+  /// Calls visit(i) for the points of the cells that meet the cube of half side r around p
+  /// (8 cells when r <= h/2) until it returns false; false then.
+  template <class F>
+  bool forWithin(Vec3 p, double r, F&& visit) const {
+    const CellKey lo = keyOf(p - Vec3{r, r, r}, h_), hi = keyOf(p + Vec3{r, r, r}, h_);
+    for (std::int64_t z = lo.z; z <= hi.z; ++z)
+      for (std::int64_t y = lo.y; y <= hi.y; ++y)
+        for (std::int64_t x = lo.x; x <= hi.x; ++x)
+          for (int i = heads_[find({x, y, z})]; i >= 0; i = next_[i])
+            if (!visit(i)) return false;
+    return true;
+  }
+  void add(CellKey k, int i) {
+    if (2 * (used_ + 1) > keys_.size()) rehash(2 * keys_.size());
+    if (next_.size() <= std::size_t(i)) next_.resize(std::max<std::size_t>(i + 1, 2 * next_.size()), -1);
+    const std::size_t s = find(k);
+    if (heads_[s] < 0) keys_[s] = k, ++used_;
+    next_[i] = heads_[s];
+    heads_[s] = i;
+  }
+
+ private:
+  /// The slot of k, or the empty slot where it would go (linear probing; never full).
+  std::size_t find(CellKey k) const {
+    std::uint64_t h = std::uint64_t(k.x >> 2) * 0x9E3779B97F4A7C15ull ^ std::uint64_t(k.y >> 2) * 0xC2B2AE3D27D4EB4Full ^
+                      std::uint64_t(k.z >> 2) * 0x165667B19E3779F9ull;
+    h = ((h ^ (h >> 29)) << 6) | std::uint64_t((k.x & 3) | (k.y & 3) << 2 | (k.z & 3) << 4);
+    for (std::size_t s = h & (keys_.size() - 1);; s = (s + 1) & (keys_.size() - 1))
+      if (heads_[s] < 0 || keys_[s] == k) return s;
+  }
+  void rehash(std::size_t capacity) {
+    std::vector<CellKey> keys = std::move(keys_);
+    std::vector<int> heads = std::move(heads_);
+    keys_.assign(capacity, CellKey{});
+    heads_.assign(capacity, -1);
+    for (std::size_t s = 0; s < keys.size(); ++s)
+      if (heads[s] >= 0) {
+        const std::size_t t = find(keys[s]);
+        keys_[t] = keys[s];
+        heads_[t] = heads[s];
+      }
+  }
+  double h_;
+  std::size_t used_ = 0;
+  std::vector<CellKey> keys_;
+  std::vector<int> heads_, next_;
+};
+
 /// Keeps points in order, dropping each one that lies within r of a point already kept.
 class PoissonFilter {
  public:
-  explicit PoissonFilter(double r) : r_(r) {}
+  explicit PoissonFilter(double r) : r_(r), grid_(2 * r) {}
   bool tryKeep(Vec3 p) {
-    const CellKey k = keyOf(p, r_);
-    for (std::int64_t dz = -1; dz <= 1; ++dz)
-      for (std::int64_t dy = -1; dy <= 1; ++dy)
-        for (std::int64_t dx = -1; dx <= 1; ++dx) {
-          auto it = grid_.find({k.x + dx, k.y + dy, k.z + dz});
-          if (it == grid_.end()) continue;
-          for (const Vec3& q : it->second)
-            if (squaredNorm(p - q) < r_ * r_) return false;
-        }
-    grid_[k].push_back(p);
+    if (!grid_.forWithin(p, r_, [&](int i) { return squaredNorm(p - kept_[i]) >= r_ * r_; })) return false;
+    grid_.add(grid_.key(p), int(kept_.size()));
+    kept_.push_back(p);
     return true;
   }
 
  private:
   double r_;
-  std::unordered_map<CellKey, std::vector<Vec3>, CellKeyHash> grid_;
+  CellGrid grid_;
+  std::vector<Vec3> kept_;
 };
 
 /// The crossing of the segment a-b with {f = iso} nearest the parameter t0 (a is inside, b
@@ -119,6 +162,56 @@ std::vector<Vec3> vertexNormals(const Mesh& m, const Interpolant& f, const Volum
   return n;
 }
 
+namespace {
+
+/// Per grid cube: 0 when all 8 corners are outside (< iso), 1 when all are inside, 2 mixed. The
+/// interpolant inside a cube is a convex combination of its corners, so a uniform cube holds
+/// no crossing and a march can jump across it.
+std::vector<std::uint8_t> cubeSides(const Volume& v, double iso) {
+  const int nx = v.dims[0] - 1, ny = v.dims[1] - 1, nz = v.dims[2] - 1;
+  std::vector<std::uint8_t> side(std::size_t(std::max(nx, 0)) * std::max(ny, 0) * std::max(nz, 0));
+  tbb::parallel_for(tbb::blocked_range<int>(0, std::max(nz, 0)), [&](const tbb::blocked_range<int>& r) {
+    for (int k = r.begin(); k != r.end(); ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          int in = 0;
+          for (int c = 0; c < 8; ++c) in += v.at(i + (c & 1), j + (c >> 1 & 1), k + (c >> 2)) >= iso;
+          side[i + std::size_t(nx) * (j + std::size_t(ny) * k)] = in == 0 ? 0 : in == 8 ? 1 : 2;
+        }
+  });
+  return side;
+}
+
+/// The first d in d0, d0 + step, ... <= dmax where g + dir d is on the other side of iso than
+/// `inside`, the same d as evaluating every step, but steps in uniform cubes of that side are
+/// skipped (the march mostly crosses solid or solvent).
+std::optional<double> firstSideChange(const Interpolant& f, const Volume& v, const std::vector<std::uint8_t>& side,
+                                      double iso, Vec3 g, Vec3 dir, bool inside, double d0, double step,
+                                      double dmax) {
+  for (double d = d0; d <= dmax;) {
+    const Vec3 p = g + dir * d;
+    int c[3];
+    bool inGrid = true;
+    for (int a = 0; a < 3; ++a) {
+      inGrid = inGrid && p[a] >= 0 && p[a] < v.dims[a] - 1;
+      c[a] = inGrid ? int(p[a]) : 0;
+    }
+    if (inGrid && side[c[0] + std::size_t(v.dims[0] - 1) * (c[1] + std::size_t(v.dims[1] - 1) * c[2])] == inside) {
+      // Exit parameter of this (closed) cube; every step up to it is on the start side.
+      double exit = INFINITY;
+      for (int a = 0; a < 3; ++a)
+        if (dir[a] != 0) exit = std::min(exit, d + ((dir[a] > 0 ? c[a] + 1 : c[a]) - p[a]) / dir[a]);
+      d += step * std::max(1.0, std::floor((exit - d) / step) + 1);
+      continue;
+    }
+    if ((f.atGrid(p) >= iso) != inside) return d;
+    d += step;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::vector<double> localFeatureSize(const Mesh& m, const Volume& padded, double iso, double reach,
                                      double voxel) {
   const Interpolant f(padded);
@@ -140,16 +233,17 @@ std::vector<double> localFeatureSize(const Mesh& m, const Volume& padded, double
   // Thickness and gap: march along the normal (from half a voxel off the own sheet) to the
   // first change of side; the medial axis lies at most half way there.
   const double step = 0.25 * voxel;
+  const std::vector<std::uint8_t> side = cubeSides(padded, iso);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m.vertices.size(), 1024), [&](const auto& r) {
     for (std::size_t v = r.begin(); v != r.end(); ++v) {
       if (squaredNorm(normal[v]) == 0) continue;
+      // In grid coordinates: the march then costs one interpolation per step, no transform.
+      const Vec3 g = f.toGrid(m.vertices[v]), dir = f.toGrid(m.vertices[v] + normal[v]) - g;
       for (double sign : {-1.0, 1.0}) {  // inward: the solid ends; outward: the next sheet
         const bool startInside = sign < 0;
-        for (double d = 0.5 * voxel; d <= 2 * lfs[v]; d += step)
-          if ((f(m.vertices[v] + normal[v] * (sign * d)) >= iso) != startInside) {
-            lfs[v] = std::min(lfs[v], 0.5 * d);
-            break;
-          }
+        if (const auto d = firstSideChange(f, padded, side, iso, g, dir * sign, startInside, 0.5 * voxel, step,
+                                           2 * lfs[v]))
+          lfs[v] = std::min(lfs[v], 0.5 * *d);
       }
     }
   });
@@ -184,25 +278,15 @@ std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, d
   std::vector<int> order(unique.size());
   for (int k = 0; k < int(order.size()); ++k) order[k] = k;
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return radius[a] < radius[b]; });
-  std::unordered_map<CellKey, std::vector<int>, CellKeyHash> grid;
+  // Every kept q has radius[q] <= radius[p], so the search around p needs radius[p] only;
+  // cells fitted to the typical radius keep the candidate lists short.
+  if (order.empty()) return {};
+  CellGrid grid(std::max(2 * radius[order[order.size() / 2]], 0.5 * rmax));
   std::vector<int> kept;
   for (int k : order) {
     const Vec3 p = unique[k];
-    const CellKey c = keyOf(p, rmax);
-    bool free = true;
-    for (std::int64_t dz = -1; dz <= 1 && free; ++dz)
-      for (std::int64_t dy = -1; dy <= 1 && free; ++dy)
-        for (std::int64_t dx = -1; dx <= 1 && free; ++dx) {
-          auto it = grid.find({c.x + dx, c.y + dy, c.z + dz});
-          if (it == grid.end()) continue;
-          for (int q : it->second)
-            if (squaredNorm(p - unique[q]) < radius[q] * radius[q]) {
-              free = false;
-              break;
-            }
-        }
-    if (!free) continue;
-    grid[c].push_back(k);
+    if (!grid.forWithin(p, radius[k], [&](int q) { return squaredNorm(p - unique[q]) >= radius[q] * radius[q]; })) continue;
+    grid.add(grid.key(p), k);
     kept.push_back(k);
   }
   // Back to the marching-tetrahedra order (spatially coherent, deterministic).
