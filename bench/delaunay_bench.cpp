@@ -192,10 +192,11 @@ BENCHMARK_CAPTURE(BM_Delaunay, 1GRM, std::string("1GRM"), 0.0, 0.0)->Unit(benchm
 BENCHMARK_CAPTURE(BM_Delaunay, 1EVE, std::string("1EVE"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Delaunay, groel256, std::string("groel256"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(1);
 // Issue 4's sampling target at 0.5 Å: all marching-tetrahedra vertices against feature-sensitive
-// decimation (--decimate 3 --feature-sensitivity 0.3).
+// decimation (--decimate 3 --feature-sensitivity 0.2, the setting whose 1EVE features differ from the
+// full sampling no more than a sub-voxel shift of the grid does: bench/compare_sampling.py).
 BENCHMARK_CAPTURE(BM_Delaunay, 1GRM_0.5_full, std::string("1GRM_0.5"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Delaunay, 1GRM_0.5_fs, std::string("1GRM_0.5"), 3.0, 0.3)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Delaunay, 1GRM_0.5_fs, std::string("1GRM_0.5"), 3.0, 0.2)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Delaunay, 1EVE_0.5_full, std::string("1EVE_0.5"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Delaunay, 1EVE_0.5_fs, std::string("1EVE_0.5"), 3.0, 0.3)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Delaunay, 1EVE_0.5_fs, std::string("1EVE_0.5"), 3.0, 0.2)->Unit(benchmark::kSecond)->Iterations(1);
 
 BENCHMARK_MAIN();

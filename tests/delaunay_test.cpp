@@ -190,7 +190,7 @@ TEST(FeatureSensitiveSampling, LocalFeatureSizeOfKnownShapes) {
 }
 
 // Feature-sensitive decimation on every shape at 0.5 Å: at most half the marching-tetrahedra
-// vertices (measured 2-14%), Σ_P passes its guard (refinement may insert) and lies within a
+// vertices (measured 2-21% with ε = 0.2), Σ_P passes its guard (refinement may insert) and lies within a
 // voxel of the isosurface.
 class FeatureSensitiveOnShape : public ::testing::TestWithParam<std::string> {};
 
@@ -207,7 +207,7 @@ TEST_P(FeatureSensitiveOnShape, HalfTheSamplesSameTopology) {
   const Mesh mt = extractIsosurface(v, iso);
   SamplingOptions so;
   so.decimation = 3;
-  so.featureSensitivity = 0.3;
+  so.featureSensitivity = 0.2;
   const RestrictedDelaunay rd = buildRestrictedDelaunay(v, iso, mt, so);
   ASSERT_TRUE(rd.report.ok()) << rd.report.failure;
   const int samples = int(rd.del.points.size());
@@ -223,10 +223,12 @@ TEST_P(FeatureSensitiveOnShape, HalfTheSamplesSameTopology) {
 INSTANTIATE_TEST_SUITE_P(AllShapes, FeatureSensitiveOnShape, ::testing::ValuesIn(shapeNames()),
                          isocurate::testing::ShapeParamName());
 
-// Gramicidin at 0.5 Å (the issue's target case): feature-sensitive sampling with at most half
-// the marching-tetrahedra vertices passes the guard and finds the same channel as the full
-// sampling (measured: 19% of the vertices; volume 58.3 against 56.4 Å³).
-TEST(FeatureSensitiveSampling, GramicidinAtHalfAngstromKeepsTheChannel) {
+// Gramicidin at 0.5 Å (issue 4's target case), with the recommended sparse setting
+// (--decimate 3 --feature-sensitivity 0.2): at most half the marching-tetrahedra vertices, the
+// guard passes, and every significant feature of the full sampling has its sparse twin (same
+// class and mouth count, centroid within 1 Å, volume within 10%) and none is left over.
+// Measured: 31.6% of the vertices, the channel 56.6 against 56.4 Å³.
+TEST(FeatureSensitiveSampling, GramicidinAtHalfAngstromSameFeatures) {
   DensityOptions d;
   d.blobbiness = 1.0;
   d.spacing = 0.5;
@@ -236,11 +238,14 @@ TEST(FeatureSensitiveSampling, GramicidinAtHalfAngstromKeepsTheChannel) {
   po.regularize = PipelineOptions::kAutoRegularize;
   const SurfaceAnalysis full = analyzeSurface(padded, defaultIsovalue(d), po);
   po.sampling.decimation = 3;
-  po.sampling.featureSensitivity = 0.3;
+  po.sampling.featureSensitivity = 0.2;
   const SurfaceAnalysis sparse = analyzeSurface(padded, defaultIsovalue(d), po);
   ASSERT_TRUE(full.restricted.report.ok()) << full.restricted.report.failure;
   ASSERT_TRUE(sparse.restricted.report.ok()) << sparse.restricted.report.failure;
-  EXPECT_LE(sparse.restricted.del.points.size(), full.isosurface.vertices.size() / 2);
+  const double kept = double(sparse.restricted.del.points.size()) / full.isosurface.vertices.size();
+  std::printf("1GRM 0.5 A: kept %.1f%% of %zu marching-tetrahedra vertices\n", 100 * kept,
+              full.isosurface.vertices.size());
+  EXPECT_LE(kept, 0.5);
   EXPECT_EQ(sparse.features.check.genus, full.features.check.genus);
   auto significant = [](const FeatureSet& fs) {
     std::vector<const Feature*> out;
@@ -248,11 +253,18 @@ TEST(FeatureSensitiveSampling, GramicidinAtHalfAngstromKeepsTheChannel) {
       if (!f.noise) out.push_back(&f);
     return out;
   };
-  const auto a = significant(full.features), b = significant(sparse.features);
-  ASSERT_EQ(a.size(), b.size());
+  const auto a = significant(full.features);
+  auto b = significant(sparse.features);
   ASSERT_FALSE(a.empty());
-  EXPECT_EQ(a[0]->type, b[0]->type);
-  EXPECT_EQ(a[0]->mouths.size(), b[0]->mouths.size());
-  EXPECT_NEAR(b[0]->volume, a[0]->volume, 0.1 * a[0]->volume);
-  EXPECT_LT(distance(a[0]->centroid, b[0]->centroid), 1.0);
+  EXPECT_EQ(a.size(), b.size());
+  for (const Feature* f : a) {
+    auto twin = std::find_if(b.begin(), b.end(), [&](const Feature* g) {
+      return g->type == f->type && g->mouths.size() == f->mouths.size() && distance(g->centroid, f->centroid) < 1.0 &&
+             std::abs(g->volume - f->volume) <= 0.1 * f->volume;
+    });
+    EXPECT_NE(twin, b.end()) << "full feature " << f->id << " (" << f->volume << " A^3, " << f->mouths.size()
+                             << " mouths) has no sparse twin";
+    if (twin != b.end()) b.erase(twin);
+  }
+  EXPECT_TRUE(b.empty()) << b.size() << " sparse features without a twin in the full sampling";
 }
