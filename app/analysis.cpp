@@ -24,6 +24,10 @@ void addAnalysisOptions(CLI::App& cmd, AnalysisOptions& o) {
                  "narrow channels and creases (0: uniform)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd.add_option("--keep-below", o.pipeline.sampling.keepBelow,
+                 "With --feature-sensitivity: keep every vertex whose local feature size is below this many voxels")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd.add_option("--max-rounds", o.pipeline.sampling.maxRounds, "Refinement passes before giving up")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

@@ -129,7 +129,8 @@ double bareCgalSeconds(const std::vector<Vec3>& points, double& peakBytes) {
   return s;
 }
 
-void BM_Delaunay(benchmark::State& state, const std::string& name, double decimation, double sensitivity) {
+void BM_Delaunay(benchmark::State& state, const std::string& name, double decimation, double sensitivity,
+                 double keepBelow = 0.0) {
   const Input& in = input(name);
   std::map<std::string, double> c;
   for (auto _ : state) {
@@ -140,6 +141,7 @@ void BM_Delaunay(benchmark::State& state, const std::string& name, double decima
     SamplingOptions so;
     so.decimation = decimation;
     so.featureSensitivity = sensitivity;
+    so.keepBelow = keepBelow;
     const RestrictedDelaunay rd = buildRestrictedDelaunay(in.padded, in.iso, mt, so);
     if (!rd.report.ok()) state.SkipWithError(rd.report.failure.c_str());
     t0 = std::chrono::steady_clock::now();
@@ -192,11 +194,12 @@ BENCHMARK_CAPTURE(BM_Delaunay, 1GRM, std::string("1GRM"), 0.0, 0.0)->Unit(benchm
 BENCHMARK_CAPTURE(BM_Delaunay, 1EVE, std::string("1EVE"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Delaunay, groel256, std::string("groel256"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(1);
 // Issue 4's sampling target at 0.5 Å: all marching-tetrahedra vertices against feature-sensitive
-// decimation (--decimate 3 --feature-sensitivity 0.2, the setting whose 1EVE features differ from the
-// full sampling no more than a sub-voxel shift of the grid does: bench/compare_sampling.py).
+// decimation (--decimate 3 --feature-sensitivity 0.3 --keep-below 3: on 1EVE its features differ from
+// the full sampling's no more than the full sampling's own on a sub-voxel-shifted grid do;
+// bench/compare_sampling.py).
 BENCHMARK_CAPTURE(BM_Delaunay, 1GRM_0.5_full, std::string("1GRM_0.5"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Delaunay, 1GRM_0.5_fs, std::string("1GRM_0.5"), 3.0, 0.2)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Delaunay, 1GRM_0.5_fs, std::string("1GRM_0.5"), 3.0, 0.3, 3.0)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Delaunay, 1EVE_0.5_full, std::string("1EVE_0.5"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Delaunay, 1EVE_0.5_fs, std::string("1EVE_0.5"), 3.0, 0.2)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Delaunay, 1EVE_0.5_fs, std::string("1EVE_0.5"), 3.0, 0.3, 3.0)->Unit(benchmark::kSecond)->Iterations(1);
 
 BENCHMARK_MAIN();

@@ -190,7 +190,7 @@ TEST(FeatureSensitiveSampling, LocalFeatureSizeOfKnownShapes) {
 }
 
 // Feature-sensitive decimation on every shape at 0.5 Å: at most half the marching-tetrahedra
-// vertices (measured 2-21% with ε = 0.2), Σ_P passes its guard (refinement may insert) and lies within a
+// vertices (measured 2-34% with ε = 0.3, keep-below 3), Σ_P passes its guard (refinement may insert) and lies within a
 // voxel of the isosurface.
 class FeatureSensitiveOnShape : public ::testing::TestWithParam<std::string> {};
 
@@ -207,7 +207,8 @@ TEST_P(FeatureSensitiveOnShape, HalfTheSamplesSameTopology) {
   const Mesh mt = extractIsosurface(v, iso);
   SamplingOptions so;
   so.decimation = 3;
-  so.featureSensitivity = 0.2;
+  so.featureSensitivity = 0.3;
+  so.keepBelow = 3;
   const RestrictedDelaunay rd = buildRestrictedDelaunay(v, iso, mt, so);
   ASSERT_TRUE(rd.report.ok()) << rd.report.failure;
   const int samples = int(rd.del.points.size());
@@ -224,10 +225,11 @@ INSTANTIATE_TEST_SUITE_P(AllShapes, FeatureSensitiveOnShape, ::testing::ValuesIn
                          isocurate::testing::ShapeParamName());
 
 // Gramicidin at 0.5 Å (issue 4's target case), with the recommended sparse setting
-// (--decimate 3 --feature-sensitivity 0.2): at most half the marching-tetrahedra vertices, the
+// (--decimate 3 --feature-sensitivity 0.3 --keep-below 3): at most half the marching-tetrahedra vertices, the
 // guard passes, and every significant feature of the full sampling has its sparse twin (same
 // class and mouth count, centroid within 1 Å, volume within 10%) and none is left over.
-// Measured: 31.6% of the vertices, the channel 56.6 against 56.4 Å³.
+// Measured: 35.3% of the vertices, the channel 56.4 Å³ in both. Uniform --decimate 3 fails it
+// (channel 17% smaller), so does --feature-sensitivity 0.05 (85% of the vertices kept).
 TEST(FeatureSensitiveSampling, GramicidinAtHalfAngstromSameFeatures) {
   DensityOptions d;
   d.blobbiness = 1.0;
@@ -238,7 +240,8 @@ TEST(FeatureSensitiveSampling, GramicidinAtHalfAngstromSameFeatures) {
   po.regularize = PipelineOptions::kAutoRegularize;
   const SurfaceAnalysis full = analyzeSurface(padded, defaultIsovalue(d), po);
   po.sampling.decimation = 3;
-  po.sampling.featureSensitivity = 0.2;
+  po.sampling.featureSensitivity = 0.3;
+  po.sampling.keepBelow = 3;
   const SurfaceAnalysis sparse = analyzeSurface(padded, defaultIsovalue(d), po);
   ASSERT_TRUE(full.restricted.report.ok()) << full.restricted.report.failure;
   ASSERT_TRUE(sparse.restricted.report.ok()) << sparse.restricted.report.failure;

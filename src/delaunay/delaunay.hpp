@@ -60,6 +60,9 @@ struct SamplingOptions {
   /// narrow channels, thin walls and creases. Refinement and its topology guard restore what
   /// the estimate misses.
   double featureSensitivity = 0.0;
+  /// With featureSensitivity: every vertex whose lfs is below this many voxels is kept (narrow
+  /// openings stay as dense as the full sampling). 0: none.
+  double keepBelow = 0.0;
   /// Refinement criterion (a): a restricted facet whose surface Delaunay ball radius exceeds
   /// `sizeBound` voxels gets its Voronoi-edge/Σ crossing inserted.
   double sizeBound = 2.0;

@@ -274,7 +274,8 @@ std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, d
   // narrow regions stay dense right up to their border.
   const std::vector<double> lfs = localFeatureSize(isosurface, padded, iso, rmax / opt.featureSensitivity, voxel);
   std::vector<double> radius(unique.size());
-  for (std::size_t k = 0; k < unique.size(); ++k) radius[k] = std::min(rmax, opt.featureSensitivity * lfs[source[k]]);
+  for (std::size_t k = 0; k < unique.size(); ++k)
+    radius[k] = lfs[source[k]] < opt.keepBelow * voxel ? 0.0 : std::min(rmax, opt.featureSensitivity * lfs[source[k]]);
   std::vector<int> order(unique.size());
   for (int k = 0; k < int(order.size()); ++k) order[k] = k;
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return radius[a] < radius[b]; });
