@@ -7,6 +7,7 @@
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cstring>
 #include <numeric>
@@ -628,24 +629,32 @@ std::vector<std::uint32_t> sortArcs(const std::vector<RawArc>& raw, std::size_t 
   for (std::size_t a = 0; a < raw.size(); ++a)
     if (!raw[a].dropped) sorted[start[raw[a].start]++] = std::uint32_t(a);
   // start[q] is now the end of node q's range, i.e. the beginning of node q + 1's.
-  for (std::size_t q = 0, b = 0; q < numNodes; b = start[q++])
-    std::sort(sorted.begin() + b, sorted.begin() + start[q],
-              [&](std::uint32_t x, std::uint32_t y) { return raw[x].end < raw[y].end; });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, numNodes), [&](const auto& range) {
+    for (std::size_t q = range.begin(); q != range.end(); ++q)
+      std::sort(sorted.begin() + (q == 0 ? 0 : start[q - 1]), sorted.begin() + start[q],
+                [&](std::uint32_t x, std::uint32_t y) { return raw[x].end < raw[y].end; });
+  });
   arcs.resize(kept);
-  for (std::size_t q = 0; q < kept; ++q) {
-    const RawArc& r = raw[sorted[q]];
-    newId[sorted[q]] = std::uint32_t(q);
-    ContourTreeArc& arc = arcs[q];
-    arc.upper = int(r.start);
-    arc.lower = int(r.end);
-    arc.vertices = r.vertices;
-    arc.euler = r.top;
-    // The contour encloses the side of the tree that does not hold Outside.
-    arc.enclosesUpper = r.outsideAtStart ? r.upward : !r.upward;
-    if (arc.euler > 2 || (arc.euler & 1))
-      throw std::logic_error("contour tree: arc " + std::to_string(q) +
-                             " has an impossible Euler characteristic " + std::to_string(arc.euler));
-  }
+  std::atomic<bool> impossible = false;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, kept), [&](const auto& range) {
+    for (std::size_t q = range.begin(); q != range.end(); ++q) {
+      const RawArc& r = raw[sorted[q]];
+      newId[sorted[q]] = std::uint32_t(q);
+      ContourTreeArc& arc = arcs[q];
+      arc.upper = int(r.start);
+      arc.lower = int(r.end);
+      arc.vertices = r.vertices;
+      arc.euler = r.top;
+      // The contour encloses the side of the tree that does not hold Outside.
+      arc.enclosesUpper = r.outsideAtStart ? r.upward : !r.upward;
+      if (arc.euler > 2 || (arc.euler & 1)) impossible = true;
+    }
+  });
+  if (impossible)
+    for (std::size_t q = 0; q < kept; ++q)
+      if (arcs[q].euler > 2 || (arcs[q].euler & 1))
+        throw std::logic_error("contour tree: arc " + std::to_string(q) +
+                               " has an impossible Euler characteristic " + std::to_string(arcs[q].euler));
   return newId;
 }
 
@@ -658,20 +667,44 @@ NodeKind kindOf(int up, int down) {
   return NodeKind::Saddle;
 }
 
-void buildAdjacency(ContourTree& t) {
-  const int nn = int(t.nodes.size());
+// Node degrees, kinds and incidence lists, in parallel. Arcs are sorted by (upper, lower), so a
+// node's down-arcs are one contiguous range; its up-arcs (fewer than 15) are gathered with atomic
+// counters and then sorted: each list ascends by arc id, as a sequential pass would give.
+void buildIncidence(ContourTree& t) {
+  const std::size_t nn = t.nodes.size(), na = t.arcs.size();
+  std::vector<int> upCount(nn, 0), downCount(nn, 0);
+  auto increment = [](int& x) { return std::atomic_ref<int>(x).fetch_add(1, std::memory_order_relaxed); };
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, na), [&](const auto& range) {
+    for (std::size_t a = range.begin(); a != range.end(); ++a) {
+      increment(upCount[std::size_t(t.arcs[a].lower)]);
+      increment(downCount[std::size_t(t.arcs[a].upper)]);
+    }
+  });
   t.adjacencyStart.assign(nn + 1, 0);
-  for (const auto& a : t.arcs) {
-    ++t.adjacencyStart[a.upper + 1];
-    ++t.adjacencyStart[a.lower + 1];
+  std::vector<int> downFirst(nn + 1, 0);
+  for (std::size_t q = 0; q < nn; ++q) {
+    t.adjacencyStart[q + 1] = t.adjacencyStart[q] + upCount[q] + downCount[q];
+    downFirst[q + 1] = downFirst[q] + downCount[q];
   }
-  for (int i = 0; i < nn; ++i) t.adjacencyStart[i + 1] += t.adjacencyStart[i];
-  t.adjacency.assign(t.adjacencyStart[nn], -1);
-  std::vector<int> fill(t.adjacencyStart.begin(), t.adjacencyStart.end() - 1);
-  for (int a = 0; a < int(t.arcs.size()); ++a) {
-    t.adjacency[fill[t.arcs[a].upper]++] = a;
-    t.adjacency[fill[t.arcs[a].lower]++] = a;
-  }
+  t.adjacency.assign(std::size_t(t.adjacencyStart[nn]), -1);
+  std::vector<int> upFill(nn, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, na), [&](const auto& range) {
+    for (std::size_t a = range.begin(); a != range.end(); ++a) {
+      const std::size_t lower = std::size_t(t.arcs[a].lower);
+      t.adjacency[std::size_t(t.adjacencyStart[lower] + increment(upFill[lower]))] = int(a);
+    }
+  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn), [&](const auto& range) {
+    for (std::size_t q = range.begin(); q != range.end(); ++q) {
+      int* list = t.adjacency.data() + t.adjacencyStart[q];
+      std::sort(list, list + upCount[q]);
+      for (int i = 0; i < downCount[q]; ++i) list[upCount[q] + i] = downFirst[q] + i;
+      ContourTreeNode& node = t.nodes[q];
+      node.upDegree = std::uint8_t(upCount[q]);
+      node.downDegree = std::uint8_t(downCount[q]);
+      if (int(q) != t.outside) node.kind = kindOf(upCount[q], downCount[q]);
+    }
+  });
 }
 
 }  // namespace
@@ -738,13 +771,7 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   root.kind = NodeKind::Outside;
   root.value = g.padValue;
   root.vertex = -1;
-  for (const auto& arc : t.arcs) {
-    ++t.nodes[arc.upper].downDegree;
-    ++t.nodes[arc.lower].upDegree;
-  }
-  for (int q = 0; q < t.outside; ++q)
-    t.nodes[q].kind = kindOf(t.nodes[q].upDegree, t.nodes[q].downDegree);
-  buildAdjacency(t);
+  buildIncidence(t);
   report(opt.progress, "contour tree", 1.0);
   return t;
 }
