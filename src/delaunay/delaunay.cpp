@@ -23,22 +23,28 @@ Tetrahedralization exportTriangulation(Delaunay& dt, const std::vector<Vec3>& po
                                        std::vector<int>* previous) {
   Tetrahedralization t;
   t.points = points;
-  if (previous) previous->clear();
-  int n = 0;
+  if (previous) previous->clear(), previous->reserve(dt.tds().number_of_cells());
+  // Number the cells in CGAL's order first; then each cell's row only reads those numbers.
+  std::vector<Delaunay::Cell_handle> cells;
+  cells.reserve(dt.tds().number_of_cells());
   for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
     if (previous) previous->push_back(c->info().index);
-    c->info().index = n++;
+    c->info().index = int(cells.size());
+    cells.push_back(c);
   }
+  const int n = int(cells.size());
   t.cells.resize(n);
   t.neighbors.resize(n);
-  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
-    const int id = c->info().index;
-    for (int i = 0; i < 4; ++i) {
-      const auto v = c->vertex(i);
-      t.cells[id][i] = dt.is_infinite(v) ? Tetrahedralization::kInfinite : v->info();
-      t.neighbors[id][i] = c->neighbor(i)->info().index;
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, 4096), [&](const tbb::blocked_range<int>& r) {
+    for (int id = r.begin(); id != r.end(); ++id) {
+      const Delaunay::Cell_handle c = cells[id];
+      for (int i = 0; i < 4; ++i) {
+        const auto v = c->vertex(i);
+        t.cells[id][i] = dt.is_infinite(v) ? Tetrahedralization::kInfinite : v->info();
+        t.neighbors[id][i] = c->neighbor(i)->info().index;
+      }
     }
-  }
+  });
   return t;
 }
 

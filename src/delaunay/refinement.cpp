@@ -2,8 +2,10 @@
 // 2-manifold with the isosurface's components and Euler characteristic.
 #include <algorithm>
 #include <chrono>
+#include <tuple>
 #include <type_traits>
 
+#include "common/union_find.hpp"
 #include "delaunay/delaunay.hpp"
 #include "delaunay/detail_cgal.hpp"
 #include "delaunay/detail_sampling.hpp"
@@ -26,6 +28,21 @@ auto timed(double& seconds, F&& f) {
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
   }
+}
+
+/// Components and χ of Σ_P. When every vertex link is one directed cycle (`manifold`, from
+/// checkManifold) the surface is a closed oriented 2-manifold: E = 3F/2, and its edge-connected
+/// components are its vertex-connected ones (the triangles around a vertex form one fan), so a
+/// union-find over the vertices gives what analyzeMesh would.
+std::pair<int, int> surfaceTopology(const Mesh& m, bool manifold) {
+  if (!manifold) {
+    const MeshTopology topo = analyzeMesh(m);
+    return {int(topo.components.size()), topo.euler};
+  }
+  UnionFind uf(m.vertices.size());
+  int components = int(m.vertices.size());
+  for (const auto& t : m.triangles) components -= int(uf.unite(t[0], t[1])) + int(uf.unite(t[1], t[2]));
+  return {components, int(m.vertices.size()) - int(m.triangles.size()) / 2};
 }
 
 }  // namespace
@@ -56,20 +73,25 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
     // A cell that survived the insertion has the same vertices, so the same circumcenter and
     // label: only the cells of the conflict zones are evaluated again.
     rd.inside = timed(time.labels, [&] { return relabelCells(rd.del, padded, iso, previous, rd.inside); });
-    const auto t0 = std::chrono::steady_clock::now();
-    extractRestrictedSurface(rd);
-    const detail::ManifoldCheck check = detail::checkManifold(rd);
-    const MeshTopology topo = analyzeMesh(rd.surface);
-    time.surface += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    rep.closedManifold = check.badEdges == 0 && check.badVertices == 0 && topo.closedManifold();
+    const detail::ManifoldCheck check = timed(time.surface, [&] {
+      extractRestrictedSurface(rd);
+      return detail::checkManifold(rd);
+    });
+    rep.closedManifold = check.badEdges == 0 && check.badVertices == 0;
     rep.badEdges = check.badEdges;
     rep.badVertices = check.badVertices;
-    rep.components = int(topo.components.size());
-    rep.euler = topo.euler;
-    rep.topologyMatches = rep.components == rep.targetComponents && rep.euler == rep.targetEuler;
     rep.rounds = round;
+    // The topology decides a manifold round; a non-manifold one only matters when it is the last.
+    auto recordTopology = [&] {
+      timed(time.surface, [&] { std::tie(rep.components, rep.euler) = surfaceTopology(rd.surface, rep.closedManifold); });
+      rep.topologyMatches = rep.components == rep.targetComponents && rep.euler == rep.targetEuler;
+    };
+    if (rep.closedManifold) recordTopology();
     report(opt.progress, "Delaunay refinement", std::min(1.0, double(round) / opt.maxRounds));
-    if (rep.ok() || round >= opt.maxRounds) break;
+    if (rep.ok() || round >= opt.maxRounds) {
+      if (!rep.closedManifold) recordTopology();
+      break;
+    }
     // A manifold of the wrong topology means the samples are too sparse somewhere the checks
     // cannot point at: tighten the size bound (DESIGN.md §4, decimated samples).
     if (rep.closedManifold) sizeBound *= 0.5;
@@ -80,7 +102,10 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
       added =
           timed(time.refinement, [&] { return detail::refinementPoints(rd, padded, iso, check, sizeBound, voxel); });
     }
-    if (added.empty()) break;
+    if (added.empty()) {
+      if (!rep.closedManifold) recordTopology();
+      break;
+    }
     const int first = int(points.size());
     points.insert(points.end(), added.begin(), added.end());
     rep.insertedPoints += int(added.size());

@@ -213,69 +213,76 @@ std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, d
   return out;
 }
 
+namespace {
+
+/// Whether the triangles around v (incident[first, last)) form one disk: their link edges
+/// (a -> b, in the triangles' orientation) are one directed cycle. The walk may start anywhere:
+/// it closes after exactly |link| steps iff the edges form a single cycle. `link` is scratch
+/// (a hash map per vertex cost more than the test).
+bool linkIsCycle(const Mesh& m, int v, const int* first, const int* last, std::vector<std::pair<int, int>>& link) {
+  link.clear();
+  for (const int* k = first; k != last; ++k) {
+    const auto& t = m.triangles[*k];
+    const int j = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+    const int a = t[(j + 1) % 3];
+    for (const auto& e : link)
+      if (e.first == a) return false;
+    link.emplace_back(a, t[(j + 2) % 3]);
+  }
+  if (link.empty()) return true;
+  const int start = link.front().first;
+  int steps = 0, cur = start;
+  do {
+    auto it = std::find_if(link.begin(), link.end(), [&](const auto& e) { return e.first == cur; });
+    if (it == link.end()) return false;
+    cur = it->second;
+    ++steps;
+  } while (cur != start && steps <= int(link.size()));
+  return steps == int(link.size());
+}
+
+}  // namespace
+
 ManifoldCheck checkManifold(const RestrictedDelaunay& rd) {
   const Mesh& m = rd.surface;
+  const int nv = int(m.vertices.size());
   ManifoldCheck check;
   check.badPoint.assign(rd.del.points.size(), 0);
-  std::vector<std::uint8_t> badSurfaceVertex(m.vertices.size(), 0);
-  // Edges: every edge of Σ_P in exactly two triangles.
-  std::vector<std::pair<int, int>> edges;
-  edges.reserve(3 * m.triangles.size());
-  for (const auto& t : m.triangles)
-    for (int j = 0; j < 3; ++j) edges.emplace_back(std::minmax(t[j], t[(j + 1) % 3]));
-  std::sort(edges.begin(), edges.end());
-  for (std::size_t i = 0; i < edges.size();) {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i]) ++j;
-    if (j - i != 2) {
-      ++check.badEdges;
-      badSurfaceVertex[edges[i].first] = badSurfaceVertex[edges[i].second] = 1;
-    }
-    i = j;
-  }
-  // Vertices: the link of every vertex is one cycle (its triangles form one disk).
-  std::vector<int> start(m.vertices.size() + 1, 0);
+  // Triangles around each vertex (compressed rows).
+  std::vector<int> start(nv + 1, 0);
   for (const auto& t : m.triangles)
     for (int v : t) ++start[v + 1];
-  for (std::size_t v = 0; v < m.vertices.size(); ++v) start[v + 1] += start[v];
+  for (int v = 0; v < nv; ++v) start[v + 1] += start[v];
   std::vector<int> fill(start.begin(), start.end() - 1), incident(start.back());
   for (int t = 0; t < int(m.triangles.size()); ++t)
     for (int v : m.triangles[t]) incident[fill[v]++] = t;
-  std::vector<std::pair<int, int>> link;  // reused: a hash map per vertex cost more than the test
-  for (std::size_t v = 0; v < m.vertices.size(); ++v) {
-    // Link edges (a -> b) in the triangles' orientation; a disk's link is one directed cycle.
-    // The walk may start anywhere: it closes after exactly |link| steps iff the edges form a
-    // single cycle.
-    link.clear();
-    bool ok = true;
-    for (int k = start[v]; k < start[v + 1] && ok; ++k) {
-      const auto& t = m.triangles[incident[k]];
-      const int j = t[0] == int(v) ? 0 : (t[1] == int(v) ? 1 : 2);
-      const int a = t[(j + 1) % 3];
-      for (const auto& e : link) ok = ok && e.first != a;
-      if (ok) link.emplace_back(a, t[(j + 2) % 3]);
+  // Vertices: the link of every vertex is one cycle (its triangles form one disk).
+  std::vector<std::uint8_t> bad(nv, 0);
+  tbb::parallel_for(tbb::blocked_range<int>(0, nv, 2048), [&](const tbb::blocked_range<int>& r) {
+    std::vector<std::pair<int, int>> link;
+    for (int v = r.begin(); v != r.end(); ++v)
+      bad[v] = !linkIsCycle(m, v, incident.data() + start[v], incident.data() + start[v + 1], link);
+  });
+  // Edges: every edge of Σ_P in exactly two triangles. An edge in one triangle, or in three or
+  // more, leaves both its ends without a single-cycle link, so only edges between bad vertices
+  // need counting (each from its lower end).
+  std::vector<int> partners;
+  for (int v = 0; v < nv; ++v) {
+    if (!bad[v]) continue;
+    ++check.badVertices;
+    check.badPoint[rd.surfaceSample[v]] = 1;
+    partners.clear();
+    for (int k = start[v]; k < start[v + 1]; ++k)
+      for (int u : m.triangles[incident[k]])
+        if (u > v && bad[u]) partners.push_back(u);
+    std::sort(partners.begin(), partners.end());
+    for (std::size_t i = 0; i < partners.size();) {
+      std::size_t j = i;
+      while (j < partners.size() && partners[j] == partners[i]) ++j;
+      if (j - i != 2) ++check.badEdges;
+      i = j;
     }
-    if (ok && !link.empty()) {
-      const int first = link.front().first;
-      int steps = 0, cur = first;
-      do {
-        auto it = std::find_if(link.begin(), link.end(), [&](const auto& e) { return e.first == cur; });
-        if (it == link.end()) {
-          ok = false;
-          break;
-        }
-        cur = it->second;
-        ++steps;
-      } while (cur != first && steps <= int(link.size()));
-      ok = ok && steps == int(link.size());
-    }
-    if (!ok) badSurfaceVertex[v] = 1;
   }
-  for (std::size_t v = 0; v < m.vertices.size(); ++v)
-    if (badSurfaceVertex[v]) {
-      ++check.badVertices;
-      check.badPoint[rd.surfaceSample[v]] = 1;
-    }
   return check;
 }
 

@@ -177,10 +177,18 @@ std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
       for (const auto& e : kEdges) {
         const int a = t.cells[c][e[0]], b = t.cells[c][e[1]];
         if (a < 0 || b < 0) continue;
+        // c's own two other vertices are link vertices too: most edges fail Gabriel on them,
+        // which decides without walking the ring.
+        const Vec3 pa = t.points[a], pb = t.points[b];
+        bool blocked = false;
+        for (int k = 0; k < 4 && !blocked; ++k) {
+          const int w = t.cells[c][k];
+          blocked = w >= 0 && w != a && w != b && detail::insideDiametralBall(pa, pb, t.points[w]);
+        }
+        if (blocked) continue;
         // Each edge once, from the lowest cell of its ring.
         if (!walkRing(c, a, b, [&](int x, int) { return x >= c; })) continue;
         // Gabriel: no link vertex strictly inside the diametral ball of ab.
-        const Vec3 pa = t.points[a], pb = t.points[b];
         bool anyIn = false, anyOut = false;
         const bool gabriel = walkRing(c, a, b, [&](int x, int v) {
           (rd.inside[x] ? anyIn : anyOut) = true;
