@@ -6,7 +6,9 @@
 //   del_s        our CGAL insertion (initial range + refinement batches)
 //   refine_s     export to arrays, cell labels, Σ_P + manifold/topology check, refinement points
 //                (all rounds) — the "sampling/refinement" loop without its insertions
-//   labels_s     inside/outside classification of the cells (part of refine_s)
+//   labels_s     inside/outside classification of the cells (part of refine_s), as are
+//   export_s     the triangulation copied to arrays, surface_s Σ_P with its manifold and
+//                topology checks, crossings_s the refinement points
 //   flow_s       computeFlow: critical points, their classes, flow, basins, patches, graph,
 //                index-1 saddles; flow_core_s the same without patches and index-1 saddles
 //   features_s   detectFeatures
@@ -163,6 +165,9 @@ void BM_Delaunay(benchmark::State& state, const std::string& name, double decima
     c["sampling_s"] += t.initialSamples;
     c["del_s"] += t.triangulation;
     c["labels_s"] += t.labels;
+    c["export_s"] += t.exportCells;
+    c["surface_s"] += t.surface;
+    c["crossings_s"] += t.refinement;
     c["refine_s"] += t.exportCells + t.labels + t.surface + t.refinement;
     c["samples"] = double(rd.del.points.size());
     c["inserted"] = rd.report.insertedPoints;
@@ -175,7 +180,7 @@ void BM_Delaunay(benchmark::State& state, const std::string& name, double decima
   }
   const double it = double(state.iterations());
   for (const char* k : {"isosurface_s", "flow_s", "features_s", "flow_core_s", "cgal_s", "sampling_s", "del_s",
-                        "labels_s", "refine_s"})
+                        "labels_s", "export_s", "surface_s", "crossings_s", "refine_s"})
     c[k] /= it;
   const double cgal = c["cgal_s"];
   c["del_ratio"] = c["del_s"] / cgal;
