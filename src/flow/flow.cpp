@@ -174,6 +174,42 @@ std::vector<IndexTwoSaddle> findIndexTwoSaddles(const RestrictedDelaunay& rd,
   return all;
 }
 
+/// fc.flowTo of every finite cell and the counts of fc.stats that go with it, per block of
+/// cells in parallel (each cell's step reads only its own and its neighbours' data).
+void flowDirections(const RestrictedDelaunay& rd, const std::vector<std::uint8_t>& beyond,
+                    const std::vector<double>& r2, const FlowOptions& opt, FlowComplex& fc) {
+  const Tetrahedralization& t = rd.del;
+  constexpr int kBlock = 4096;
+  std::vector<FlowStatistics> perBlock((t.cellCount() + kBlock - 1) / kBlock);
+  tbb::parallel_for(0, int(perBlock.size()), [&](int b) {
+    FlowStatistics& st = perBlock[b];
+    for (int c = b * kBlock; c < std::min(t.cellCount(), (b + 1) * kBlock); ++c) {
+      if (t.isInfinite(c)) continue;
+      const int bits = std::popcount(unsigned(beyond[c]));
+      if (bits == 2) ++st.twoFacetCells;
+      if (bits == 3) ++st.threeFacetCells;
+      const int f = chooseFlowFacet(t, c, beyond[c]);
+      if (f < 0) continue;
+      int target = t.neighbors[c][f];
+      if (opt.cutAtSurface && rd.inside[target] != rd.inside[c]) {
+        (rd.inside[c] ? st.cutInsideToOutside : st.cutOutsideToInside)++;
+        target = cutTarget(t, rd.inside, c, r2);
+        if (target < 0) ++st.cutMaxima;
+      }
+      if (target >= 0 && !(r2[target] > r2[c])) ++st.equalRadiusSteps;
+      fc.flowTo[c] = target;
+    }
+  });
+  for (const FlowStatistics& st : perBlock) {
+    fc.stats.twoFacetCells += st.twoFacetCells;
+    fc.stats.threeFacetCells += st.threeFacetCells;
+    fc.stats.cutInsideToOutside += st.cutInsideToOutside;
+    fc.stats.cutOutsideToInside += st.cutOutsideToInside;
+    fc.stats.cutMaxima += st.cutMaxima;
+    fc.stats.equalRadiusSteps += st.equalRadiusSteps;
+  }
+}
+
 }  // namespace
 
 const char* locationName(Location l) {
@@ -196,22 +232,7 @@ FlowComplex computeFlow(const RestrictedDelaunay& rd, const FlowOptions& opt) {
   tbb::parallel_for(0, n, [&](int c) { r2[c] = squaredCircumradius(t, c); });
 
   fc.flowTo.assign(n, -1);
-  for (int c = 0; c < n; ++c) {
-    if (t.isInfinite(c)) continue;
-    const int bits = std::popcount(unsigned(beyond[c]));
-    if (bits == 2) ++fc.stats.twoFacetCells;
-    if (bits == 3) ++fc.stats.threeFacetCells;
-    const int f = chooseFlowFacet(t, c, beyond[c]);
-    if (f < 0) continue;
-    int target = t.neighbors[c][f];
-    if (opt.cutAtSurface && rd.inside[target] != rd.inside[c]) {
-      (rd.inside[c] ? fc.stats.cutInsideToOutside : fc.stats.cutOutsideToInside)++;
-      target = cutTarget(t, rd.inside, c, r2);
-      if (target < 0) ++fc.stats.cutMaxima;
-    }
-    if (target >= 0 && !(r2[target] > r2[c])) ++fc.stats.equalRadiusSteps;
-    fc.flowTo[c] = target;
-  }
+  flowDirections(rd, beyond, r2, opt, fc);
 
   const std::vector<int> end = followFlow(t, fc.flowTo, fc.stats.brokenCycles);
   // Maxima: m∞ first, then finite maxima in cell order (deterministic numbering).

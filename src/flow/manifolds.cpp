@@ -180,13 +180,15 @@ std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
         // c's own two other vertices are link vertices too: most edges fail Gabriel on them,
         // which decides without walking the ring.
         const Vec3 pa = t.points[a], pb = t.points[b];
+        // Each edge once, from the lowest cell of its ring; c's two neighbours in the ring
+        // (across the facets opposite its other vertices) rule most cells out without a walk.
         bool blocked = false;
         for (int k = 0; k < 4 && !blocked; ++k) {
           const int w = t.cells[c][k];
-          blocked = w >= 0 && w != a && w != b && detail::insideDiametralBall(pa, pb, t.points[w]);
+          if (w == a || w == b) continue;
+          blocked = t.neighbors[c][k] < c || (w >= 0 && detail::insideDiametralBall(pa, pb, t.points[w]));
         }
         if (blocked) continue;
-        // Each edge once, from the lowest cell of its ring.
         if (!walkRing(c, a, b, [&](int x, int) { return x >= c; })) continue;
         // Gabriel: no link vertex strictly inside the diametral ball of ab.
         bool anyIn = false, anyOut = false;
