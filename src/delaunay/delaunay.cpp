@@ -78,12 +78,18 @@ std::vector<std::uint8_t> relabelCells(const Tetrahedralization& t, const Volume
 
 void extractRestrictedSurface(RestrictedDelaunay& rd) {
   const Tetrahedralization& t = rd.del;
+  // Per block of cells in parallel, concatenated in cell order.
+  constexpr int kBlock = 8192;
+  std::vector<std::vector<RestrictedFacet>> perBlock((t.cellCount() + kBlock - 1) / kBlock);
+  tbb::parallel_for(0, int(perBlock.size()), [&](int b) {
+    for (int c = b * kBlock; c < std::min(t.cellCount(), (b + 1) * kBlock); ++c) {
+      if (!rd.inside[c]) continue;
+      for (int i = 0; i < 4; ++i)
+        if (!rd.inside[t.neighbors[c][i]]) perBlock[b].push_back({c, i});
+    }
+  });
   rd.facets.clear();
-  for (int c = 0; c < t.cellCount(); ++c) {
-    if (!rd.inside[c]) continue;
-    for (int i = 0; i < 4; ++i)
-      if (!rd.inside[t.neighbors[c][i]]) rd.facets.push_back({c, i});
-  }
+  for (const auto& f : perBlock) rd.facets.insert(rd.facets.end(), f.begin(), f.end());
   rd.surface = Mesh{};
   rd.surfaceSample.clear();
   std::vector<int> compact(t.points.size(), -1);

@@ -1,5 +1,6 @@
 // Stable-manifold patches of index-2 saddles, blue edges, index-1 saddles (DESIGN.md §6).
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 
@@ -50,7 +51,8 @@ InterfaceAdjacency interfaceAdjacency(const Tetrahedralization& t, const std::ve
       uses.push_back({lo, hi, a, b, k});
     }
   }
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
+  // (key, tri) is unique per use, so the parallel sort gives the one order.
+  tbb::parallel_sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
     return x.key() < y.key() || (x.key() == y.key() && x.tri < y.tri);
   });
   // Two passes over the groups of equal edges: count, then fill in the same order.
