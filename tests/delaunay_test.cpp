@@ -7,8 +7,10 @@
 #include <cstdio>
 #include <stdexcept>
 #include <functional>
+#include <random>
 
 #include "delaunay/delaunay.hpp"
+#include "delaunay/detail_cgal.hpp"
 #include "delaunay/detail_sampling.hpp"
 #include "density/density.hpp"
 #include "flow/flow.hpp"
@@ -87,6 +89,36 @@ TEST(RestrictedDelaunay, ClosedManifoldWithTheIsosurfaceTopology) {
 
 // The Hausdorff distance itself: a square against the same square lifted by d is d apart both
 // ways; against a larger square the far corner sets one side only.
+// The refinement loop exports each round's triangulation from the last one: rows of surviving
+// cells are translated, the rest read from CGAL. That must give the full export exactly.
+TEST(RestrictedDelaunay, IncrementalExportMatchesFullExport) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 10.0);
+  std::vector<Vec3> points(3000);
+  for (Vec3& p : points) p = {u(rng), u(rng), u(rng)};
+  // Refinement can propose a point already present: CGAL then gives the existing vertex the
+  // new index, which changes the rows of surviving cells.
+  for (int k = 2000; k < 3000; k += 50) points[k] = points[k - 1500];
+  std::vector<Vec3> used(points.begin(), points.begin() + 2000);
+  detail::Delaunay dt;
+  detail::insertPoints(dt, used, 0);
+  std::vector<int> previous;
+  Tetrahedralization last = detail::exportTriangulation(dt, used, &previous);
+  for (int batch = 0; batch < 5; ++batch) {
+    const int first = int(used.size());
+    used.insert(used.end(), points.begin() + first, points.begin() + first + 200);
+    detail::insertPoints(dt, used, first);
+    Tetrahedralization next = detail::exportTriangulation(dt, used, &previous, &last);
+    const int kept = int(std::count_if(previous.begin(), previous.end(), [](int p) { return p >= 0; }));
+    EXPECT_GT(kept, 0);
+    EXPECT_LT(kept, int(previous.size()));
+    const Tetrahedralization full = detail::exportTriangulation(dt, used);  // same numbering
+    EXPECT_EQ(next.cells, full.cells) << "batch " << batch;
+    EXPECT_EQ(next.neighbors, full.neighbors) << "batch " << batch;
+    last = std::move(next);
+  }
+}
+
 TEST(HausdorffDistance, KnownAnswers) {
   const Mesh square{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 3}}};
   Mesh lifted = square;

@@ -20,31 +20,53 @@ void insertPoints(Delaunay& dt, const std::vector<Vec3>& points, int firstIndex)
 }
 
 Tetrahedralization exportTriangulation(Delaunay& dt, const std::vector<Vec3>& points,
-                                       std::vector<int>* previous) {
+                                       std::vector<int>* previous, const Tetrahedralization* last) {
   Tetrahedralization t;
   t.points = points;
-  if (previous) previous->clear(), previous->reserve(dt.tds().number_of_cells());
   // Number the cells in CGAL's order first; then each cell's row only reads those numbers.
+  std::vector<int> before;  // each cell's index in `last`
   std::vector<Delaunay::Cell_handle> cells;
   cells.reserve(dt.tds().number_of_cells());
+  before.reserve(dt.tds().number_of_cells());
   for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
-    if (previous) previous->push_back(c->info().index);
+    before.push_back(c->info().index);
     c->info().index = int(cells.size());
     cells.push_back(c);
   }
   const int n = int(cells.size());
+  std::vector<int> now;  // index in `last` -> index now (−1: gone)
+  // Inserting a point that is already a vertex gives that vertex the new index: an index of
+  // `last` that no vertex carries any more must be read again.
+  std::vector<std::uint8_t> carried;
+  if (last) {
+    now.assign(last->cells.size(), -1);
+    for (int id = 0; id < n; ++id)
+      if (before[id] >= 0) now[before[id]] = id;
+    carried.assign(points.size(), 0);
+    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) carried[v->info()] = 1;
+  }
   t.cells.resize(n);
   t.neighbors.resize(n);
   tbb::parallel_for(tbb::blocked_range<int>(0, n, 4096), [&](const tbb::blocked_range<int>& r) {
     for (int id = r.begin(); id != r.end(); ++id) {
       const Delaunay::Cell_handle c = cells[id];
+      const int p = last ? before[id] : -1;
       for (int i = 0; i < 4; ++i) {
+        const int kept = p >= 0 ? now[last->neighbors[p][i]] : -1;
+        t.neighbors[id][i] = kept >= 0 ? kept : c->neighbor(i)->info().index;
+      }
+      for (int i = 0; i < 4; ++i) {
+        const int kept = p >= 0 ? last->cells[p][i] : -1;
+        if (p >= 0 && (kept == Tetrahedralization::kInfinite || carried[kept])) {
+          t.cells[id][i] = kept;
+          continue;
+        }
         const auto v = c->vertex(i);
         t.cells[id][i] = dt.is_infinite(v) ? Tetrahedralization::kInfinite : v->info();
-        t.neighbors[id][i] = c->neighbor(i)->info().index;
       }
     }
   });
+  if (previous) *previous = std::move(before);
   return t;
 }
 

@@ -27,9 +27,12 @@ using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, Tds>;
 /// Inserts points[firstIndex..] (spatially sorted by CGAL's range insertion); info = index.
 void insertPoints(Delaunay& dt, const std::vector<Vec3>& points, int firstIndex);
 /// The triangulation as arrays; sets every cell's info to its index. With `previous`, also
-/// returns for every cell its index in the last export (−1: created since).
+/// returns for every cell its index in the last export (−1: created since). With `last`, that
+/// export: a surviving cell keeps its vertices, and its neighbours where they survived too, so
+/// those rows are translated from `last` instead of read from CGAL's cells.
 Tetrahedralization exportTriangulation(Delaunay& dt, const std::vector<Vec3>& points,
-                                       std::vector<int>* previous = nullptr);
+                                       std::vector<int>* previous = nullptr,
+                                       const Tetrahedralization* last = nullptr);
 
 inline Point toPoint(const Vec3& v) { return Point(v.x, v.y, v.z); }
 inline Vec3 toVec(const Point& p) { return Vec3{p.x(), p.y(), p.z()}; }

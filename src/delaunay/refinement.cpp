@@ -69,7 +69,7 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
   double sizeBound = opt.sizeBound * voxel;
   std::vector<int> previous;  // each cell's index in the last round (−1: new)
   for (int round = 0;; ++round) {
-    rd.del = timed(time.exportCells, [&] { return detail::exportTriangulation(dt, points, &previous); });
+    rd.del = timed(time.exportCells, [&] { return detail::exportTriangulation(dt, points, &previous, round ? &rd.del : nullptr); });
     // A cell that survived the insertion has the same vertices, so the same circumcenter and
     // label: only the cells of the conflict zones are evaluated again.
     rd.inside = timed(time.labels, [&] { return relabelCells(rd.del, padded, iso, previous, rd.inside); });
