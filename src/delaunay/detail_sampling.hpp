@@ -27,9 +27,17 @@ struct ManifoldCheck {
 };
 ManifoldCheck checkManifold(const RestrictedDelaunay& rd);
 
+/// Every cell's circumcenter (unset for infinite cells) and whether it is infinite, carried
+/// over from the last round for the cells that survived (same vertices, same coordinates).
+struct CellCenters {
+  std::vector<Vec3> center;
+  std::vector<std::uint8_t> infinite;
+};
+CellCenters carryCenters(const Tetrahedralization& t, const std::vector<int>& previous, const CellCenters& last);
+
 /// Voronoi-edge/Σ crossings of the restricted facets that violate a criterion: surface
 /// Delaunay ball radius above sizeBound (a) or a vertex where Σ_P is not a disk (b).
-std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, const Volume& padded, double iso,
-                                   const ManifoldCheck& check, double sizeBound, double voxel);
+std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, const CellCenters& cc, const Volume& padded,
+                                   double iso, const ManifoldCheck& check, double sizeBound, double voxel);
 
 }  // namespace isocurate::detail

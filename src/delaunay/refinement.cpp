@@ -68,6 +68,7 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
   timed(time.triangulation, [&] { detail::insertPoints(dt, points, 0); });
   double sizeBound = opt.sizeBound * voxel;
   std::vector<int> previous;  // each cell's index in the last round (−1: new)
+  detail::CellCenters centers;
   for (int round = 0;; ++round) {
     rd.del = timed(time.exportCells, [&] { return detail::exportTriangulation(dt, points, &previous, round ? &rd.del : nullptr); });
     // A cell that survived the insertion has the same vertices, so the same circumcenter and
@@ -95,12 +96,14 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
     // A manifold of the wrong topology means the samples are too sparse somewhere the checks
     // cannot point at: tighten the size bound (DESIGN.md §4, decimated samples).
     if (rep.closedManifold) sizeBound *= 0.5;
+    // Every round that gets here refines, so `centers` always belong to the last round.
+    centers = timed(time.refinement, [&] { return detail::carryCenters(rd.del, previous, centers); });
     std::vector<Vec3> added =
-        timed(time.refinement, [&] { return detail::refinementPoints(rd, padded, iso, check, sizeBound, voxel); });
+        timed(time.refinement, [&] { return detail::refinementPoints(rd, centers, padded, iso, check, sizeBound, voxel); });
     while (added.empty() && rep.closedManifold && sizeBound > 0.05 * voxel) {
       sizeBound *= 0.5;
       added =
-          timed(time.refinement, [&] { return detail::refinementPoints(rd, padded, iso, check, sizeBound, voxel); });
+          timed(time.refinement, [&] { return detail::refinementPoints(rd, centers, padded, iso, check, sizeBound, voxel); });
     }
     if (added.empty()) {
       if (!rep.closedManifold) recordTopology();

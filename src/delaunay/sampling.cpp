@@ -286,8 +286,22 @@ ManifoldCheck checkManifold(const RestrictedDelaunay& rd) {
   return check;
 }
 
-std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, const Volume& padded, double iso,
-                                   const ManifoldCheck& check, double sizeBound, double voxel) {
+CellCenters carryCenters(const Tetrahedralization& t, const std::vector<int>& previous, const CellCenters& last) {
+  CellCenters cc;
+  cc.center.resize(t.cells.size());
+  cc.infinite.resize(t.cells.size());
+  tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 4096), [&](const tbb::blocked_range<int>& r) {
+    for (int c = r.begin(); c != r.end(); ++c) {
+      const int p = previous.empty() ? -1 : previous[c];
+      cc.infinite[c] = p >= 0 ? last.infinite[p] : t.isInfinite(c);
+      if (!cc.infinite[c]) cc.center[c] = p >= 0 ? last.center[p] : circumcenter(t, c);
+    }
+  });
+  return cc;
+}
+
+std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, const CellCenters& cc, const Volume& padded,
+                                   double iso, const ManifoldCheck& check, double sizeBound, double voxel) {
   const Tetrahedralization& t = rd.del;
   const Interpolant f(padded);
   // Refine around the trouble, not only at it: one ring of Σ_P around every bad vertex.
@@ -309,12 +323,13 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, const Volume& p
                  p2 = t.points[cv[kOutwardFacet[rf.facet][2]]];
       const bool nonManifold = nearBad[cv[kOutwardFacet[rf.facet][0]]] || nearBad[cv[kOutwardFacet[rf.facet][1]]] ||
                                nearBad[cv[kOutwardFacet[rf.facet][2]]];
-      const Vec3 a = circumcenter(t, rf.cell);
+      const Vec3 a = cc.center[rf.cell];
       const int n = t.neighbors[rf.cell][rf.facet];
-      const Vec3 b = t.isInfinite(n) ? a + normalized(cross(p1 - p0, p2 - p0)) * rayLength : circumcenter(t, n);
+      const bool infinite = cc.infinite[n];
+      const Vec3 b = infinite ? a + normalized(cross(p1 - p0, p2 - p0)) * rayLength : cc.center[n];
       // Balls centred on the Voronoi edge grow towards its ends, so when both end balls are
       // within the bound the surface Delaunay ball is too: skip the crossing search.
-      if (!nonManifold && !t.isInfinite(n) && std::max(distance(a, p0), distance(b, p0)) <= sizeBound) continue;
+      if (!nonManifold && !infinite && std::max(distance(a, p0), distance(b, p0)) <= sizeBound) continue;
       const auto [ca, cb] = clipToGrid(f, padded, a, b);
       // The surface Delaunay ball: centred where the dual Voronoi edge crosses Σ, the crossing
       // nearest the triangle (the edge's point closest to the triangle's circumcenter).
