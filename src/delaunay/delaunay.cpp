@@ -20,7 +20,8 @@ void insertPoints(Delaunay& dt, const std::vector<Vec3>& points, int firstIndex)
 }
 
 Tetrahedralization exportTriangulation(Delaunay& dt, const std::vector<Vec3>& points,
-                                       std::vector<int>* previous, const Tetrahedralization* last) {
+                                       std::vector<int>* previous, const Tetrahedralization* last,
+                                       std::vector<std::uint8_t>* kept) {
   Tetrahedralization t;
   t.points = points;
   // Number the cells in CGAL's order first; then each cell's row only reads those numbers.
@@ -47,14 +48,18 @@ Tetrahedralization exportTriangulation(Delaunay& dt, const std::vector<Vec3>& po
   }
   t.cells.resize(n);
   t.neighbors.resize(n);
+  if (kept) kept->assign(n, 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, n, 4096), [&](const tbb::blocked_range<int>& r) {
     for (int id = r.begin(); id != r.end(); ++id) {
       const Delaunay::Cell_handle c = cells[id];
       const int p = last ? before[id] : -1;
+      std::uint8_t same = 0;
       for (int i = 0; i < 4; ++i) {
-        const int kept = p >= 0 ? now[last->neighbors[p][i]] : -1;
-        t.neighbors[id][i] = kept >= 0 ? kept : c->neighbor(i)->info().index;
+        const int k = p >= 0 ? now[last->neighbors[p][i]] : -1;
+        if (k >= 0) same |= std::uint8_t(1u << i);
+        t.neighbors[id][i] = k >= 0 ? k : c->neighbor(i)->info().index;
       }
+      if (kept) (*kept)[id] = same;
       for (int i = 0; i < 4; ++i) {
         const int kept = p >= 0 ? last->cells[p][i] : -1;
         if (p >= 0 && (kept == Tetrahedralization::kInfinite || carried[kept])) {

@@ -29,10 +29,12 @@ void insertPoints(Delaunay& dt, const std::vector<Vec3>& points, int firstIndex)
 /// The triangulation as arrays; sets every cell's info to its index. With `previous`, also
 /// returns for every cell its index in the last export (−1: created since). With `last`, that
 /// export: a surviving cell keeps its vertices, and its neighbours where they survived too, so
-/// those rows are translated from `last` instead of read from CGAL's cells.
+/// those rows are translated from `last` instead of read from CGAL's cells; `kept` then gets
+/// per cell bit i set when neighbour i is a cell of `last` that was its neighbour i there.
 Tetrahedralization exportTriangulation(Delaunay& dt, const std::vector<Vec3>& points,
                                        std::vector<int>* previous = nullptr,
-                                       const Tetrahedralization* last = nullptr);
+                                       const Tetrahedralization* last = nullptr,
+                                       std::vector<std::uint8_t>* kept = nullptr);
 
 inline Point toPoint(const Vec3& v) { return Point(v.x, v.y, v.z); }
 inline Vec3 toVec(const Point& p) { return Vec3{p.x(), p.y(), p.z()}; }

@@ -68,9 +68,12 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
   timed(time.triangulation, [&] { detail::insertPoints(dt, points, 0); });
   double sizeBound = opt.sizeBound * voxel;
   std::vector<int> previous;  // each cell's index in the last round (−1: new)
+  std::vector<std::uint8_t> kept;  // per cell, bit i: neighbour i is the one of the last round
   detail::CellCenters centers;
   for (int round = 0;; ++round) {
-    rd.del = timed(time.exportCells, [&] { return detail::exportTriangulation(dt, points, &previous, round ? &rd.del : nullptr); });
+    rd.del = timed(time.exportCells, [&] {
+      return detail::exportTriangulation(dt, points, &previous, round ? &rd.del : nullptr, &kept);
+    });
     // A cell that survived the insertion has the same vertices, so the same circumcenter and
     // label: only the cells of the conflict zones are evaluated again.
     rd.inside = timed(time.labels, [&] { return relabelCells(rd.del, padded, iso, previous, rd.inside); });
@@ -97,7 +100,7 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
     // cannot point at: tighten the size bound (DESIGN.md §4, decimated samples).
     if (rep.closedManifold) sizeBound *= 0.5;
     // Every round that gets here refines, so `centers` always belong to the last round.
-    centers = timed(time.refinement, [&] { return detail::carryCenters(rd.del, previous, centers); });
+    centers = timed(time.refinement, [&] { return detail::carryCenters(rd.del, previous, kept, centers); });
     std::vector<Vec3> added =
         timed(time.refinement, [&] { return detail::refinementPoints(rd, centers, padded, iso, check, sizeBound, voxel); });
     while (added.empty() && rep.closedManifold && sizeBound > 0.05 * voxel) {

@@ -286,22 +286,28 @@ ManifoldCheck checkManifold(const RestrictedDelaunay& rd) {
   return check;
 }
 
-CellCenters carryCenters(const Tetrahedralization& t, const std::vector<int>& previous, const CellCenters& last) {
+CellCenters carryCenters(const Tetrahedralization& t, const std::vector<int>& previous,
+                         const std::vector<std::uint8_t>& kept, const CellCenters& last) {
   CellCenters cc;
   cc.center.resize(t.cells.size());
   cc.infinite.resize(t.cells.size());
+  cc.small.assign(t.cells.size(), 0);
+  cc.smallBound = last.smallBound;
   tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 4096), [&](const tbb::blocked_range<int>& r) {
     for (int c = r.begin(); c != r.end(); ++c) {
       const int p = previous.empty() ? -1 : previous[c];
       cc.infinite[c] = p >= 0 ? last.infinite[p] : t.isInfinite(c);
       if (!cc.infinite[c]) cc.center[c] = p >= 0 ? last.center[p] : circumcenter(t, c);
+      if (p >= 0) cc.small[c] = last.small[p] & kept[c];
     }
   });
   return cc;
 }
 
-std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, const CellCenters& cc, const Volume& padded,
+std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc, const Volume& padded,
                                    double iso, const ManifoldCheck& check, double sizeBound, double voxel) {
+  if (cc.smallBound != sizeBound) std::fill(cc.small.begin(), cc.small.end(), 0);
+  cc.smallBound = sizeBound;
   const Tetrahedralization& t = rd.del;
   const Interpolant f(padded);
   // Refine around the trouble, not only at it: one ring of Σ_P around every bad vertex.
@@ -315,6 +321,7 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, const CellCente
   const Vec3 boxDiagonal = padded.axes * Vec3{double(padded.dims[0]), double(padded.dims[1]), double(padded.dims[2])};
   const double rayLength = 2.0 * norm(boxDiagonal);
   std::vector<std::optional<Vec3>> candidate(rd.facets.size());
+  std::vector<std::uint8_t> small(rd.facets.size(), 0);  // passed the size test in this call
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rd.facets.size(), 256), [&](const auto& r) {
     for (std::size_t k = r.begin(); k != r.end(); ++k) {
       const RestrictedFacet& rf = rd.facets[k];
@@ -323,13 +330,19 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, const CellCente
                  p2 = t.points[cv[kOutwardFacet[rf.facet][2]]];
       const bool nonManifold = nearBad[cv[kOutwardFacet[rf.facet][0]]] || nearBad[cv[kOutwardFacet[rf.facet][1]]] ||
                                nearBad[cv[kOutwardFacet[rf.facet][2]]];
+      // Passed the size test before, with the same Voronoi edge and bound: it would again.
+      if (!nonManifold && (cc.small[rf.cell] >> rf.facet & 1)) {
+        small[k] = 1;
+        continue;
+      }
       const Vec3 a = cc.center[rf.cell];
       const int n = t.neighbors[rf.cell][rf.facet];
       const bool infinite = cc.infinite[n];
       const Vec3 b = infinite ? a + normalized(cross(p1 - p0, p2 - p0)) * rayLength : cc.center[n];
       // Balls centred on the Voronoi edge grow towards its ends, so when both end balls are
       // within the bound the surface Delaunay ball is too: skip the crossing search.
-      if (!nonManifold && !infinite && std::max(distance(a, p0), distance(b, p0)) <= sizeBound) continue;
+      small[k] = !infinite && std::max(distance(a, p0), distance(b, p0)) <= sizeBound;
+      if (!nonManifold && small[k]) continue;
       const auto [ca, cb] = clipToGrid(f, padded, a, b);
       // The surface Delaunay ball: centred where the dual Voronoi edge crosses Σ, the crossing
       // nearest the triangle (the edge's point closest to the triangle's circumcenter).
@@ -342,6 +355,8 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, const CellCente
       if (tooBig || nonManifold) candidate[k] = x;
     }
   });
+  for (std::size_t k = 0; k < rd.facets.size(); ++k)
+    if (small[k]) cc.small[rd.facets[k].cell] |= std::uint8_t(1u << rd.facets[k].facet);
   // Several facets around one bad vertex propose nearly the same point: keep one per 0.1 voxel.
   PoissonFilter spread(0.1 * voxel);
   std::vector<Vec3> out;
