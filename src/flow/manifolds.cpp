@@ -1,6 +1,5 @@
 // Stable-manifold patches of index-2 saddles, blue edges, index-1 saddles (DESIGN.md §6).
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 
@@ -51,8 +50,7 @@ InterfaceAdjacency interfaceAdjacency(const Tetrahedralization& t, const std::ve
       uses.push_back({lo, hi, a, b, k});
     }
   }
-  // (key, tri) is unique per use, so the parallel sort gives the one order.
-  tbb::parallel_sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
+  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
     return x.key() < y.key() || (x.key() == y.key() && x.tri < y.tri);
   });
   // Two passes over the groups of equal edges: count, then fill in the same order.
@@ -179,20 +177,10 @@ std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
       for (const auto& e : kEdges) {
         const int a = t.cells[c][e[0]], b = t.cells[c][e[1]];
         if (a < 0 || b < 0) continue;
-        // c's own two other vertices are link vertices too: most edges fail Gabriel on them,
-        // which decides without walking the ring.
-        const Vec3 pa = t.points[a], pb = t.points[b];
-        // Each edge once, from the lowest cell of its ring; c's two neighbours in the ring
-        // (across the facets opposite its other vertices) rule most cells out without a walk.
-        bool blocked = false;
-        for (int k = 0; k < 4 && !blocked; ++k) {
-          const int w = t.cells[c][k];
-          if (w == a || w == b) continue;
-          blocked = t.neighbors[c][k] < c || (w >= 0 && detail::insideDiametralBall(pa, pb, t.points[w]));
-        }
-        if (blocked) continue;
+        // Each edge once, from the lowest cell of its ring.
         if (!walkRing(c, a, b, [&](int x, int) { return x >= c; })) continue;
         // Gabriel: no link vertex strictly inside the diametral ball of ab.
+        const Vec3 pa = t.points[a], pb = t.points[b];
         bool anyIn = false, anyOut = false;
         const bool gabriel = walkRing(c, a, b, [&](int x, int v) {
           (rd.inside[x] ? anyIn : anyOut) = true;
