@@ -36,9 +36,17 @@
 //   1GRM 1 Å   flow 1.7 -> 1.2, after 2.7 -> 2.9 (noise: cgal_s 0.073 vs 0.043)
 //   1EVE 1 Å   flow 3.3 -> 1.9 (1.21 s -> 0.64 s; core 0.36 -> 0.19), after 7.9 -> 6.6
 //   GroEL 256  flow 2.6, refine 7.0, features 2.3, after 11.8 (cgal_s 18.6 under load)
-// The target (everything after the triangulation <= 1x) is not met: refinement rounds re-export
-// and re-label the whole triangulation, and the stable-manifold patches and index-1 saddles
-// cost 2-3x the rest of computeFlow. fs = --decimate 3 --feature-sensitivity 0.3, whose
+// Incremental refinement rounds, local manifold check, bucketed cell-set homology (branch
+// flowperf; main's build in the same session, alternating, min of 4 runs, load 1.1-1.6; GroEL
+// one run each, main at load 2.3-3.7, flowperf at 1.1):
+//   input      refine (export/surface/crossings)   flow         features     after
+//   1GRM 1 Å   0.33 -> 0.17                        0.96 -> 0.97 1.05 -> 0.38 2.35 -> 1.52
+//   1EVE 1 Å   2.06 -> 0.90 (0.074/0.077/0.145 s)  1.17 -> 1.12 0.96 -> 0.40 4.18 -> 2.42
+//   GroEL 256  5.8 -> 2.9 (10.8/10.0/14.0 s)       1.6 -> 1.6   2.0 -> 1.3   9.4 -> 5.9
+// The target (everything after the triangulation <= 1x) is not met: each round still walks
+// every cell (export numbering, Σ_P extraction) and every restricted facet (crossings), and the
+// stable-manifold patches and index-1 saddles (memory-bound ring walks) cost 2-3x the rest of
+// computeFlow. fs = --decimate 3 --feature-sensitivity 0.3, whose
 // feature-size estimate costs 0.16 s (1GRM) / 2.2 s (1EVE) in sampling_s.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
