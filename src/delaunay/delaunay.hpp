@@ -84,6 +84,9 @@ struct SamplingTimes {
 
 /// What refinement did and whether Σ_P is what it must be.
 struct SamplingReport {
+  // The settings used (SamplingOptions), so that a report says how to reproduce it.
+  double decimation = 0, featureSensitivity = 0, keepBelow = 0, sizeBound = 0;
+  int maxRounds = 0;
   int initialSamples = 0;       // after decimation
   int isosurfaceVertices = 0;   // marching-tetrahedra vertices offered
   int insertedPoints = 0;       // by refinement, all rounds

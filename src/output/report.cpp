@@ -23,7 +23,12 @@ json surfaceJson(const MeshTopology& t) {
 
 json samplingJson(const SurfaceAnalysis& a) {
   const SamplingReport& r = a.restricted.report;
-  return {{"isosurface_vertices", r.isosurfaceVertices},
+  return {{"decimate", r.decimation},
+          {"feature_sensitivity", r.featureSensitivity},
+          {"keep_below", r.keepBelow},
+          {"size_bound_voxels", r.sizeBound},
+          {"max_rounds", r.maxRounds},
+          {"isosurface_vertices", r.isosurfaceVertices},
           {"initial_samples", r.initialSamples},
           {"inserted_points", r.insertedPoints},
           {"samples", a.restricted.del.points.size()},
