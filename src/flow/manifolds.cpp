@@ -144,100 +144,60 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
   addBlueEdges(fc, int(t.points.size()));
 }
 
-namespace {
-
-struct FoundSaddle {
-  std::int64_t key = 0;  // owner cell * 8 + edge slot: the order of a per-cell enumeration
-  IndexOneSaddle saddle;
-};
-
-// Walks the ring of cells around edge (a, b) from cell c (which holds both): the edge is Gabriel
-// when no link vertex lies strictly inside its diametral ball (exact predicate). Returns false
-// at the first link vertex inside; else fills `found` with the edge's lowest ring cell and slot.
-bool gabrielEdge(const Tetrahedralization& t, const std::vector<std::uint8_t>& inside, int c, int a, int b,
-                 FoundSaddle& found) {
-  constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-  const Vec3 pa = t.points[a], pb = t.points[b];
-  int cross = -1;  // leave c across the facet opposite one of its two non-edge vertices
-  for (int k = 0; k < 4 && cross < 0; ++k)
-    if (t.cells[c][k] != a && t.cells[c][k] != b) cross = t.cells[c][k];
-  bool anyIn = false, anyOut = false;
-  int owner = c;
-  for (int cur = c, guard = 0; guard < 10000; ++guard) {
-    int local = -1, keep = -1;
-    for (int k = 0; k < 4; ++k) {
-      const int v = t.cells[cur][k];
-      if (v == a || v == b) continue;
-      if (v == cross) local = k; else keep = v;
-    }
-    (inside[cur] ? anyIn : anyOut) = true;
-    if (keep >= 0 && detail::insideDiametralBall(pa, pb, t.points[keep])) return false;
-    owner = std::min(owner, cur);
-    cross = keep;  // in the next cell, move away from the vertex shared with cur
-    cur = t.neighbors[cur][local];
-    if (cur == c) break;
-  }
-  int slot = 0;
-  for (int e = 0; e < 6; ++e) {
-    const int u = t.cells[owner][kEdges[e][0]], w = t.cells[owner][kEdges[e][1]];
-    if ((u == a && w == b) || (u == b && w == a)) slot = e;
-  }
-  found.key = std::int64_t(owner) * 8 + slot;
-  found.saddle.vertices = {std::min(a, b), std::max(a, b)};
-  found.saddle.h = 0.5 * distance(pa, pb);
-  found.saddle.location = anyIn && anyOut ? Location::Straddling : (anyIn ? Location::Interior : Location::Exterior);
-  return true;
-}
-
-}  // namespace
-
-// Index-1 saddles are the Gabriel edges of Del(P) (DESIGN.md §5). Each edge is found once, from
-// the star of its lower endpoint (every cell is visited once per finite vertex), and tested by
-// one walk around its ring; the walk also yields the edge's lowest ring cell and its slot there,
-// so the saddles come out in the order of a per-cell enumeration (owner cell, edge slot). Owning
-// an edge by first walking its ring from every cell (until a lower cell) cost 2-3 ring steps per
-// cell edge: this is 15 % faster on 1EVE (0.94 -> 0.80 s), the same saddles in the same order.
-// What remains is the Gabriel walks themselves (a full ring for every Gabriel edge).
 std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
   const Tetrahedralization& t = rd.del;
-  const int nv = int(t.points.size());
-  // One cell per vertex to start its star from (any: the result does not depend on it).
-  std::vector<int> anyCell(nv, -1);
-  for (int c = 0; c < t.cellCount(); ++c)
-    for (int v : t.cells[c])
-      if (v >= 0 && anyCell[v] < 0) anyCell[v] = c;
-  std::vector<std::vector<FoundSaddle>> perBlock((nv + 1023) / 1024);
-  tbb::parallel_for(0, int(perBlock.size()), [&](int blk) {
-    std::vector<int> star, seen;
-    for (int a = blk * 1024; a < std::min(nv, (blk + 1) * 1024); ++a) {
-      if (anyCell[a] < 0) continue;  // a duplicate point without a vertex of its own
-      // The star of a: cells reached across facets that contain a.
-      star.assign(1, anyCell[a]);
-      for (std::size_t q = 0; q < star.size(); ++q) {
-        const int c = star[q];
-        for (int k = 0; k < 4; ++k) {
-          if (t.cells[c][k] == a) continue;
-          const int n = t.neighbors[c][k];
-          if (std::find(star.begin(), star.end(), n) == star.end()) star.push_back(n);
-        }
+  constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  // Walks the ring of cells around edge (a, b) starting in cell c, calling visit(cell, vertex)
+  // with each cell and the link vertex it adds (the one the walk moves towards), so every link
+  // vertex comes once. Stops early when visit returns false; returns whether it went round.
+  auto walkRing = [&](int c, int a, int b, auto&& visit) {
+    int cur = c;
+    // Leave c across the facet opposite one of its two non-edge vertices.
+    int cross = -1;
+    for (int k = 0; k < 4; ++k)
+      if (t.cells[c][k] != a && t.cells[c][k] != b) { cross = t.cells[c][k]; break; }
+    for (int guard = 0; guard < 10000; ++guard) {
+      int local = -1, keep = -1;
+      for (int k = 0; k < 4; ++k) {
+        const int v = t.cells[cur][k];
+        if (v == a || v == b) continue;
+        if (v == cross) local = k; else keep = v;
       }
-      seen.clear();
-      for (int c : star)
-        for (int k = 0; k < 4; ++k) {
-          const int b = t.cells[c][k];
-          if (b <= a || std::find(seen.begin(), seen.end(), b) != seen.end()) continue;
-          seen.push_back(b);
-          FoundSaddle f;
-          if (gabrielEdge(t, rd.inside, c, a, b, f)) perBlock[blk].push_back(f);
-        }
+      if (!visit(cur, keep)) return false;
+      const int next = t.neighbors[cur][local];
+      cross = keep;  // in the next cell, move away from the vertex shared with cur
+      cur = next;
+      if (cur == c) break;
+    }
+    return true;
+  };
+  std::vector<std::vector<IndexOneSaddle>> perBlock((t.cellCount() + 4095) / 4096);
+  tbb::parallel_for(0, int(perBlock.size()), [&](int blk) {
+    for (int c = blk * 4096; c < std::min(t.cellCount(), (blk + 1) * 4096); ++c) {
+      for (const auto& e : kEdges) {
+        const int a = t.cells[c][e[0]], b = t.cells[c][e[1]];
+        if (a < 0 || b < 0) continue;
+        // Each edge once, from the lowest cell of its ring.
+        if (!walkRing(c, a, b, [&](int x, int) { return x >= c; })) continue;
+        // Gabriel: no link vertex strictly inside the diametral ball of ab.
+        const Vec3 pa = t.points[a], pb = t.points[b];
+        bool anyIn = false, anyOut = false;
+        const bool gabriel = walkRing(c, a, b, [&](int x, int v) {
+          (rd.inside[x] ? anyIn : anyOut) = true;
+          return v < 0 || !detail::insideDiametralBall(pa, pb, t.points[v]);
+        });
+        if (!gabriel) continue;
+        IndexOneSaddle s;
+        s.vertices = {std::min(a, b), std::max(a, b)};
+        s.h = 0.5 * distance(t.points[a], t.points[b]);
+        s.location = anyIn && anyOut ? Location::Straddling : (anyIn ? Location::Interior : Location::Exterior);
+        perBlock[blk].push_back(s);
+      }
     }
   });
-  std::vector<FoundSaddle> all;
+  std::vector<IndexOneSaddle> all;
   for (auto& v : perBlock) all.insert(all.end(), v.begin(), v.end());
-  std::sort(all.begin(), all.end(), [](const FoundSaddle& x, const FoundSaddle& y) { return x.key < y.key; });
-  std::vector<IndexOneSaddle> out(all.size());
-  for (std::size_t i = 0; i < all.size(); ++i) out[i] = all[i].saddle;
-  return out;
+  return all;
 }
 
 }  // namespace isocurate
