@@ -165,6 +165,23 @@ TEST(FlowComplex, CriticalPointsMatchExactBruteForce) {
   }
 }
 
+TEST(FlowComplex, DuplicatePointIsOneMinimum) {
+  // CGAL keeps one vertex for a point inserted twice (refinement can produce an exact duplicate
+  // of a sample): the flow complex must be that of the distinct points, minima included.
+  const std::vector<Vec3> distinct = randomPoints(200, 11);
+  std::vector<Vec3> pts = distinct;
+  pts.push_back(pts[17]);
+  pts.push_back(pts[42]);
+  const Volume v = sampleField([](Vec3 p) { return 6.0 - norm(p); }, {-12, -12, -12}, {12, 12, 12}, 1.0);
+  const FlowComplex once = computeFlow(triangulateAndLabel(v, 0.0, distinct));
+  const FlowComplex twice = computeFlow(triangulateAndLabel(v, 0.0, pts));
+  EXPECT_EQ(once.minima, 200);
+  EXPECT_EQ(twice.minima, once.minima);
+  EXPECT_EQ(twice.indexOneSaddles.size(), once.indexOneSaddles.size());
+  EXPECT_EQ(twice.saddles.size(), once.saddles.size());
+  EXPECT_EQ(twice.maxima.size(), once.maxima.size());
+}
+
 TEST(FlowComplex, BasinsPartitionTheCellsAndSaddlesJoinTheirBasins) {
   const RestrictedDelaunay rd = triangulateRandom(300, 11);
   const FlowComplex fc = computeFlow(rd);

@@ -226,7 +226,15 @@ FlowComplex computeFlow(const RestrictedDelaunay& rd, const FlowOptions& opt) {
   const Tetrahedralization& t = rd.del;
   const int n = t.cellCount();
   FlowComplex fc;
-  fc.minima = int(t.points.size());
+  // Minima are the vertices of Del(P): a point inserted twice (refinement can produce an exact
+  // duplicate of a sample) is one vertex, so count the points the cells use, not t.points.
+  {
+    std::vector<std::uint8_t> used(t.points.size(), 0);
+    for (const auto& cell : t.cells)
+      for (int v : cell)
+        if (v >= 0) used[std::size_t(v)] = 1;
+    fc.minima = int(std::count(used.begin(), used.end(), std::uint8_t(1)));
+  }
   const std::vector<std::uint8_t> beyond = beyondFacets(t);
   std::vector<double> r2(n);
   tbb::parallel_for(0, n, [&](int c) { r2[c] = squaredCircumradius(t, c); });
