@@ -172,16 +172,35 @@ TEST_P(RestrictedDelaunayOnShape, WithinOneVoxelOfTheIsosurface) {
 INSTANTIATE_TEST_SUITE_P(AllShapes, RestrictedDelaunayOnShape, ::testing::ValuesIn(shapeNames()),
                          isocurate::testing::ShapeParamName());
 
-// Gramicidin through the pipeline defaults of `isocurate features` (van der Waals density,
-// blobbiness 1, 1 Å, regularized near the isovalue): Σ_P within one voxel of its isosurface.
+namespace {
+
+/// Gramicidin's density as `isocurate features` makes it by default (van der Waals density,
+/// blobbiness 1, regularized near the isovalue) at `spacing`, with the pipeline options to match.
+struct GramicidinCase {
+  DensityOptions density;
+  Volume padded;
+  PipelineOptions pipeline;
+  double iso() const { return defaultIsovalue(density); }
+};
+
+GramicidinCase gramicidin(double spacing) {
+  GramicidinCase g;
+  g.density.blobbiness = 1.0;
+  g.density.spacing = spacing;
+  g.padded = padVolume(synthesizeDensity(readModel(std::string(ISOCURATE_SAMPLE_DIR) + "/1GRM.pdb"), g.density));
+  g.pipeline.features.gridSpacing = spacing;
+  g.pipeline.regularize = PipelineOptions::kAutoRegularize;
+  return g;
+}
+
+}  // namespace
+
+// Gramicidin through the pipeline defaults of `isocurate features` (1 Å): Σ_P within one voxel
+// of its isosurface.
 TEST(RestrictedDelaunay, WithinOneVoxelOfTheIsosurfaceOnGramicidin) {
-  DensityOptions d;
-  d.blobbiness = 1.0;
-  const Volume padded = padVolume(synthesizeDensity(readModel(std::string(ISOCURATE_SAMPLE_DIR) + "/1GRM.pdb"), d));
-  PipelineOptions po;
-  po.features.gridSpacing = d.spacing;
-  po.regularize = PipelineOptions::kAutoRegularize;
-  const SurfaceAnalysis a = analyzeSurface(padded, defaultIsovalue(d), po);
+  const GramicidinCase g = gramicidin(DensityOptions{}.spacing);
+  const DensityOptions& d = g.density;
+  const SurfaceAnalysis a = analyzeSurface(g.padded, g.iso(), g.pipeline);
   ASSERT_TRUE(a.restricted.report.ok()) << a.restricted.report.failure;
   const HausdorffDistance h = hausdorffDistance(a.restricted.surface, a.isosurface, 3);
   std::printf("1GRM: samples %d (MT %d), Hausdorff %.3f / %.3f voxel\n", int(a.restricted.del.points.size()),
@@ -263,18 +282,12 @@ INSTANTIATE_TEST_SUITE_P(AllShapes, FeatureSensitiveOnShape, ::testing::ValuesIn
 // Measured: 35.3% of the vertices, the channel 56.4 Å³ in both. Uniform --decimate 3 fails it
 // (channel 17% smaller), so does --feature-sensitivity 0.05 (85% of the vertices kept).
 TEST(FeatureSensitiveSampling, GramicidinAtHalfAngstromSameFeatures) {
-  DensityOptions d;
-  d.blobbiness = 1.0;
-  d.spacing = 0.5;
-  const Volume padded = padVolume(synthesizeDensity(readModel(std::string(ISOCURATE_SAMPLE_DIR) + "/1GRM.pdb"), d));
-  PipelineOptions po;
-  po.features.gridSpacing = d.spacing;
-  po.regularize = PipelineOptions::kAutoRegularize;
-  const SurfaceAnalysis full = analyzeSurface(padded, defaultIsovalue(d), po);
-  po.sampling.decimation = 3;
-  po.sampling.featureSensitivity = 0.3;
-  po.sampling.keepBelow = 3;
-  const SurfaceAnalysis sparse = analyzeSurface(padded, defaultIsovalue(d), po);
+  GramicidinCase g = gramicidin(0.5);
+  const SurfaceAnalysis full = analyzeSurface(g.padded, g.iso(), g.pipeline);
+  g.pipeline.sampling.decimation = 3;
+  g.pipeline.sampling.featureSensitivity = 0.3;
+  g.pipeline.sampling.keepBelow = 3;
+  const SurfaceAnalysis sparse = analyzeSurface(g.padded, g.iso(), g.pipeline);
   ASSERT_TRUE(full.restricted.report.ok()) << full.restricted.report.failure;
   ASSERT_TRUE(sparse.restricted.report.ok()) << sparse.restricted.report.failure;
   const double kept = double(sparse.restricted.del.points.size()) / full.isosurface.vertices.size();

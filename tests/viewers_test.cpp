@@ -51,6 +51,15 @@ fs::path synthMap(const std::string& shape, const std::string& options, const Te
   return map;
 }
 
+/// Runs `isocurate features ARGS -q -o report.json` in `dir` and returns the report; a failed run
+/// fails the test and returns an empty report.
+json featuresReport(const std::string& args, const TempDir& dir) {
+  const fs::path report = dir / "report.json";
+  const RunResult r = cli("features " + args + " -q -o " + q(report), dir);
+  EXPECT_EQ(r.status, 0) << r.err;
+  return r.status == 0 ? json::parse(readText(report)) : json::object();
+}
+
 /// PyMOL runs the script then `extra` (pml commands separated by ';'). Any error line fails.
 void runPymol(const fs::path& pml, const std::string& extra, const TempDir& dir) {
   const RunResult r = sh(kDebianPath + " pymol -cq " + q(pml) + " -d \"" + extra + "\"", dir);
@@ -99,10 +108,8 @@ int facetCount(const json& report) { return report["surface"]["triangles"]; }
 TEST(PymolScript, RunsAndRendersTheTunnelColorsFromTheFeatureObjects) {
   TempDir dir;
   const fs::path map = synthMap("through-hole-block", "--size 12", dir);
-  const fs::path pml = dir / "scene.pml", report = dir / "report.json";
-  const RunResult r = cli("features " + q(map) + " --iso 0 -q -o " + q(report) + " --pymol " + q(pml), dir);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const std::vector<json> sig = significant(json::parse(readText(report)));
+  const fs::path pml = dir / "scene.pml";
+  const std::vector<json> sig = significant(featuresReport(q(map) + " --iso 0 --pymol " + q(pml), dir));
   ASSERT_EQ(sig.size(), 1u);
   ASSERT_EQ(sig[0]["type"], "tunnel");
   // Every piece the script reads lies beside it, and carries the feature's name.
@@ -137,11 +144,8 @@ TEST(PymolScript, RunsAndRendersTheTunnelColorsFromTheFeatureObjects) {
 
 TEST(PymolScript, ModelInputLoadsTheAtomsAndLabelsTheMouths) {
   TempDir dir;
-  const fs::path pml = dir / "grm.pml", report = dir / "report.json";
-  const RunResult r =
-      cli("features " + q(kSamples / "1GRM.pdb") + " -q -o " + q(report) + " --pymol " + q(pml), dir);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const std::vector<json> sig = significant(json::parse(readText(report)));
+  const fs::path pml = dir / "grm.pml";
+  const std::vector<json> sig = significant(featuresReport(q(kSamples / "1GRM.pdb") + " --pymol " + q(pml), dir));
   ASSERT_FALSE(sig.empty());
   // PyMOL counts what the script made: the atoms of the model and one pseudo-atom per mouth.
   const fs::path counts = dir / "counts.txt";
@@ -275,10 +279,8 @@ std::map<std::string, std::vector<std::array<double, 8>>> readCmm(const fs::path
 TEST(ChimeraxScript, OpensEveryPieceInItsColorAndLabelsEveryMouth) {
   TempDir dir;
   const fs::path map = synthMap("ball-with-blind-holes", "", dir);
-  const fs::path cxc = dir / "scene.cxc", report = dir / "report.json";
-  const RunResult r = cli("features " + q(map) + " --iso 0 -q -o " + q(report) + " --chimerax " + q(cxc), dir);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const json rep = json::parse(readText(report));
+  const fs::path cxc = dir / "scene.cxc";
+  const json rep = featuresReport(q(map) + " --iso 0 --chimerax " + q(cxc), dir);
   const std::vector<json> sig = significant(rep);
   ASSERT_EQ(sig.size(), 3u);  // the three blind holes (features_test checks they are right)
   std::size_t mouths = 0;
@@ -323,11 +325,8 @@ json vtpSummary(const fs::path& vtp, const TempDir& dir) {
 TEST(Vtp, VtkReadsBackTheSurfaceAndTheFeatureOfEveryCell) {
   TempDir dir;
   const fs::path map = synthMap("y-channel-block", "--size 12 --noise 0.4", dir);
-  const fs::path vtp = dir / "s.vtp", ply = dir / "s.ply", report = dir / "report.json";
-  const RunResult r =
-      cli("features " + q(map) + " --iso 0 -q -o " + q(report) + " --ply " + q(ply) + " --vtp " + q(vtp), dir);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const json rep = json::parse(readText(report));
+  const fs::path vtp = dir / "s.vtp", ply = dir / "s.ply";
+  const json rep = featuresReport(q(map) + " --iso 0 --ply " + q(ply) + " --vtp " + q(vtp), dir);
   MeshAttributes attr;
   const Mesh mesh = readPly(ply, &attr);  // featureMesh: the same cells in the same order
   const json v = vtpSummary(vtp, dir);
@@ -396,11 +395,8 @@ TEST(Vtp, VtkReadsBackTheSurfaceAndTheFeatureOfEveryCell) {
 TEST(Markers, PdbAndCmmMatchTheReport) {
   TempDir dir;
   const fs::path map = synthMap("blind-hole-block", "--size 12", dir);
-  const fs::path pdb = dir / "m.pdb", cmm = dir / "m.cmm", report = dir / "report.json";
-  const RunResult r =
-      cli("features " + q(map) + " --iso 0 -q -o " + q(report) + " --markers " + q(pdb) + " --cmm " + q(cmm), dir);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const json rep = json::parse(readText(report));
+  const fs::path pdb = dir / "m.pdb", cmm = dir / "m.cmm";
+  const json rep = featuresReport(q(map) + " --iso 0 --markers " + q(pdb) + " --cmm " + q(cmm), dir);
   std::vector<json> mouths;
   for (const json& f : significant(rep))
     for (const json& m : f["mouths"]) mouths.push_back(m);

@@ -48,7 +48,8 @@ struct RestrictedFacet {
   int facet = -1;
 };
 
-struct SamplingOptions {
+/// The sampling's parameters: what a report records to reproduce a run.
+struct SamplingSettings {
   /// Decimation of the (welded) marching-tetrahedra vertices before triangulation, in voxels:
   /// a vertex is dropped when a kept vertex lies within its sample radius. 0 keeps every vertex.
   /// Without `featureSensitivity` the radius is `decimation` everywhere (uniform Poisson disk).
@@ -68,6 +69,9 @@ struct SamplingOptions {
   double sizeBound = 2.0;
   /// Refinement passes before giving up (the result then reports failure).
   int maxRounds = 10;
+};
+
+struct SamplingOptions : SamplingSettings {
   ProgressFn progress;
 };
 
@@ -84,9 +88,7 @@ struct SamplingTimes {
 
 /// What refinement did and whether Σ_P is what it must be.
 struct SamplingReport {
-  // The settings used (SamplingOptions), so that a report says how to reproduce it.
-  double decimation = 0, featureSensitivity = 0, keepBelow = 0, sizeBound = 0;
-  int maxRounds = 0;
+  SamplingSettings settings;  // the ones used, so that a report says how to reproduce it
   int initialSamples = 0;       // after decimation
   int isosurfaceVertices = 0;   // marching-tetrahedra vertices offered
   int insertedPoints = 0;       // by refinement, all rounds

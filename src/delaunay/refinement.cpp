@@ -54,11 +54,7 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
   RestrictedDelaunay rd;
   rd.isovalue = iso;
   SamplingReport& rep = rd.report;
-  rep.decimation = opt.decimation;
-  rep.featureSensitivity = opt.featureSensitivity;
-  rep.keepBelow = opt.keepBelow;
-  rep.sizeBound = opt.sizeBound;
-  rep.maxRounds = opt.maxRounds;
+  rep.settings = static_cast<const SamplingSettings&>(opt);
   SamplingTimes& time = rep.times;
   std::vector<Vec3> points =
       timed(time.initialSamples, [&] { return detail::initialSamples(isosurface, padded, iso, opt, voxel); });

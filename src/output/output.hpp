@@ -68,6 +68,9 @@ inline constexpr int kFeatureReportVersion = 1;
 nlohmann::json featureReport(const SurfaceAnalysis& a, const std::vector<MolecularAnnotation>& molecular,
                              const Model* model);
 
+/// The sampling settings a run used (the `$.sampling` fields decimate ... max_rounds).
+nlohmann::json samplingSettingsJson(const SamplingSettings& settings);
+
 /// Critical points of h_P by class and the restricted surface, as JSON.
 nlohmann::json criticalReport(const SurfaceAnalysis& a, bool listPoints);
 

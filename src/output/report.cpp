@@ -21,23 +21,32 @@ json surfaceJson(const MeshTopology& t) {
           {"boundary_edges", t.boundaryEdges}, {"non_manifold_edges", t.nonManifoldEdges}};
 }
 
+}  // namespace
+
+json samplingSettingsJson(const SamplingSettings& s) {
+  return {{"decimate", s.decimation},
+          {"feature_sensitivity", s.featureSensitivity},
+          {"keep_below", s.keepBelow},
+          {"size_bound_voxels", s.sizeBound},
+          {"max_rounds", s.maxRounds}};
+}
+
+namespace {
+
 json samplingJson(const SurfaceAnalysis& a) {
   const SamplingReport& r = a.restricted.report;
-  return {{"decimate", r.decimation},
-          {"feature_sensitivity", r.featureSensitivity},
-          {"keep_below", r.keepBelow},
-          {"size_bound_voxels", r.sizeBound},
-          {"max_rounds", r.maxRounds},
-          {"isosurface_vertices", r.isosurfaceVertices},
-          {"initial_samples", r.initialSamples},
-          {"inserted_points", r.insertedPoints},
-          {"samples", a.restricted.del.points.size()},
-          {"rounds", r.rounds},
-          {"closed_manifold", r.closedManifold},
-          {"topology_matches", r.topologyMatches},
-          {"ok", r.ok()},
-          {"failure", r.failure},
-          {"regularized", a.regularized}};
+  json j = samplingSettingsJson(r.settings);
+  j.update(json{{"isosurface_vertices", r.isosurfaceVertices},
+                {"initial_samples", r.initialSamples},
+                {"inserted_points", r.insertedPoints},
+                {"samples", a.restricted.del.points.size()},
+                {"rounds", r.rounds},
+                {"closed_manifold", r.closedManifold},
+                {"topology_matches", r.topologyMatches},
+                {"ok", r.ok()},
+                {"failure", r.failure},
+                {"regularized", a.regularized}});
+  return j;
 }
 
 json countsJson(const FlowComplex& fc) {

@@ -10,7 +10,6 @@
 #include <atomic>
 #include <bit>
 #include <cstring>
-#include <numeric>
 #include <stdexcept>
 #include <string>
 

@@ -128,8 +128,8 @@ struct ContourTreeOptions {
 /// not copied): join and split trees by sorting and union-find sweeps over the Freudenthal
 /// 14-neighbourhood, run concurrently, merged by Carr–Snoeyink–Axen, reduced to the critical
 /// nodes (plus Genus nodes), the padding collapsed into the Outside root. Deterministic.
-/// Peak memory 36-43 bytes per sample (contour_tree_bench). Throws std::invalid_argument for an empty volume, a
-/// non-finite sample, or more than 2^32 - 2 padded samples.
+/// Peak memory 32-39 bytes per sample (contour_tree_bench). Throws std::invalid_argument for an
+/// empty volume, a non-finite sample, or more than 2^31 - 2 padded samples.
 ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& opt = {});
 
 // ---------------------------------------------------------------------------------------------
