@@ -28,21 +28,23 @@ struct ManifoldCheck {
 ManifoldCheck checkManifold(const RestrictedDelaunay& rd);
 
 /// Per cell of the current round: its circumcenter (unset for infinite cells), whether it is
-/// infinite, and bit i of `small` when restricted facet i passed the size test (both end balls
-/// of its Voronoi edge within `smallBound`). Carried over from the last round for the cells
-/// that survived (same vertices, coordinates and labels); `small` only where the neighbour
-/// survived too (`kept` from exportTriangulation), so the whole Voronoi edge is unchanged.
+/// infinite, and bit i of `settled` when restricted facet i yields no point by the size
+/// criterion at `settledBound` (both end balls of its Voronoi edge within it, no crossing, or a
+/// crossing whose ball is within it). Carried over from the last round for the cells that
+/// survived (same vertices, coordinates and labels); `settled` only where the neighbour
+/// survived too (`kept` from exportTriangulation), so the whole Voronoi edge is unchanged and
+/// the crossing search would repeat itself.
 struct CellCenters {
   std::vector<Vec3> center;
-  std::vector<std::uint8_t> infinite, small;
-  double smallBound = -1;
+  std::vector<std::uint8_t> infinite, settled;
+  double settledBound = -1;
 };
 CellCenters carryCenters(const Tetrahedralization& t, const std::vector<int>& previous,
                          const std::vector<std::uint8_t>& kept, const CellCenters& last);
 
 /// Voronoi-edge/Σ crossings of the restricted facets that violate a criterion: surface
 /// Delaunay ball radius above sizeBound (a) or a vertex where Σ_P is not a disk (b).
-/// Updates cc.small and cc.smallBound to this call's size bound.
+/// Updates cc.settled and cc.settledBound to this call's size bound.
 std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc, const Volume& padded,
                                    double iso, const ManifoldCheck& check, double sizeBound, double voxel);
 

@@ -376,14 +376,14 @@ CellCenters carryCenters(const Tetrahedralization& t, const std::vector<int>& pr
   CellCenters cc;
   cc.center.resize(t.cells.size());
   cc.infinite.resize(t.cells.size());
-  cc.small.assign(t.cells.size(), 0);
-  cc.smallBound = last.smallBound;
+  cc.settled.assign(t.cells.size(), 0);
+  cc.settledBound = last.settledBound;
   tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 4096), [&](const tbb::blocked_range<int>& r) {
     for (int c = r.begin(); c != r.end(); ++c) {
       const int p = previous.empty() ? -1 : previous[c];
       cc.infinite[c] = p >= 0 ? last.infinite[p] : t.isInfinite(c);
       if (!cc.infinite[c]) cc.center[c] = p >= 0 ? last.center[p] : circumcenter(t, c);
-      if (p >= 0) cc.small[c] = last.small[p] & kept[c];
+      if (p >= 0) cc.settled[c] = last.settled[p] & kept[c];
     }
   });
   return cc;
@@ -391,8 +391,8 @@ CellCenters carryCenters(const Tetrahedralization& t, const std::vector<int>& pr
 
 std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc, const Volume& padded,
                                    double iso, const ManifoldCheck& check, double sizeBound, double voxel) {
-  if (cc.smallBound != sizeBound) std::fill(cc.small.begin(), cc.small.end(), 0);
-  cc.smallBound = sizeBound;
+  if (cc.settledBound != sizeBound) std::fill(cc.settled.begin(), cc.settled.end(), 0);
+  cc.settledBound = sizeBound;
   const Tetrahedralization& t = rd.del;
   const Interpolant f(padded);
   // Refine around the trouble, not only at it: one ring of Σ_P around every bad vertex.
@@ -406,7 +406,7 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
   const Vec3 boxDiagonal = padded.axes * Vec3{double(padded.dims[0]), double(padded.dims[1]), double(padded.dims[2])};
   const double rayLength = 2.0 * norm(boxDiagonal);
   std::vector<std::optional<Vec3>> candidate(rd.facets.size());
-  std::vector<std::uint8_t> small(rd.facets.size(), 0);  // passed the size test in this call
+  std::vector<std::uint8_t> settled(rd.facets.size(), 0);  // no size-criterion point in this call
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rd.facets.size(), 256), [&](const auto& r) {
     for (std::size_t k = r.begin(); k != r.end(); ++k) {
       const RestrictedFacet& rf = rd.facets[k];
@@ -415,9 +415,9 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
                  p2 = t.points[cv[kOutwardFacet[rf.facet][2]]];
       const bool nonManifold = nearBad[cv[kOutwardFacet[rf.facet][0]]] || nearBad[cv[kOutwardFacet[rf.facet][1]]] ||
                                nearBad[cv[kOutwardFacet[rf.facet][2]]];
-      // Passed the size test before, with the same Voronoi edge and bound: it would again.
-      if (!nonManifold && (cc.small[rf.cell] >> rf.facet & 1)) {
-        small[k] = 1;
+      // Settled before, with the same Voronoi edge and bound: the search would find the same.
+      if (!nonManifold && (cc.settled[rf.cell] >> rf.facet & 1)) {
+        settled[k] = 1;
         continue;
       }
       const Vec3 a = cc.center[rf.cell];
@@ -426,22 +426,22 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
       const Vec3 b = infinite ? a + normalized(cross(p1 - p0, p2 - p0)) * rayLength : cc.center[n];
       // Balls centred on the Voronoi edge grow towards its ends, so when both end balls are
       // within the bound the surface Delaunay ball is too: skip the crossing search.
-      small[k] = !infinite && std::max(distance(a, p0), distance(b, p0)) <= sizeBound;
-      if (!nonManifold && small[k]) continue;
+      const bool small = !infinite && std::max(distance(a, p0), distance(b, p0)) <= sizeBound;
+      settled[k] = small;
+      if (!nonManifold && small) continue;
       const auto [ca, cb] = clipToGrid(f, padded, a, b);
       // The surface Delaunay ball: centred where the dual Voronoi edge crosses Σ, the crossing
       // nearest the triangle (the edge's point closest to the triangle's circumcenter).
       const Vec3 cf = toVec(CGAL::circumcenter(toPoint(p0), toPoint(p1), toPoint(p2)));
       const double along = squaredNorm(cb - ca) > 0 ? dot(cf - ca, cb - ca) / squaredNorm(cb - ca) : 0.0;
       const std::optional<Vec3> crossing = crossingNear(f, iso, ca, cb, std::clamp(along, 0.0, 1.0), 0.25 * voxel);
-      if (!crossing) continue;
-      const Vec3 x = *crossing;
-      const bool tooBig = distance(x, p0) > sizeBound;
-      if (tooBig || nonManifold) candidate[k] = x;
+      const bool tooBig = crossing && distance(*crossing, p0) > sizeBound;
+      settled[k] = !tooBig;
+      if (crossing && (tooBig || nonManifold)) candidate[k] = *crossing;
     }
   });
   for (std::size_t k = 0; k < rd.facets.size(); ++k)
-    if (small[k]) cc.small[rd.facets[k].cell] |= std::uint8_t(1u << rd.facets[k].facet);
+    if (settled[k]) cc.settled[rd.facets[k].cell] |= std::uint8_t(1u << rd.facets[k].facet);
   // Several facets around one bad vertex propose nearly the same point: keep one per 0.1 voxel.
   PoissonFilter spread(0.1 * voxel);
   std::vector<Vec3> out;
