@@ -89,8 +89,9 @@ TEST(RestrictedDelaunay, ClosedManifoldWithTheIsosurfaceTopology) {
 
 // The Hausdorff distance itself: a square against the same square lifted by d is d apart both
 // ways; against a larger square the far corner sets one side only.
-// The refinement loop exports each round's triangulation from the last one: rows of surviving
-// cells are translated, the rest read from CGAL. That must give the full export exactly.
+// The refinement loop keeps Del(P) numbered by CGAL's cell slots and rewrites after each batch
+// only the rows of the cells it created and of their surviving neighbours. That must give the
+// rows of a full walk exactly, and in slot order without the free slots the full export.
 TEST(RestrictedDelaunay, IncrementalExportMatchesFullExport) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.0, 10.0);
@@ -99,24 +100,106 @@ TEST(RestrictedDelaunay, IncrementalExportMatchesFullExport) {
   // Refinement can propose a point already present: CGAL then gives the existing vertex the
   // new index, which changes the rows of surviving cells.
   for (int k = 2000; k < 3000; k += 50) points[k] = points[k - 1500];
-  std::vector<Vec3> used(points.begin(), points.begin() + 2000);
+  Tetrahedralization slots;
+  slots.points.assign(points.begin(), points.begin() + 2000);
   detail::Delaunay dt;
-  detail::insertPoints(dt, used, 0);
-  std::vector<int> previous;
-  Tetrahedralization last = detail::exportTriangulation(dt, used, &previous);
+  detail::insertPoints(dt, slots.points, 0);
+  detail::SlotChanges changes;
+  detail::buildSlots(dt, slots, changes);
   for (int batch = 0; batch < 5; ++batch) {
-    const int first = int(used.size());
-    used.insert(used.end(), points.begin() + first, points.begin() + first + 200);
-    detail::insertPoints(dt, used, first);
-    Tetrahedralization next = detail::exportTriangulation(dt, used, &previous, &last);
-    const int kept = int(std::count_if(previous.begin(), previous.end(), [](int p) { return p >= 0; }));
-    EXPECT_GT(kept, 0);
-    EXPECT_LT(kept, int(previous.size()));
-    const Tetrahedralization full = detail::exportTriangulation(dt, used);  // same numbering
-    EXPECT_EQ(next.cells, full.cells) << "batch " << batch;
-    EXPECT_EQ(next.neighbors, full.neighbors) << "batch " << batch;
-    last = std::move(next);
+    const int first = int(slots.points.size());
+    slots.points.insert(slots.points.end(), points.begin() + first, points.begin() + first + 200);
+    std::vector<detail::InsertedVertex> inserted;
+    detail::insertPoints(dt, slots.points, first, &inserted);
+    EXPECT_EQ(int(inserted.size()), 200);
+    EXPECT_EQ(std::count_if(inserted.begin(), inserted.end(), [](const auto& v) { return !v.isNew; }), 4);
+    detail::updateSlots(dt, inserted, slots, changes);
+    EXPECT_GT(changes.freed.size(), 0u);
+    EXPECT_LT(changes.created.size(), std::size_t(dt.number_of_cells()));
+    // Full export first: it renumbers the cells' infos, which buildSlots then sets back.
+    const Tetrahedralization full = detail::exportTriangulation(dt, slots.points);
+    Tetrahedralization fresh;
+    detail::SlotChanges all;
+    detail::buildSlots(dt, fresh, all);
+    EXPECT_EQ(slots.cells, fresh.cells) << "batch " << batch;
+    EXPECT_EQ(slots.neighbors, fresh.neighbors) << "batch " << batch;
+    EXPECT_EQ(changes.alive, all.alive) << "batch " << batch;
+    RestrictedDelaunay dense;
+    dense.del = slots;
+    dense.inside.assign(slots.cells.size(), 0);
+    detail::compactSlots(dense, changes);
+    EXPECT_EQ(dense.del.cells, full.cells) << "batch " << batch;
+    EXPECT_EQ(dense.del.neighbors, full.neighbors) << "batch " << batch;
   }
+}
+
+// Each refinement round re-evaluates only the cells the last batch changed: labels, Σ_P,
+// circumcenters and the settled crossing searches carried over must give what evaluating every
+// cell gives, round after round (a decimated torus needs several rounds; one batch also
+// repeats an existing sample).
+TEST(RestrictedDelaunay, IncrementalRoundsMatchFromScratch) {
+  const double h = 0.6;
+  const Volume v = sampleField([](Vec3 p) { return 2.5 - std::hypot(std::hypot(p.x, p.y) - 6.0, p.z); }, 10, h);
+  const Mesh mt = extractIsosurface(v, 0.0);
+  SamplingOptions opt;
+  opt.decimation = 3;
+  RestrictedDelaunay rd;
+  rd.del.points = detail::initialSamples(mt, v, 0.0, opt, h);
+  detail::Delaunay dt;
+  detail::insertPoints(dt, rd.del.points, 0);
+  detail::SlotChanges changes;
+  detail::CellCenters centers;
+  std::vector<detail::InsertedVertex> inserted;
+  int rounds = 0;
+  for (; rounds < 8; ++rounds) {
+    if (rounds == 0) detail::buildSlots(dt, rd.del, changes);
+    else detail::updateSlots(dt, inserted, rd.del, changes);
+    detail::relabelSlots(rd.del, changes, v, 0.0, rd.inside);
+    extractRestrictedSurface(rd);
+    const detail::ManifoldCheck check = detail::checkManifold(rd);
+    detail::updateCenters(rd.del, changes, centers);
+    SCOPED_TRACE("round " + std::to_string(rounds));
+    // A search stays settled only while both cells of its Voronoi edge survive.
+    std::vector<std::uint8_t> created(rd.del.cells.size(), 0);
+    for (int c : changes.created) created[c] = 1;
+    for (const RestrictedFacet& f : rd.facets)
+      if (centers.settled[f.cell] >> f.facet & 1)
+        EXPECT_FALSE(created[f.cell] || created[rd.del.neighbors[f.cell][f.facet]]);
+    RestrictedDelaunay dense = rd;
+    detail::compactSlots(dense, changes);
+    const RestrictedDelaunay scratch = [&] {  // every cell evaluated, in exportTriangulation's order
+      RestrictedDelaunay s;
+      s.del = detail::exportTriangulation(dt, rd.del.points);
+      s.inside = labelCells(s.del, v, 0.0);
+      extractRestrictedSurface(s);
+      return s;
+    }();
+    EXPECT_EQ(dense.del.cells, scratch.del.cells);
+    EXPECT_EQ(dense.inside, scratch.inside);
+    ASSERT_EQ(dense.facets.size(), scratch.facets.size());
+    for (std::size_t k = 0; k < dense.facets.size(); ++k) {
+      EXPECT_EQ(dense.facets[k].cell, scratch.facets[k].cell);
+      EXPECT_EQ(dense.facets[k].facet, scratch.facets[k].facet);
+    }
+    EXPECT_EQ(dense.surface.triangles, scratch.surface.triangles);
+    // The crossing searches with every cell's circumcenter fresh and nothing settled.
+    RestrictedDelaunay slotsScratch = rd;
+    detail::SlotChanges all;
+    detail::buildSlots(dt, slotsScratch.del, all);  // also sets the infos back to slots
+    detail::CellCenters fresh;
+    detail::updateCenters(slotsScratch.del, all, fresh);
+    // The bound halves every other round: carried settled searches and fresh ones both occur.
+    const double bound = 1.5 * h * std::pow(0.5, rounds / 2);
+    const std::vector<Vec3> added = detail::refinementPoints(rd, centers, v, 0.0, check, bound, h);
+    EXPECT_EQ(added, detail::refinementPoints(slotsScratch, fresh, v, 0.0, check, bound, h));
+    if (added.empty()) break;
+    const int first = int(rd.del.points.size());
+    rd.del.points.insert(rd.del.points.end(), added.begin(), added.end());
+    if (rounds == 1) rd.del.points.push_back(rd.del.points[first / 2]);
+    inserted.clear();
+    detail::insertPoints(dt, rd.del.points, first, &inserted);
+  }
+  EXPECT_GE(rounds, 4);
 }
 
 TEST(HausdorffDistance, KnownAnswers) {

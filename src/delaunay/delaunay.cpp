@@ -1,6 +1,9 @@
 // Del(P), labels, Σ_P and the refinement loop of DESIGN.md §4.
 #include "delaunay/delaunay.hpp"
 
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -11,67 +14,48 @@
 namespace isocurate {
 namespace detail {
 
-/// Inserts the points (spatially sorted by CGAL's range insertion); vertex info = point index.
-void insertPoints(Delaunay& dt, const std::vector<Vec3>& points, int firstIndex) {
-  std::vector<std::pair<Point, int>> batch;
+void insertPoints(Delaunay& dt, const std::vector<Vec3>& points, int firstIndex,
+                  std::vector<InsertedVertex>* inserted) {
+  // Delaunay_triangulation_3::insert_with_info, sequential, keeping the vertices it returns.
+  std::vector<Point> batch;
   batch.reserve(points.size() - firstIndex);
-  for (int i = firstIndex; i < int(points.size()); ++i) batch.emplace_back(detail::toPoint(points[i]), i);
-  dt.insert(batch.begin(), batch.end());
+  for (int i = firstIndex; i < int(points.size()); ++i) batch.push_back(toPoint(points[i]));
+  std::vector<std::size_t> order(batch.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  using Traits = CGAL::Spatial_sort_traits_adapter_3<Kernel, CGAL::Pointer_property_map<Point>::type>;
+  CGAL::spatial_sort<CGAL::Sequential_tag>(order.begin(), order.end(),
+                                           Traits(CGAL::make_property_map(batch), dt.geom_traits()));
+  Delaunay::Vertex_handle hint;
+  for (std::size_t k : order) {
+    const auto before = dt.number_of_vertices();
+    hint = dt.insert(batch[k], hint);
+    if (hint == Delaunay::Vertex_handle()) continue;
+    hint->info() = firstIndex + int(k);
+    if (inserted) inserted->push_back({hint, dt.number_of_vertices() > before});
+  }
 }
 
-Tetrahedralization exportTriangulation(Delaunay& dt, const std::vector<Vec3>& points,
-                                       std::vector<int>* previous, const Tetrahedralization* last,
-                                       std::vector<std::uint8_t>* kept) {
+Tetrahedralization exportTriangulation(Delaunay& dt, const std::vector<Vec3>& points) {
   Tetrahedralization t;
   t.points = points;
   // Number the cells in CGAL's order first; then each cell's row only reads those numbers.
-  std::vector<int> before;  // each cell's index in `last`
   std::vector<Delaunay::Cell_handle> cells;
   cells.reserve(dt.tds().number_of_cells());
-  before.reserve(dt.tds().number_of_cells());
   for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
-    before.push_back(c->info().index);
     c->info().index = int(cells.size());
     cells.push_back(c);
   }
   const int n = int(cells.size());
-  std::vector<int> now;  // index in `last` -> index now (−1: gone)
-  // Inserting a point that is already a vertex gives that vertex the new index: an index of
-  // `last` that no vertex carries any more must be read again.
-  std::vector<std::uint8_t> carried;
-  if (last) {
-    now.assign(last->cells.size(), -1);
-    for (int id = 0; id < n; ++id)
-      if (before[id] >= 0) now[before[id]] = id;
-    carried.assign(points.size(), 0);
-    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) carried[v->info()] = 1;
-  }
   t.cells.resize(n);
   t.neighbors.resize(n);
-  if (kept) kept->assign(n, 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, n, 4096), [&](const tbb::blocked_range<int>& r) {
-    for (int id = r.begin(); id != r.end(); ++id) {
-      const Delaunay::Cell_handle c = cells[id];
-      const int p = last ? before[id] : -1;
-      std::uint8_t same = 0;
+    for (int id = r.begin(); id != r.end(); ++id)
       for (int i = 0; i < 4; ++i) {
-        const int k = p >= 0 ? now[last->neighbors[p][i]] : -1;
-        if (k >= 0) same |= std::uint8_t(1u << i);
-        t.neighbors[id][i] = k >= 0 ? k : c->neighbor(i)->info().index;
-      }
-      if (kept) (*kept)[id] = same;
-      for (int i = 0; i < 4; ++i) {
-        const int kept = p >= 0 ? last->cells[p][i] : -1;
-        if (p >= 0 && (kept == Tetrahedralization::kInfinite || carried[kept])) {
-          t.cells[id][i] = kept;
-          continue;
-        }
-        const auto v = c->vertex(i);
+        const auto v = cells[id]->vertex(i);
         t.cells[id][i] = dt.is_infinite(v) ? Tetrahedralization::kInfinite : v->info();
+        t.neighbors[id][i] = cells[id]->neighbor(i)->info().index;
       }
-    }
   });
-  if (previous) *previous = std::move(before);
   return t;
 }
 
@@ -86,19 +70,11 @@ Vec3 circumcenter(const Tetrahedralization& t, int c) {
 }
 
 std::vector<std::uint8_t> labelCells(const Tetrahedralization& t, const Volume& padded, double iso) {
-  return relabelCells(t, padded, iso, {}, {});
-}
-
-std::vector<std::uint8_t> relabelCells(const Tetrahedralization& t, const Volume& padded, double iso,
-                                       const std::vector<int>& previous, const std::vector<std::uint8_t>& old) {
   const Interpolant f(padded);
   std::vector<std::uint8_t> inside(t.cells.size(), 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 4096), [&](const tbb::blocked_range<int>& r) {
-    for (int c = r.begin(); c != r.end(); ++c) {
-      if (t.isInfinite(c)) continue;
-      const int p = previous.empty() ? -1 : previous[c];
-      inside[c] = p >= 0 ? old[p] : f(circumcenter(t, c)) >= iso ? 1 : 0;
-    }
+    for (int c = r.begin(); c != r.end(); ++c)
+      if (!t.isInfinite(c)) inside[c] = f(circumcenter(t, c)) >= iso ? 1 : 0;
   });
   return inside;
 }

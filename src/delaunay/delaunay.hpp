@@ -131,11 +131,6 @@ Vec3 circumcenter(const Tetrahedralization& t, int c);
 /// Inside/outside label of every cell: interpolant at the circumcenter >= iso; infinite cells
 /// and circumcenters outside the grid are outside (DESIGN.md §4).
 std::vector<std::uint8_t> labelCells(const Tetrahedralization& t, const Volume& padded, double iso);
-/// The same after an insertion: a cell whose index in the last labelling was previous[c] >= 0
-/// keeps its label old[previous[c]]; only the others (previous[c] < 0) are evaluated.
-std::vector<std::uint8_t> relabelCells(const Tetrahedralization& t, const Volume& padded, double iso,
-                                       const std::vector<int>& previous, const std::vector<std::uint8_t>& old);
-
 /// Samples where Σ_P is not a closed 2-manifold: endpoints of edges not in exactly two of its
 /// triangles, and vertices whose triangles do not form one disk.
 std::vector<int> nonManifoldSamples(const RestrictedDelaunay& rd);

@@ -13,9 +13,9 @@ namespace isocurate::detail {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<int, Kernel>;
-/// A cell's index in the last export, −1 for a cell created since. CGAL leaves an int info
+/// A cell's slot (see SlotChanges), −1 for a cell created since. CGAL leaves an int info
 /// uninitialized (and reuses freed cells' memory), so the default is set here: it is what lets
-/// a refinement round tell surviving cells, whose labels stand, from the new ones.
+/// a refinement round tell surviving cells, whose rows and labels stand, from the new ones.
 struct CellIndex {
   int index = -1;
 };
@@ -24,17 +24,44 @@ using CellBase =
 using Tds = CGAL::Triangulation_data_structure_3<VertexBase, CellBase>;
 using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, Tds>;
 
-/// Inserts points[firstIndex..] (spatially sorted by CGAL's range insertion); info = index.
-void insertPoints(Delaunay& dt, const std::vector<Vec3>& points, int firstIndex);
-/// The triangulation as arrays; sets every cell's info to its index. With `previous`, also
-/// returns for every cell its index in the last export (−1: created since). With `last`, that
-/// export: a surviving cell keeps its vertices, and its neighbours where they survived too, so
-/// those rows are translated from `last` instead of read from CGAL's cells; `kept` then gets
-/// per cell bit i set when neighbour i is a cell of `last` that was its neighbour i there.
-Tetrahedralization exportTriangulation(Delaunay& dt, const std::vector<Vec3>& points,
-                                       std::vector<int>* previous = nullptr,
-                                       const Tetrahedralization* last = nullptr,
-                                       std::vector<std::uint8_t>* kept = nullptr);
+/// Inserts points[firstIndex..] as CGAL's range insertion does (spatially sorted, each point
+/// located from the last vertex; info = index). With `inserted`, appends each point's vertex and
+/// whether it is new (false: the point duplicated a vertex, which took the new index).
+struct InsertedVertex {
+  Delaunay::Vertex_handle vertex;
+  bool isNew;
+};
+void insertPoints(Delaunay& dt, const std::vector<Vec3>& points, int firstIndex,
+                  std::vector<InsertedVertex>* inserted = nullptr);
+/// The triangulation as arrays, cells in CGAL's order; sets every cell's info to its index.
+Tetrahedralization exportTriangulation(Delaunay& dt, const std::vector<Vec3>& points);
+
+/// Del(P) numbered by the slots of CGAL's cell container during refinement: slot order is the
+/// container's iteration order, so rows in slot order with the free slots left out are
+/// exportTriangulation's, and a cell keeps its slot while it lives. An insertion batch then
+/// only rewrites the rows of the cells it created (the stars of the inserted vertices) and of
+/// the survivors across their facets; every cell's info is its slot.
+struct SlotChanges {
+  std::vector<std::uint8_t> alive;          // per slot: holds a cell
+  std::vector<int> created;                 // slots whose rows were written (cells new to the rows)
+  std::vector<int> freed;                   // slots whose cells were destroyed (some reused: created)
+  std::vector<std::pair<int, int>> rewired; // (slot, i): a surviving cell whose neighbour i is new
+};
+/// All rows; `created` lists every cell. t.points is set by the caller.
+void buildSlots(Delaunay& dt, Tetrahedralization& t, SlotChanges& changes);
+/// The rows after insertPoints(…, &inserted): free slots are rows of kInfinite vertices and −1
+/// neighbours.
+void updateSlots(Delaunay& dt, const std::vector<InsertedVertex>& inserted, Tetrahedralization& t,
+                 SlotChanges& changes);
+/// Slot -> index among the live slots (−1 for free ones): the numbering of exportTriangulation.
+std::vector<int> denseIndex(const SlotChanges& changes);
+/// Labels of the cells the last update created; a survivor keeps its label (same vertices, same
+/// circumcenter), a free slot is outside.
+void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, const Volume& padded, double iso,
+                  std::vector<std::uint8_t>& inside);
+/// rd.del, rd.inside and rd.facets from slots to exportTriangulation's numbering (facets keep
+/// their order, so Σ_P is unchanged).
+void compactSlots(RestrictedDelaunay& rd, const SlotChanges& changes);
 
 inline Point toPoint(const Vec3& v) { return Point(v.x, v.y, v.z); }
 inline Vec3 toVec(const Point& p) { return Vec3{p.x(), p.y(), p.z()}; }

@@ -7,6 +7,8 @@
 
 namespace isocurate::detail {
 
+struct SlotChanges;  // detail_cgal.hpp
+
 /// Marching-tetrahedra vertices, near-duplicates merged, optionally decimated (uniformly, or
 /// feature-sensitively by localFeatureSize).
 std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, double iso,
@@ -27,20 +29,19 @@ struct ManifoldCheck {
 };
 ManifoldCheck checkManifold(const RestrictedDelaunay& rd);
 
-/// Per cell of the current round: its circumcenter (unset for infinite cells), whether it is
+/// Per cell (slot) of the current round: its circumcenter (unset for infinite cells), whether it is
 /// infinite, and bit i of `settled` when restricted facet i yields no point by the size
 /// criterion at `settledBound` (both end balls of its Voronoi edge within it, no crossing, or a
-/// crossing whose ball is within it). Carried over from the last round for the cells that
-/// survived (same vertices, coordinates and labels); `settled` only where the neighbour
-/// survived too (`kept` from exportTriangulation), so the whole Voronoi edge is unchanged and
-/// the crossing search would repeat itself.
+/// crossing whose ball is within it). A cell that survives an insertion keeps them (same
+/// vertices and coordinates); `settled` only across facets whose neighbour survived too, so the
+/// whole Voronoi edge is unchanged and the crossing search would repeat itself.
 struct CellCenters {
   std::vector<Vec3> center;
   std::vector<std::uint8_t> infinite, settled;
   double settledBound = -1;
 };
-CellCenters carryCenters(const Tetrahedralization& t, const std::vector<int>& previous,
-                         const std::vector<std::uint8_t>& kept, const CellCenters& last);
+/// Brings cc up to date with the last updateSlots/buildSlots.
+void updateCenters(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc);
 
 /// Voronoi-edge/Σ crossings of the restricted facets that violate a criterion: surface
 /// Delaunay ball radius above sizeBound (a) or a vertex where Σ_P is not a disk (b).

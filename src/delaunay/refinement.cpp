@@ -68,16 +68,20 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
   report(opt.progress, "Delaunay triangulation", 0.0);
   timed(time.triangulation, [&] { detail::insertPoints(dt, points, 0); });
   double sizeBound = opt.sizeBound * voxel;
-  std::vector<int> previous;  // each cell's index in the last round (−1: new)
-  std::vector<std::uint8_t> kept;  // per cell, bit i: neighbour i is the one of the last round
+  // During refinement rd.del is numbered by CGAL's cell slots, so a round rewrites only what
+  // the last batch changed (compactSlots at the end gives exportTriangulation's numbering).
+  std::vector<detail::InsertedVertex> inserted;
+  detail::SlotChanges changes;
   detail::CellCenters centers;
+  rd.del.points = points;
   for (int round = 0;; ++round) {
-    rd.del = timed(time.exportCells, [&] {
-      return detail::exportTriangulation(dt, points, &previous, round ? &rd.del : nullptr, &kept);
+    timed(time.exportCells, [&] {
+      if (round == 0) detail::buildSlots(dt, rd.del, changes);
+      else detail::updateSlots(dt, inserted, rd.del, changes);
     });
     // A cell that survived the insertion has the same vertices, so the same circumcenter and
     // label: only the cells of the conflict zones are evaluated again.
-    rd.inside = timed(time.labels, [&] { return relabelCells(rd.del, padded, iso, previous, rd.inside); });
+    timed(time.labels, [&] { detail::relabelSlots(rd.del, changes, padded, iso, rd.inside); });
     const detail::ManifoldCheck check = timed(time.surface, [&] {
       extractRestrictedSurface(rd);
       return detail::checkManifold(rd);
@@ -101,7 +105,7 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
     // cannot point at: tighten the size bound (DESIGN.md §4, decimated samples).
     if (rep.closedManifold) sizeBound *= 0.5;
     // Every round that gets here refines, so `centers` always belong to the last round.
-    centers = timed(time.refinement, [&] { return detail::carryCenters(rd.del, previous, kept, centers); });
+    timed(time.refinement, [&] { detail::updateCenters(rd.del, changes, centers); });
     std::vector<Vec3> added =
         timed(time.refinement, [&] { return detail::refinementPoints(rd, centers, padded, iso, check, sizeBound, voxel); });
     while (added.empty() && rep.closedManifold && sizeBound > 0.05 * voxel) {
@@ -115,9 +119,12 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
     }
     const int first = int(points.size());
     points.insert(points.end(), added.begin(), added.end());
+    rd.del.points.insert(rd.del.points.end(), added.begin(), added.end());
     rep.insertedPoints += int(added.size());
-    timed(time.triangulation, [&] { detail::insertPoints(dt, points, first); });
+    inserted.clear();
+    timed(time.triangulation, [&] { detail::insertPoints(dt, points, first, &inserted); });
   }
+  timed(time.exportCells, [&] { detail::compactSlots(rd, changes); });
   report(opt.progress, "Delaunay refinement", 1.0);
   if (!rep.ok()) {
     rep.failure = !rep.closedManifold

@@ -371,22 +371,18 @@ ManifoldCheck checkManifold(const RestrictedDelaunay& rd) {
   return check;
 }
 
-CellCenters carryCenters(const Tetrahedralization& t, const std::vector<int>& previous,
-                         const std::vector<std::uint8_t>& kept, const CellCenters& last) {
-  CellCenters cc;
+void updateCenters(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc) {
   cc.center.resize(t.cells.size());
-  cc.infinite.resize(t.cells.size());
-  cc.settled.assign(t.cells.size(), 0);
-  cc.settledBound = last.settledBound;
-  tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 4096), [&](const tbb::blocked_range<int>& r) {
-    for (int c = r.begin(); c != r.end(); ++c) {
-      const int p = previous.empty() ? -1 : previous[c];
-      cc.infinite[c] = p >= 0 ? last.infinite[p] : t.isInfinite(c);
-      if (!cc.infinite[c]) cc.center[c] = p >= 0 ? last.center[p] : circumcenter(t, c);
-      if (p >= 0) cc.settled[c] = last.settled[p] & kept[c];
-    }
+  cc.infinite.resize(t.cells.size(), 1);
+  cc.settled.resize(t.cells.size(), 0);
+  for (int s : changes.freed) cc.infinite[s] = 1, cc.settled[s] = 0;
+  for (const auto& [s, i] : changes.rewired) cc.settled[s] &= std::uint8_t(~(1u << i));
+  tbb::parallel_for(std::size_t(0), changes.created.size(), [&](std::size_t k) {
+    const int c = changes.created[k];
+    cc.infinite[c] = t.isInfinite(c);
+    cc.settled[c] = 0;
+    if (!cc.infinite[c]) cc.center[c] = circumcenter(t, c);
   });
-  return cc;
 }
 
 std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc, const Volume& padded,

@@ -1,0 +1,188 @@
+// Del(P) numbered by CGAL's cell slots, updated per insertion batch (detail_cgal.hpp).
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <stdexcept>
+
+#include "delaunay/detail_cgal.hpp"
+
+namespace isocurate::detail {
+namespace {
+
+using Cell = Delaunay::Cell;
+using Cells = Tds::Cell_range;
+// Tds::Cell_range is a Compact_container with the default block sizes 14, 30, 46, … (the
+// slots of block b follow those of block b − 1 in iteration order).
+constexpr std::size_t kFirstBlock = CGAL_INIT_COMPACT_CONTAINER_BLOCK_SIZE;
+constexpr std::size_t kBlockIncrement = CGAL_INCREMENT_COMPACT_CONTAINER_BLOCK_SIZE;
+
+/// Cell address -> slot, from the container's blocks: each block's address is read through one
+/// of its live cells (a block without any holds no cell to look up).
+class SlotOf {
+ public:
+  explicit SlotOf(const Cells& cells) {
+    for (std::size_t first = 0, size = kFirstBlock; first < cells.capacity(); first += size, size += kBlockIncrement)
+      for (std::size_t i = first; i < first + size; ++i)
+        if (cells.is_used(i)) {
+          blocks_.push_back({address(&cells[i]) - (i - first) * sizeof(Cell), first, size});
+          break;
+        }
+    std::sort(blocks_.begin(), blocks_.end(), [](const Block& a, const Block& b) { return a.start < b.start; });
+  }
+  int operator()(const Cell& c) const {
+    const std::uintptr_t a = address(&c);
+    auto it = std::upper_bound(blocks_.begin(), blocks_.end(), a, [](std::uintptr_t x, const Block& b) { return x < b.start; });
+    if (it == blocks_.begin()) throw std::logic_error("cell outside CGAL's container blocks");
+    --it;
+    const std::size_t offset = (a - it->start) / sizeof(Cell);
+    if (offset >= it->size) throw std::logic_error("cell outside CGAL's container blocks");
+    return int(it->first + offset);
+  }
+
+ private:
+  struct Block {
+    std::uintptr_t start;  // address of the block's first slot
+    std::size_t first, size;
+  };
+  static std::uintptr_t address(const Cell* c) { return reinterpret_cast<std::uintptr_t>(c); }
+  std::vector<Block> blocks_;
+};
+
+void writeRow(const Delaunay& dt, const Cell& c, Tetrahedralization& t, int s) {
+  for (int i = 0; i < 4; ++i) {
+    const auto v = c.vertex(i);
+    t.cells[s][i] = dt.is_infinite(v) ? Tetrahedralization::kInfinite : v->info();
+    t.neighbors[s][i] = c.neighbor(i)->info().index;
+  }
+}
+
+void resizeSlots(const Delaunay& dt, Tetrahedralization& t, SlotChanges& changes) {
+  const std::size_t n = dt.tds().cells().capacity();
+  constexpr std::array<int, 4> kFree{-1, -1, -1, -1};
+  t.cells.resize(n, kFree);
+  t.neighbors.resize(n, kFree);
+  changes.alive.resize(n, 0);
+}
+
+}  // namespace
+
+void buildSlots(Delaunay& dt, Tetrahedralization& t, SlotChanges& changes) {
+  std::vector<Delaunay::Cell_handle> cells;
+  cells.reserve(dt.tds().number_of_cells());
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) cells.push_back(c);
+  const SlotOf slotOf(dt.tds().cells());
+  changes = SlotChanges{};
+  changes.created.resize(cells.size());
+  tbb::parallel_for(std::size_t(0), cells.size(), [&](std::size_t k) {
+    changes.created[k] = cells[k]->info().index = slotOf(*cells[k]);
+  });
+  t.cells.clear();
+  t.neighbors.clear();
+  resizeSlots(dt, t, changes);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 4096), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      writeRow(dt, *cells[k], t, changes.created[k]);
+      changes.alive[changes.created[k]] = 1;
+    }
+  });
+}
+
+void updateSlots(Delaunay& dt, const std::vector<InsertedVertex>& inserted, Tetrahedralization& t,
+                 SlotChanges& changes) {
+  Cells& cells = dt.tds().cells();
+  changes.created.clear();
+  changes.freed.clear();
+  changes.rewired.clear();
+  // Every cell the batch created and that still lives has an inserted vertex: the stars of
+  // the new vertices are the new cells (info −1, marked −2 once collected). A duplicate's
+  // vertex took a new index, so the rows of its star change too.
+  constexpr int kCollected = -2;
+  std::vector<Delaunay::Cell_handle> fresh, star;
+  std::vector<int> renamed;
+  for (const InsertedVertex& iv : inserted) {
+    star.clear();
+    dt.incident_cells(iv.vertex, std::back_inserter(star));
+    for (const auto& c : star) {
+      int& info = c->info().index;
+      if (info == -1) info = kCollected, fresh.push_back(c);
+      if (info >= 0 && !iv.isNew) renamed.push_back(info);
+    }
+  }
+  // The destroyed cells: across a survivor's facet that now faces a new cell lay one, and the
+  // rest of each destroyed region is reached through the old rows (a slot that is free now or
+  // holds a new cell).
+  auto gone = [&](int s) { return !cells.is_used(std::size_t(s)) || cells[s].info().index != s; };
+  std::vector<std::uint8_t> seen;
+  seen.resize(changes.alive.size(), 0);
+  std::vector<std::pair<Delaunay::Cell_handle, int>> faces;  // (survivor's new neighbour, facet)
+  for (const auto& c : fresh)
+    for (int i = 0; i < 4; ++i) {
+      const auto n = c->neighbor(i);
+      const int s = n->info().index;
+      if (s < 0) continue;
+      const int j = n->index(c);
+      changes.rewired.emplace_back(s, j);
+      faces.emplace_back(c, j);
+      const int d = t.neighbors[s][j];
+      if (!seen[d]) seen[d] = 1, changes.freed.push_back(d);
+    }
+  for (std::size_t k = 0; k < changes.freed.size(); ++k)
+    for (int e : t.neighbors[changes.freed[k]])
+      if (e >= 0 && !seen[e] && gone(e)) seen[e] = 1, changes.freed.push_back(e);
+  for (int d : changes.freed) {
+    changes.alive[d] = 0;
+    t.cells[d] = t.neighbors[d] = {-1, -1, -1, -1};
+  }
+  resizeSlots(dt, t, changes);
+  const SlotOf slotOf(cells);
+  for (const auto& c : fresh) changes.created.push_back(c->info().index = slotOf(*c));
+  std::sort(renamed.begin(), renamed.end());
+  renamed.erase(std::unique(renamed.begin(), renamed.end()), renamed.end());
+  const std::size_t nFresh = fresh.size();
+  changes.created.insert(changes.created.end(), renamed.begin(), renamed.end());
+  tbb::parallel_for(std::size_t(0), changes.created.size(), [&](std::size_t k) {
+    const int s = changes.created[k];
+    writeRow(dt, k < nFresh ? *fresh[k] : cells[s], t, s);
+    changes.alive[s] = 1;
+  });
+  for (std::size_t k = 0; k < faces.size(); ++k)
+    t.neighbors[changes.rewired[k].first][changes.rewired[k].second] = faces[k].first->info().index;
+}
+
+std::vector<int> denseIndex(const SlotChanges& changes) {
+  std::vector<int> dense(changes.alive.size(), -1);
+  int n = 0;
+  for (std::size_t s = 0; s < dense.size(); ++s)
+    if (changes.alive[s]) dense[s] = n++;
+  return dense;
+}
+
+void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, const Volume& padded, double iso,
+                  std::vector<std::uint8_t>& inside) {
+  const Interpolant f(padded);
+  inside.resize(t.cells.size(), 0);
+  for (int s : changes.freed) inside[s] = 0;
+  tbb::parallel_for(std::size_t(0), changes.created.size(), [&](std::size_t k) {
+    const int c = changes.created[k];
+    inside[c] = !t.isInfinite(c) && f(circumcenter(t, c)) >= iso ? 1 : 0;
+  });
+}
+
+void compactSlots(RestrictedDelaunay& rd, const SlotChanges& changes) {
+  const std::vector<int> dense = denseIndex(changes);
+  Tetrahedralization& t = rd.del;
+  int n = 0;
+  for (std::size_t s = 0; s < dense.size(); ++s) {
+    if (dense[s] < 0) continue;
+    t.cells[n] = t.cells[s];
+    for (int i = 0; i < 4; ++i) t.neighbors[n][i] = dense[t.neighbors[s][i]];
+    rd.inside[n++] = rd.inside[s];
+  }
+  t.cells.resize(n);
+  t.neighbors.resize(n);
+  rd.inside.resize(n);
+  for (RestrictedFacet& f : rd.facets) f.cell = dense[f.cell];
+}
+
+}  // namespace isocurate::detail
