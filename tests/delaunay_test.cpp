@@ -133,75 +133,6 @@ TEST(RestrictedDelaunay, IncrementalExportMatchesFullExport) {
   }
 }
 
-// Each refinement round re-evaluates only the cells the last batch changed: labels, Σ_P,
-// circumcenters and the settled crossing searches carried over must give what evaluating every
-// cell gives, round after round (a decimated torus needs several rounds; one batch also
-// repeats an existing sample).
-TEST(RestrictedDelaunay, IncrementalRoundsMatchFromScratch) {
-  const double h = 0.6;
-  const Volume v = sampleField([](Vec3 p) { return 2.5 - std::hypot(std::hypot(p.x, p.y) - 6.0, p.z); }, 10, h);
-  const Mesh mt = extractIsosurface(v, 0.0);
-  SamplingOptions opt;
-  opt.decimation = 3;
-  RestrictedDelaunay rd;
-  rd.del.points = detail::initialSamples(mt, v, 0.0, opt, h);
-  detail::Delaunay dt;
-  detail::insertPoints(dt, rd.del.points, 0);
-  detail::SlotChanges changes;
-  detail::CellCenters centers;
-  std::vector<detail::InsertedVertex> inserted;
-  int rounds = 0;
-  for (; rounds < 8; ++rounds) {
-    if (rounds == 0) detail::buildSlots(dt, rd.del, changes);
-    else detail::updateSlots(dt, inserted, rd.del, changes);
-    detail::relabelSlots(rd.del, changes, v, 0.0, rd.inside);
-    extractRestrictedSurface(rd);
-    const detail::ManifoldCheck check = detail::checkManifold(rd);
-    detail::updateCenters(rd.del, changes, centers);
-    SCOPED_TRACE("round " + std::to_string(rounds));
-    // A search stays settled only while both cells of its Voronoi edge survive.
-    std::vector<std::uint8_t> created(rd.del.cells.size(), 0);
-    for (int c : changes.created) created[c] = 1;
-    for (const RestrictedFacet& f : rd.facets)
-      if (centers.settled[f.cell] >> f.facet & 1)
-        EXPECT_FALSE(created[f.cell] || created[rd.del.neighbors[f.cell][f.facet]]);
-    RestrictedDelaunay dense = rd;
-    detail::compactSlots(dense, changes);
-    const RestrictedDelaunay scratch = [&] {  // every cell evaluated, in exportTriangulation's order
-      RestrictedDelaunay s;
-      s.del = detail::exportTriangulation(dt, rd.del.points);
-      s.inside = labelCells(s.del, v, 0.0);
-      extractRestrictedSurface(s);
-      return s;
-    }();
-    EXPECT_EQ(dense.del.cells, scratch.del.cells);
-    EXPECT_EQ(dense.inside, scratch.inside);
-    ASSERT_EQ(dense.facets.size(), scratch.facets.size());
-    for (std::size_t k = 0; k < dense.facets.size(); ++k) {
-      EXPECT_EQ(dense.facets[k].cell, scratch.facets[k].cell);
-      EXPECT_EQ(dense.facets[k].facet, scratch.facets[k].facet);
-    }
-    EXPECT_EQ(dense.surface.triangles, scratch.surface.triangles);
-    // The crossing searches with every cell's circumcenter fresh and nothing settled.
-    RestrictedDelaunay slotsScratch = rd;
-    detail::SlotChanges all;
-    detail::buildSlots(dt, slotsScratch.del, all);  // also sets the infos back to slots
-    detail::CellCenters fresh;
-    detail::updateCenters(slotsScratch.del, all, fresh);
-    // The bound halves every other round: carried settled searches and fresh ones both occur.
-    const double bound = 1.5 * h * std::pow(0.5, rounds / 2);
-    const std::vector<Vec3> added = detail::refinementPoints(rd, centers, v, 0.0, check, bound, h);
-    EXPECT_EQ(added, detail::refinementPoints(slotsScratch, fresh, v, 0.0, check, bound, h));
-    if (added.empty()) break;
-    const int first = int(rd.del.points.size());
-    rd.del.points.insert(rd.del.points.end(), added.begin(), added.end());
-    if (rounds == 1) rd.del.points.push_back(rd.del.points[first / 2]);
-    inserted.clear();
-    detail::insertPoints(dt, rd.del.points, first, &inserted);
-  }
-  EXPECT_GE(rounds, 4);
-}
-
 TEST(HausdorffDistance, KnownAnswers) {
   const Mesh square{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 3}}};
   Mesh lifted = square;
@@ -276,7 +207,107 @@ GramicidinCase gramicidin(double spacing) {
   return g;
 }
 
+/// Runs refinement rounds by hand (fixed bounds), comparing each with from-scratch evaluation;
+/// `healed`: whether a round repaired a vertex where Σ_P was not a disk.
+void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, double decimation, int minRounds,
+                                       bool& healed) {
+  const Mesh mt = extractIsosurface(v, iso);
+  SamplingOptions opt;
+  opt.decimation = decimation;
+  RestrictedDelaunay rd;
+  rd.del.points = detail::initialSamples(mt, v, iso, opt, h);
+  detail::Delaunay dt;
+  detail::insertPoints(dt, rd.del.points, 0);
+  detail::SlotChanges changes;
+  detail::CellCenters centers;
+  std::vector<detail::InsertedVertex> inserted;
+  detail::SurfaceTracker surface;
+  std::vector<std::uint8_t> lastBad;
+  healed = false;
+  int rounds = 0;
+  for (; rounds < 8; ++rounds) {
+    if (rounds == 0) detail::buildSlots(dt, rd.del, changes);
+    else detail::updateSlots(dt, inserted, rd.del, changes);
+    detail::relabelSlots(rd.del, changes, v, iso, rd.inside);
+    // Σ_P and its check kept up to date from the changed cells, against the whole surface.
+    std::vector<int> renamed;
+    for (const auto& iv : inserted)
+      if (!iv.isNew) renamed.push_back(iv.previous);
+    const detail::ManifoldCheck tracked = surface.update(rd, changes, renamed);
+    const std::vector<RestrictedFacet> trackedFacets = rd.facets;
+    extractRestrictedSurface(rd);
+    const detail::ManifoldCheck check = detail::checkManifold(rd);
+    ASSERT_EQ(trackedFacets.size(), rd.facets.size());
+    for (std::size_t k = 0; k < rd.facets.size(); ++k) {
+      EXPECT_EQ(trackedFacets[k].cell, rd.facets[k].cell);
+      EXPECT_EQ(trackedFacets[k].facet, rd.facets[k].facet);
+    }
+    EXPECT_EQ(tracked.badVertices, check.badVertices);
+    EXPECT_EQ(tracked.badEdges, check.badEdges);
+    EXPECT_EQ(tracked.badPoint, check.badPoint);
+    EXPECT_EQ(tracked.nearBad, check.nearBad);
+    for (std::size_t q = 0; q < lastBad.size(); ++q) healed |= lastBad[q] && !check.badPoint[q];
+    lastBad = check.badPoint;
+    detail::updateCenters(rd.del, changes, centers);
+    SCOPED_TRACE("round " + std::to_string(rounds));
+    // A search stays settled only while both cells of its Voronoi edge survive.
+    std::vector<std::uint8_t> created(rd.del.cells.size(), 0);
+    for (int c : changes.created) created[c] = 1;
+    for (const RestrictedFacet& f : rd.facets)
+      if (centers.settled[f.cell] >> f.facet & 1)
+        EXPECT_FALSE(created[f.cell] || created[rd.del.neighbors[f.cell][f.facet]]);
+    RestrictedDelaunay dense = rd;
+    detail::compactSlots(dense, changes);
+    const RestrictedDelaunay scratch = [&] {  // every cell evaluated, in exportTriangulation's order
+      RestrictedDelaunay s;
+      s.del = detail::exportTriangulation(dt, rd.del.points);
+      s.inside = labelCells(s.del, v, iso);
+      extractRestrictedSurface(s);
+      return s;
+    }();
+    EXPECT_EQ(dense.del.cells, scratch.del.cells);
+    EXPECT_EQ(dense.inside, scratch.inside);
+    ASSERT_EQ(dense.facets.size(), scratch.facets.size());
+    for (std::size_t k = 0; k < dense.facets.size(); ++k) {
+      EXPECT_EQ(dense.facets[k].cell, scratch.facets[k].cell);
+      EXPECT_EQ(dense.facets[k].facet, scratch.facets[k].facet);
+    }
+    EXPECT_EQ(dense.surface.triangles, scratch.surface.triangles);
+    // The crossing searches with every cell's circumcenter fresh and nothing settled.
+    RestrictedDelaunay slotsScratch = rd;
+    detail::SlotChanges all;
+    detail::buildSlots(dt, slotsScratch.del, all);  // also sets the infos back to slots
+    detail::CellCenters fresh;
+    detail::updateCenters(slotsScratch.del, all, fresh);
+    // The bound halves every other round: carried settled searches and fresh ones both occur.
+    const double bound = 1.5 * h * std::pow(0.5, rounds / 2);
+    const std::vector<Vec3> added = detail::refinementPoints(rd, centers, v, iso, check, bound, h);
+    EXPECT_EQ(added, detail::refinementPoints(slotsScratch, fresh, v, iso, check, bound, h));
+    if (added.empty()) break;
+    const int first = int(rd.del.points.size());
+    rd.del.points.insert(rd.del.points.end(), added.begin(), added.end());
+    if (rounds == 1) rd.del.points.push_back(rd.del.points[first / 2]);
+    inserted.clear();
+    detail::insertPoints(dt, rd.del.points, first, &inserted);
+  }
+  EXPECT_GE(rounds, minRounds);
+}
+
 }  // namespace
+
+// Each refinement round re-evaluates only the cells the last batch changed: labels, Σ_P and
+// its manifold check, circumcenters and the settled crossing searches carried over must give
+// what evaluating every cell gives, round after round (one batch also repeats an existing
+// sample). A decimated torus needs several rounds; gramicidin's Σ_P is not a manifold at first.
+TEST(RestrictedDelaunay, IncrementalRoundsMatchFromScratch) {
+  const double h = 0.6;
+  const Volume torus = sampleField([](Vec3 p) { return 2.5 - std::hypot(std::hypot(p.x, p.y) - 6.0, p.z); }, 10, h);
+  bool healed = false;
+  incrementalRoundsMatchFromScratch(torus, 0.0, h, 3, 4, healed);
+  const GramicidinCase g = gramicidin(1.0);
+  incrementalRoundsMatchFromScratch(g.padded, effectiveIsovalue(g.padded, g.iso()), 1.0, 0, 2, healed);
+  EXPECT_TRUE(healed);
+}
 
 // Gramicidin through the pipeline defaults of `isocurate features` (1 Å): Σ_P within one voxel
 // of its isosurface.

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "delaunay/detail_cgal.hpp"
+#include "delaunay/detail_sampling.hpp"
 
 namespace isocurate {
 namespace detail {
@@ -30,8 +31,9 @@ void insertPoints(Delaunay& dt, const std::vector<Vec3>& points, int firstIndex,
     const auto before = dt.number_of_vertices();
     hint = dt.insert(batch[k], hint);
     if (hint == Delaunay::Vertex_handle()) continue;
+    const bool isNew = dt.number_of_vertices() > before;
+    if (inserted) inserted->push_back({hint, isNew, isNew ? -1 : hint->info()});
     hint->info() = firstIndex + int(k);
-    if (inserted) inserted->push_back({hint, dt.number_of_vertices() > before});
   }
 }
 
@@ -93,6 +95,13 @@ void extractRestrictedSurface(RestrictedDelaunay& rd) {
   });
   rd.facets.clear();
   for (const auto& f : perBlock) rd.facets.insert(rd.facets.end(), f.begin(), f.end());
+  detail::buildSurfaceMesh(rd);
+}
+
+namespace detail {
+
+void buildSurfaceMesh(RestrictedDelaunay& rd) {
+  const Tetrahedralization& t = rd.del;
   rd.surface = Mesh{};
   rd.surfaceSample.clear();
   std::vector<int> compact(t.points.size(), -1);
@@ -111,6 +120,8 @@ void extractRestrictedSurface(RestrictedDelaunay& rd) {
     rd.surface.triangles.push_back(tri);
   }
 }
+
+}  // namespace detail
 
 RestrictedDelaunay triangulateAndLabel(const Volume& padded, double iso, std::vector<Vec3> points) {
   Delaunay dt;

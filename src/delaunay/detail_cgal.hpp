@@ -30,6 +30,7 @@ using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, Tds>;
 struct InsertedVertex {
   Delaunay::Vertex_handle vertex;
   bool isNew;
+  int previous;  // a duplicate's vertex: its index before (−1 when new)
 };
 void insertPoints(Delaunay& dt, const std::vector<Vec3>& points, int firstIndex,
                   std::vector<InsertedVertex>* inserted = nullptr);

@@ -1,6 +1,7 @@
 #pragma once
 // Internal pieces of the delaunay stage: initial samples, the manifold check of Σ_P and the
 // refinement points (DESIGN.md §4).
+#include <array>
 #include <vector>
 
 #include "delaunay/delaunay.hpp"
@@ -22,12 +23,34 @@ std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, d
 std::vector<double> localFeatureSize(const Mesh& isosurface, const Volume& padded, double iso, double reach,
                                      double voxel);
 
+/// rd.surface and rd.surfaceSample from rd.facets.
+void buildSurfaceMesh(RestrictedDelaunay& rd);
+
 struct ManifoldCheck {
   int badEdges = 0;     // edges of Σ_P not in exactly two triangles
   int badVertices = 0;  // samples whose restricted triangles are not one closed disk
   std::vector<std::uint8_t> badPoint;  // per point of the triangulation
+  std::vector<std::uint8_t> nearBad;   // per point: bad, or on a triangle of Σ_P with a bad vertex
 };
+/// From rd.surface.
 ManifoldCheck checkManifold(const RestrictedDelaunay& rd);
+
+/// Σ_P (rd.facets, in slot order) and its manifold check during refinement, from the slot rows:
+/// after an update only the facets of the cells it changed and the links of their vertices are
+/// evaluated again (a vertex whose star is unchanged has the same restricted triangles).
+class SurfaceTracker {
+ public:
+  /// After updateSlots/buildSlots and relabelSlots; `renamed`: indices that stopped being
+  /// vertices (a duplicate's vertex took the new index).
+  ManifoldCheck update(RestrictedDelaunay& rd, const SlotChanges& changes, const std::vector<int>& renamed);
+
+ private:
+  void starTriangles(const Tetrahedralization& t, int p, std::vector<int>& star,
+                     std::vector<std::array<int, 3>>& out) const;
+  std::vector<std::uint8_t> mask_;  // per slot: bit i when facet i is restricted
+  std::vector<int> cellOf_;         // per point: a live slot with it as a vertex (−1: none)
+  std::vector<std::uint8_t> bad_;   // per point: its restricted triangles are not one disk
+};
 
 /// Per cell (slot) of the current round: its circumcenter (unset for infinite cells), whether it is
 /// infinite, and bit i of `settled` when restricted facet i yields no point by the size
@@ -44,7 +67,8 @@ struct CellCenters {
 void updateCenters(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc);
 
 /// Voronoi-edge/Σ crossings of the restricted facets that violate a criterion: surface
-/// Delaunay ball radius above sizeBound (a) or a vertex where Σ_P is not a disk (b).
+/// Delaunay ball radius above sizeBound (a) or a vertex near where Σ_P is not a disk
+/// (check.nearBad, b).
 /// Updates cc.settled and cc.settledBound to this call's size bound.
 std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc, const Volume& padded,
                                    double iso, const ManifoldCheck& check, double sizeBound, double voxel);

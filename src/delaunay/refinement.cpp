@@ -73,7 +73,8 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
   std::vector<detail::InsertedVertex> inserted;
   detail::SlotChanges changes;
   detail::CellCenters centers;
-  rd.del.points = points;
+  detail::SurfaceTracker surface;
+  rd.del.points = std::move(points);
   for (int round = 0;; ++round) {
     timed(time.exportCells, [&] {
       if (round == 0) detail::buildSlots(dt, rd.del, changes);
@@ -83,15 +84,24 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
     // label: only the cells of the conflict zones are evaluated again.
     timed(time.labels, [&] { detail::relabelSlots(rd.del, changes, padded, iso, rd.inside); });
     const detail::ManifoldCheck check = timed(time.surface, [&] {
-      extractRestrictedSurface(rd);
-      return detail::checkManifold(rd);
+      std::vector<int> renamed;
+      for (const detail::InsertedVertex& v : inserted)
+        if (!v.isNew) renamed.push_back(v.previous);
+      return surface.update(rd, changes, renamed);
     });
     rep.closedManifold = check.badEdges == 0 && check.badVertices == 0;
     rep.badEdges = check.badEdges;
     rep.badVertices = check.badVertices;
     rep.rounds = round;
+    // The mesh of Σ_P is built for the topology of a manifold round and for the result.
+    bool meshBuilt = false;
+    auto buildMesh = [&] {
+      if (!meshBuilt) timed(time.surface, [&] { detail::buildSurfaceMesh(rd); });
+      meshBuilt = true;
+    };
     // The topology decides a manifold round; a non-manifold one only matters when it is the last.
     auto recordTopology = [&] {
+      buildMesh();
       timed(time.surface, [&] { std::tie(rep.components, rep.euler) = surfaceTopology(rd.surface, rep.closedManifold); });
       rep.topologyMatches = rep.components == rep.targetComponents && rep.euler == rep.targetEuler;
     };
@@ -117,12 +127,11 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
       if (!rep.closedManifold) recordTopology();
       break;
     }
-    const int first = int(points.size());
-    points.insert(points.end(), added.begin(), added.end());
+    const int first = int(rd.del.points.size());
     rd.del.points.insert(rd.del.points.end(), added.begin(), added.end());
     rep.insertedPoints += int(added.size());
     inserted.clear();
-    timed(time.triangulation, [&] { detail::insertPoints(dt, points, first, &inserted); });
+    timed(time.triangulation, [&] { detail::insertPoints(dt, rd.del.points, first, &inserted); });
   }
   timed(time.exportCells, [&] { detail::compactSlots(rd, changes); });
   report(opt.progress, "Delaunay refinement", 1.0);

@@ -300,14 +300,15 @@ std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, d
 
 namespace {
 
-/// Whether the triangles around v (incident[first, last)) form one disk: their link edges
-/// (a -> b, in the triangles' orientation) are one directed cycle. The walk may start anywhere:
-/// it closes after exactly |link| steps iff the edges form a single cycle. `link` is scratch
-/// (a hash map per vertex cost more than the test).
-bool linkIsCycle(const Mesh& m, int v, const int* first, const int* last, std::vector<std::pair<int, int>>& link) {
+/// Whether the triangles tri(0..n) around v form one disk: their link edges (a -> b, in the
+/// triangles' orientation) are one directed cycle. The walk may start anywhere: it closes after
+/// exactly |link| steps iff the edges form a single cycle. `link` is scratch (a hash map per
+/// vertex cost more than the test).
+template <class Tri>
+bool linkIsCycle(int v, int n, Tri&& tri, std::vector<std::pair<int, int>>& link) {
   link.clear();
-  for (const int* k = first; k != last; ++k) {
-    const auto& t = m.triangles[*k];
+  for (int k = 0; k < n; ++k) {
+    const std::array<int, 3>& t = tri(k);
     const int j = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
     const int a = t[(j + 1) % 3];
     for (const auto& e : link)
@@ -324,6 +325,25 @@ bool linkIsCycle(const Mesh& m, int v, const int* first, const int* last, std::v
     ++steps;
   } while (cur != start && steps <= int(link.size()));
   return steps == int(link.size());
+}
+
+/// Edges between bad vertices not in exactly two of the triangles `around` v, counted from
+/// their lower end (`bad` and the ids are those of the triangles).
+template <class Bad>
+int badEdgesFrom(int v, const std::vector<std::array<int, 3>>& around, Bad&& bad, std::vector<int>& partners) {
+  partners.clear();
+  for (const auto& t : around)
+    for (int u : t)
+      if (u > v && bad(u)) partners.push_back(u);
+  std::sort(partners.begin(), partners.end());
+  int count = 0;
+  for (std::size_t i = 0; i < partners.size();) {
+    std::size_t j = i;
+    while (j < partners.size() && partners[j] == partners[i]) ++j;
+    if (j - i != 2) ++count;
+    i = j;
+  }
+  return count;
 }
 
 }  // namespace
@@ -346,27 +366,102 @@ ManifoldCheck checkManifold(const RestrictedDelaunay& rd) {
   tbb::parallel_for(tbb::blocked_range<int>(0, nv, 2048), [&](const tbb::blocked_range<int>& r) {
     std::vector<std::pair<int, int>> link;
     for (int v = r.begin(); v != r.end(); ++v)
-      bad[v] = !linkIsCycle(m, v, incident.data() + start[v], incident.data() + start[v + 1], link);
+      bad[v] = !linkIsCycle(v, start[v + 1] - start[v], [&](int k) -> const std::array<int, 3>& {
+        return m.triangles[incident[start[v] + k]];
+      }, link);
   });
   // Edges: every edge of Σ_P in exactly two triangles. An edge in one triangle, or in three or
   // more, leaves both its ends without a single-cycle link, so only edges between bad vertices
-  // need counting (each from its lower end).
+  // need counting (each from its lower end). Refinement also looks one ring around them.
+  check.nearBad.assign(rd.del.points.size(), 0);
   std::vector<int> partners;
+  std::vector<std::array<int, 3>> around;
   for (int v = 0; v < nv; ++v) {
     if (!bad[v]) continue;
     ++check.badVertices;
     check.badPoint[rd.surfaceSample[v]] = 1;
-    partners.clear();
-    for (int k = start[v]; k < start[v + 1]; ++k)
-      for (int u : m.triangles[incident[k]])
-        if (u > v && bad[u]) partners.push_back(u);
-    std::sort(partners.begin(), partners.end());
-    for (std::size_t i = 0; i < partners.size();) {
-      std::size_t j = i;
-      while (j < partners.size() && partners[j] == partners[i]) ++j;
-      if (j - i != 2) ++check.badEdges;
-      i = j;
+    around.clear();
+    for (int k = start[v]; k < start[v + 1]; ++k) around.push_back(m.triangles[incident[k]]);
+    check.badEdges += badEdgesFrom(v, around, [&](int u) { return bad[u] != 0; }, partners);
+    for (const auto& t : around)
+      for (int u : t) check.nearBad[rd.surfaceSample[u]] = 1;
+  }
+  return check;
+}
+
+void SurfaceTracker::starTriangles(const Tetrahedralization& t, int p, std::vector<int>& star,
+                                   std::vector<std::array<int, 3>>& out) const {
+  star.assign(1, cellOf_[p]);
+  out.clear();
+  for (std::size_t k = 0; k < star.size(); ++k) {
+    const int c = star[k];
+    const auto& cv = t.cells[c];
+    for (int i = 0; i < 4; ++i) {
+      if (cv[i] == p) continue;
+      if (mask_[c] >> i & 1)
+        out.push_back({cv[kOutwardFacet[i][0]], cv[kOutwardFacet[i][1]], cv[kOutwardFacet[i][2]]});
+      const int n = t.neighbors[c][i];  // shares the facet opposite i, which holds p
+      if (std::find(star.begin(), star.end(), n) == star.end()) star.push_back(n);
     }
+  }
+}
+
+ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& changes,
+                                     const std::vector<int>& renamed) {
+  const Tetrahedralization& t = rd.del;
+  mask_.resize(t.cells.size(), 0);
+  cellOf_.resize(t.points.size(), -1);
+  bad_.resize(t.points.size(), 0);
+  auto restricted = [&](int c) {
+    std::uint8_t m = 0;
+    if (rd.inside[c])
+      for (int i = 0; i < 4; ++i) m |= std::uint8_t(!rd.inside[t.neighbors[c][i]]) << i;
+    return m;
+  };
+  for (int s : changes.freed) mask_[s] = 0;
+  for (const auto& [s, i] : changes.rewired) mask_[s] = restricted(s);
+  for (int p : renamed) bad_[p] = 0, cellOf_[p] = -1;
+  std::vector<int> touched;  // the vertices of the changed cells: their stars changed
+  for (int s : changes.created) {
+    mask_[s] = restricted(s);
+    for (int v : t.cells[s])
+      if (v >= 0) cellOf_[v] = s, touched.push_back(v);
+  }
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  // Σ_P in slot order, by blocks in parallel.
+  constexpr int kBlock = 1 << 16;
+  std::vector<std::vector<RestrictedFacet>> perBlock((t.cellCount() + kBlock - 1) / kBlock);
+  tbb::parallel_for(0, int(perBlock.size()), [&](int b) {
+    for (int c = b * kBlock; c < std::min(t.cellCount(), (b + 1) * kBlock); ++c)
+      if (mask_[c])
+        for (int i = 0; i < 4; ++i)
+          if (mask_[c] >> i & 1) perBlock[b].push_back({c, i});
+  });
+  rd.facets.clear();
+  for (const auto& f : perBlock) rd.facets.insert(rd.facets.end(), f.begin(), f.end());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, touched.size(), 512), [&](const auto& r) {
+    std::vector<int> star;
+    std::vector<std::array<int, 3>> around;
+    std::vector<std::pair<int, int>> link;
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      const int p = touched[k];
+      starTriangles(t, p, star, around);
+      bad_[p] = !linkIsCycle(p, int(around.size()), [&](int j) -> const std::array<int, 3>& { return around[j]; }, link);
+    }
+  });
+  ManifoldCheck check;
+  check.badPoint = bad_;
+  check.nearBad = bad_;
+  std::vector<int> star, partners;
+  std::vector<std::array<int, 3>> around;
+  for (int p = 0; p < int(bad_.size()); ++p) {
+    if (!bad_[p]) continue;
+    ++check.badVertices;
+    starTriangles(t, p, star, around);
+    check.badEdges += badEdgesFrom(p, around, [&](int u) { return bad_[u] != 0; }, partners);
+    for (const auto& tri : around)
+      for (int u : tri) check.nearBad[u] = 1;
   }
   return check;
 }
@@ -391,14 +486,7 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
   cc.settledBound = sizeBound;
   const Tetrahedralization& t = rd.del;
   const Interpolant f(padded);
-  // Refine around the trouble, not only at it: one ring of Σ_P around every bad vertex.
-  std::vector<std::uint8_t> nearBad = check.badPoint;
-  for (const auto& tri : rd.surface.triangles) {
-    bool touches = false;
-    for (int v : tri) touches |= check.badPoint[rd.surfaceSample[v]] != 0;
-    if (touches)
-      for (int v : tri) nearBad[rd.surfaceSample[v]] = 1;
-  }
+  const std::vector<std::uint8_t>& nearBad = check.nearBad;  // one ring around the trouble
   const Vec3 boxDiagonal = padded.axes * Vec3{double(padded.dims[0]), double(padded.dims[1]), double(padded.dims[2])};
   const double rayLength = 2.0 * norm(boxDiagonal);
   std::vector<std::optional<Vec3>> candidate(rd.facets.size());
