@@ -119,7 +119,7 @@ void printAnalysisHeader(std::FILE* out, const Analysis& a, const AnalysisOption
                t.totalGenus(), t.area, t.volume);
   const SamplingReport& s = r.restricted.report;
   std::fprintf(out, "  sampling   %zu samples (%d isosurface vertices, %d inserted in %d rounds%s): %s\n",
-               r.restricted.del.points.size(), s.isosurfaceVertices, s.insertedPoints, s.rounds,
+               std::size_t(s.vertices), s.isosurfaceVertices, s.insertedPoints, s.rounds,
                r.regularized > 0 ? ", regularized" : "", s.ok() ? "closed 2-manifold, topology verified" : s.failure.c_str());
 }
 

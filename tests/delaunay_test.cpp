@@ -221,7 +221,7 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
   detail::SlotChanges changes;
   detail::CellCenters centers;
   std::vector<detail::InsertedVertex> inserted;
-  detail::SurfaceTracker surface;
+  detail::SurfaceTracker surface(1.0);  // star walks after the first round, whatever changed
   std::vector<std::uint8_t> lastBad;
   healed = false;
   int rounds = 0;
@@ -233,7 +233,9 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
     std::vector<int> renamed;
     for (const auto& iv : inserted)
       if (!iv.isNew) renamed.push_back(iv.previous);
-    const detail::ManifoldCheck tracked = surface.update(rd, changes, renamed);
+    bool meshBuilt = false;
+    const detail::ManifoldCheck tracked = surface.update(rd, changes, renamed, meshBuilt);
+    if (rounds > 0) EXPECT_FALSE(meshBuilt);  // the star walks are what is tested
     const std::vector<RestrictedFacet> trackedFacets = rd.facets;
     extractRestrictedSurface(rd);
     const detail::ManifoldCheck check = detail::checkManifold(rd);
@@ -307,6 +309,27 @@ TEST(RestrictedDelaunay, IncrementalRoundsMatchFromScratch) {
   const GramicidinCase g = gramicidin(1.0);
   incrementalRoundsMatchFromScratch(g.padded, effectiveIsovalue(g.padded, g.iso()), 1.0, 0, 2, healed);
   EXPECT_TRUE(healed);
+}
+
+// The report counts the vertices of Del(P), not its points: at 1 Å refinement proposes a few
+// points on acetylcholinesterase that are already samples; they stay in `points` (the flow
+// stage sees one vertex for them) but add no vertex.
+TEST(RestrictedDelaunay, ReportCountsVerticesNotPoints) {
+  DensityOptions d;
+  d.blobbiness = 1.0;
+  const Volume padded =
+      padVolume(synthesizeDensity(readModel(std::string(ISOCURATE_DATA_DIR) + "/1EVE_TcAChE_donepezil_withH.pdb"), d));
+  PipelineOptions p;
+  p.regularize = PipelineOptions::kAutoRegularize;
+  const SurfaceAnalysis a = analyzeSurface(padded, defaultIsovalue(d), p);
+  const Tetrahedralization& t = a.restricted.del;
+  std::vector<std::uint8_t> used(t.points.size(), 0);
+  for (const auto& c : t.cells)
+    for (int v : c)
+      if (v >= 0) used[v] = 1;
+  const int vertices = int(std::count(used.begin(), used.end(), 1));
+  EXPECT_EQ(a.restricted.report.vertices, vertices);
+  EXPECT_LT(vertices, int(t.points.size()));
 }
 
 // Gramicidin through the pipeline defaults of `isocurate features` (1 Å): Σ_P within one voxel

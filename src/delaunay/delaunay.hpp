@@ -92,6 +92,7 @@ struct SamplingReport {
   int initialSamples = 0;       // after decimation
   int isosurfaceVertices = 0;   // marching-tetrahedra vertices offered
   int insertedPoints = 0;       // by refinement, all rounds
+  int vertices = 0;  // of Del(P): the points less exact duplicates (one vertex for equal points)
   int rounds = 0;
   bool closedManifold = false;  // Σ_P: every edge in 2 triangles, every vertex a single disk
   bool topologyMatches = false; // Σ_P's components and χ equal the isosurface's

@@ -40,13 +40,18 @@ ManifoldCheck checkManifold(const RestrictedDelaunay& rd);
 /// evaluated again (a vertex whose star is unchanged has the same restricted triangles).
 class SurfaceTracker {
  public:
+  /// Above this fraction of the samples touched by an update, the whole surface is checked.
+  explicit SurfaceTracker(double wholeSurfaceAbove = 0.125) : wholeSurfaceAbove_(wholeSurfaceAbove) {}
   /// After updateSlots/buildSlots and relabelSlots; `renamed`: indices that stopped being
-  /// vertices (a duplicate's vertex took the new index).
-  ManifoldCheck update(RestrictedDelaunay& rd, const SlotChanges& changes, const std::vector<int>& renamed);
+  /// vertices (a duplicate's vertex took the new index). `meshBuilt`: whether rd.surface was
+  /// rebuilt too (it is when most of Σ_P changed, as the whole-surface check is faster then).
+  ManifoldCheck update(RestrictedDelaunay& rd, const SlotChanges& changes, const std::vector<int>& renamed,
+                       bool& meshBuilt);
 
  private:
   void starTriangles(const Tetrahedralization& t, int p, std::vector<int>& star,
                      std::vector<std::array<int, 3>>& out) const;
+  double wholeSurfaceAbove_;
   std::vector<std::uint8_t> mask_;  // per slot: bit i when facet i is restricted
   std::vector<int> cellOf_;         // per point: a live slot with it as a vertex (−1: none)
   std::vector<std::uint8_t> bad_;   // per point: its restricted triangles are not one disk

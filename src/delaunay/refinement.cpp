@@ -83,18 +83,18 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
     // A cell that survived the insertion has the same vertices, so the same circumcenter and
     // label: only the cells of the conflict zones are evaluated again.
     timed(time.labels, [&] { detail::relabelSlots(rd.del, changes, padded, iso, rd.inside); });
+    // The mesh of Σ_P is built for the topology of a manifold round and for the result.
+    bool meshBuilt = false;
     const detail::ManifoldCheck check = timed(time.surface, [&] {
       std::vector<int> renamed;
       for (const detail::InsertedVertex& v : inserted)
         if (!v.isNew) renamed.push_back(v.previous);
-      return surface.update(rd, changes, renamed);
+      return surface.update(rd, changes, renamed, meshBuilt);
     });
     rep.closedManifold = check.badEdges == 0 && check.badVertices == 0;
     rep.badEdges = check.badEdges;
     rep.badVertices = check.badVertices;
     rep.rounds = round;
-    // The mesh of Σ_P is built for the topology of a manifold round and for the result.
-    bool meshBuilt = false;
     auto buildMesh = [&] {
       if (!meshBuilt) timed(time.surface, [&] { detail::buildSurfaceMesh(rd); });
       meshBuilt = true;
@@ -134,6 +134,7 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
     timed(time.triangulation, [&] { detail::insertPoints(dt, rd.del.points, first, &inserted); });
   }
   timed(time.exportCells, [&] { detail::compactSlots(rd, changes); });
+  rep.vertices = int(dt.number_of_vertices());
   report(opt.progress, "Delaunay refinement", 1.0);
   if (!rep.ok()) {
     rep.failure = !rep.closedManifold

@@ -407,7 +407,7 @@ void SurfaceTracker::starTriangles(const Tetrahedralization& t, int p, std::vect
 }
 
 ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& changes,
-                                     const std::vector<int>& renamed) {
+                                     const std::vector<int>& renamed, bool& meshBuilt) {
   const Tetrahedralization& t = rd.del;
   mask_.resize(t.cells.size(), 0);
   cellOf_.resize(t.points.size(), -1);
@@ -440,6 +440,15 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
   });
   rd.facets.clear();
   for (const auto& f : perBlock) rd.facets.insert(rd.facets.end(), f.begin(), f.end());
+  // Many changes (the first round): the whole surface's check is faster than the star walks,
+  // whose cells are scattered in memory.
+  meshBuilt = double(touched.size()) > wholeSurfaceAbove_ * double(t.points.size());
+  if (meshBuilt) {
+    buildSurfaceMesh(rd);
+    ManifoldCheck check = checkManifold(rd);
+    bad_ = check.badPoint;
+    return check;
+  }
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, touched.size(), 512), [&](const auto& r) {
     std::vector<int> star;
     std::vector<std::array<int, 3>> around;

@@ -39,7 +39,7 @@ json samplingJson(const SurfaceAnalysis& a) {
   j.update(json{{"isosurface_vertices", r.isosurfaceVertices},
                 {"initial_samples", r.initialSamples},
                 {"inserted_points", r.insertedPoints},
-                {"samples", a.restricted.del.points.size()},
+                {"samples", r.vertices},
                 {"rounds", r.rounds},
                 {"closed_manifold", r.closedManifold},
                 {"topology_matches", r.topologyMatches},
