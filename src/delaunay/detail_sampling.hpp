@@ -40,7 +40,7 @@ ManifoldCheck checkManifold(const RestrictedDelaunay& rd);
 /// evaluated again (a vertex whose star is unchanged has the same restricted triangles).
 class SurfaceTracker {
  public:
-  /// Above this fraction of the samples touched by an update, the whole surface is checked.
+  /// When an update creates more than this fraction of the cells, the whole surface is checked.
   explicit SurfaceTracker(double wholeSurfaceAbove = 0.125) : wholeSurfaceAbove_(wholeSurfaceAbove) {}
   /// After updateSlots/buildSlots and relabelSlots; `renamed`: indices that stopped being
   /// vertices (a duplicate's vertex took the new index). `meshBuilt`: whether rd.surface was

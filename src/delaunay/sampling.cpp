@@ -421,14 +421,23 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
   for (int s : changes.freed) mask_[s] = 0;
   for (const auto& [s, i] : changes.rewired) mask_[s] = restricted(s);
   for (int p : renamed) bad_[p] = 0, cellOf_[p] = -1;
+  tbb::parallel_for(std::size_t(0), changes.created.size(), [&](std::size_t k) {
+    mask_[changes.created[k]] = restricted(changes.created[k]);
+  });
+  // Many changes (the first round): the whole surface's check is faster than star walks, whose
+  // cells are scattered in memory.
+  meshBuilt = double(changes.created.size()) > wholeSurfaceAbove_ * double(t.cells.size());
   std::vector<int> touched;  // the vertices of the changed cells: their stars changed
-  for (int s : changes.created) {
-    mask_[s] = restricted(s);
+  for (int s : changes.created)
     for (int v : t.cells[s])
-      if (v >= 0) cellOf_[v] = s, touched.push_back(v);
+      if (v >= 0) {
+        if (!meshBuilt) touched.push_back(v);
+        cellOf_[v] = s;
+      }
+  if (!meshBuilt) {
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
   }
-  std::sort(touched.begin(), touched.end());
-  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
   // Σ_P in slot order, by blocks in parallel.
   constexpr int kBlock = 1 << 16;
   std::vector<std::vector<RestrictedFacet>> perBlock((t.cellCount() + kBlock - 1) / kBlock);
@@ -440,9 +449,6 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
   });
   rd.facets.clear();
   for (const auto& f : perBlock) rd.facets.insert(rd.facets.end(), f.begin(), f.end());
-  // Many changes (the first round): the whole surface's check is faster than the star walks,
-  // whose cells are scattered in memory.
-  meshBuilt = double(touched.size()) > wholeSurfaceAbove_ * double(t.points.size());
   if (meshBuilt) {
     buildSurfaceMesh(rd);
     ManifoldCheck check = checkManifold(rd);
@@ -498,10 +504,13 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
   const std::vector<std::uint8_t>& nearBad = check.nearBad;  // one ring around the trouble
   const Vec3 boxDiagonal = padded.axes * Vec3{double(padded.dims[0]), double(padded.dims[1]), double(padded.dims[2])};
   const double rayLength = 2.0 * norm(boxDiagonal);
-  std::vector<std::optional<Vec3>> candidate(rd.facets.size());
+  // Candidates per block of facets, concatenated in facet order (most facets are settled, so
+  // a slot per facet would be mostly empty).
+  constexpr std::size_t kBlock = 4096;
+  std::vector<std::vector<Vec3>> candidates((rd.facets.size() + kBlock - 1) / kBlock);
   std::vector<std::uint8_t> settled(rd.facets.size(), 0);  // no size-criterion point in this call
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rd.facets.size(), 256), [&](const auto& r) {
-    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+  tbb::parallel_for(std::size_t(0), candidates.size(), [&](std::size_t block) {
+    for (std::size_t k = block * kBlock; k < std::min(rd.facets.size(), (block + 1) * kBlock); ++k) {
       const RestrictedFacet& rf = rd.facets[k];
       const auto& cv = t.cells[rf.cell];
       const Vec3 p0 = t.points[cv[kOutwardFacet[rf.facet][0]]], p1 = t.points[cv[kOutwardFacet[rf.facet][1]]],
@@ -530,7 +539,7 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
       const std::optional<Vec3> crossing = crossingNear(f, iso, ca, cb, std::clamp(along, 0.0, 1.0), 0.25 * voxel);
       const bool tooBig = crossing && distance(*crossing, p0) > sizeBound;
       settled[k] = !tooBig;
-      if (crossing && (tooBig || nonManifold)) candidate[k] = *crossing;
+      if (crossing && (tooBig || nonManifold)) candidates[block].push_back(*crossing);
     }
   });
   for (std::size_t k = 0; k < rd.facets.size(); ++k)
@@ -538,8 +547,9 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
   // Several facets around one bad vertex propose nearly the same point: keep one per 0.1 voxel.
   PoissonFilter spread(0.1 * voxel);
   std::vector<Vec3> out;
-  for (const auto& c : candidate)
-    if (c && spread.tryKeep(*c)) out.push_back(*c);
+  for (const auto& block : candidates)
+    for (const Vec3& c : block)
+      if (spread.tryKeep(c)) out.push_back(c);
   return out;
 }
 
