@@ -43,10 +43,19 @@
 //   1GRM 1 Å   0.33 -> 0.17                        0.96 -> 0.97 1.05 -> 0.38 2.35 -> 1.52
 //   1EVE 1 Å   2.06 -> 0.90 (0.074/0.077/0.145 s)  1.17 -> 1.12 0.96 -> 0.40 4.18 -> 2.42
 //   GroEL 256  5.8 -> 2.9 (10.8/10.0/14.0 s)       1.6 -> 1.6   2.0 -> 1.3   9.4 -> 5.9
-// The target (everything after the triangulation <= 1x) is not met: each round still walks
-// every cell (export numbering, Σ_P extraction) and every restricted facet (crossings), and the
-// stable-manifold patches and index-1 saddles (memory-bound ring walks) cost 2-3x the rest of
-// computeFlow. fs = --decimate 3 --feature-sensitivity 0.3, whose
+// Rounds in proportion to what changed (branch sampling): Del(P) kept in CGAL's cell slots, a
+// batch rewriting only the cells it created and their neighbours; labels, Σ_P masks, vertex
+// links and settled crossing searches (no point by the size criterion) carried over; one
+// compaction at the end. main's build and sampling's in the same session, one run each, load
+// 4.4 (two other jobs on the 2 cores: ratios are the comparable figures):
+//   input      refine [ratio]            export/surface/crossings (s)   after
+//   1EVE 1 Å   0.78 -> 0.27 [1.87 -> 0.70]  0.22/0.18/0.33 -> 0.06/0.07/0.09  4.3 -> 3.4
+//   GroEL 256  52.6 -> 16.5 [3.86 -> 1.17]  16.1/13.1/21.2 -> 3.8/4.9/6.1    8.2 -> 5.0
+// Of GroEL's refine_s the first round (every cell exported, labelled and its facets searched)
+// is ~8 s; each later round ~0.3 s (a byte scan of the slots and of the facets' settled bits).
+// The target (everything after the triangulation <= 1x) is still not met: flow (2.4x) and
+// features (1.4x) dominate now; the stable-manifold patches and index-1 saddles (memory-bound
+// ring walks) cost 2-3x the rest of computeFlow. fs = --decimate 3 --feature-sensitivity 0.3, whose
 // feature-size estimate costs 0.16 s (1GRM) / 2.2 s (1EVE) in sampling_s.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
