@@ -9,6 +9,8 @@
 #include <limits>
 #include <unordered_map>
 
+#include <tbb/parallel_for.h>
+
 #include "features/detail_features.hpp"
 
 namespace isocurate::detail {
@@ -88,86 +90,168 @@ struct PathResult {
   double length = 0;
 };
 
+/// Per-cell circumcenters and circumradii of a feature's region, computed once (each step of
+/// the widest-path search reads two cells).
+struct RegionBalls {
+  std::vector<Vec3> center;
+  std::vector<double> radius;
+  RegionBalls(const Tetrahedralization& t, const std::vector<int>& cells) : center(cells.size()), radius(cells.size()) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 4096), [&](const auto& r) {
+      for (std::size_t k = r.begin(); k != r.end(); ++k) {
+        const int c = cells[k];
+        if (t.isInfinite(c)) {
+          radius[k] = std::numeric_limits<double>::infinity();
+          continue;
+        }
+        center[k] = circumcenter(t, c);
+        radius[k] = distance(center[k], t.points[t.cells[c][0]]);
+      }
+    });
+  }
+};
+
+/// A step of the ball between two nodes: from region cell f.cells[u] through its facet `facet`
+/// to node v (a region cell or a mouth). `seq` is its place in generation order, so sorting by
+/// (width descending, seq) is the stable order by width.
+struct Step {
+  double w;
+  int u, v, facet, seq;
+};
+bool wider(const Step& x, const Step& y) { return x.w > y.w || (x.w == y.w && x.seq < y.seq); }
+
+/// Width of the step from region node u through facet i, and where the ball is narrowest.
+/// `node` maps a cell to its region node or -1.
+template <class NodeOf>
+double stepWidth(const Tetrahedralization& t, const FlowComplex& fc, const SaddleIndex& si, const Feature& f,
+                 const RegionBalls& balls, NodeOf node, int u, int i, Vec3& at) {
+  const int c = f.cells[u];
+  if (const int s = si.find(c, i); s >= 0) {
+    at = fc.saddles[s].position;
+    return fc.saddles[s].h;
+  }
+  const int n = t.neighbors[c][i];
+  if (t.isInfinite(n)) {
+    at = balls.center[u];
+    return balls.radius[u];
+  }
+  if (const int k = node(n); k >= 0) {
+    at = (balls.center[u] + balls.center[k]) * 0.5;
+    return std::min(balls.radius[u], balls.radius[k]);
+  }
+  at = (balls.center[u] + circumcenter(t, n)) * 0.5;
+  return std::min(balls.radius[u], circumradius(t, n));
+}
+
+/// The steps in order of decreasing width, sorted a slice at a time: Kruskal below stops at the
+/// first edge joining two mouths, usually long before the narrow end.
+class StepsByWidth {
+ public:
+  explicit StepsByWidth(std::vector<Step> steps) : steps_(std::move(steps)) {}
+  const Step* next() {
+    if (pos_ == sorted_) {
+      if (pos_ == steps_.size()) return nullptr;
+      const std::size_t slice = std::max<std::size_t>(std::size_t(1) << 16, (steps_.size() - pos_) / 16);
+      sorted_ = std::min(steps_.size(), pos_ + slice);
+      auto first = steps_.begin() + std::ptrdiff_t(pos_), mid = steps_.begin() + std::ptrdiff_t(sorted_);
+      if (mid != steps_.end()) std::nth_element(first, mid, steps_.end(), wider);
+      std::sort(first, mid, wider);
+    }
+    return &steps_[pos_++];
+  }
+
+ private:
+  std::vector<Step> steps_;
+  std::size_t pos_ = 0, sorted_ = 0;
+};
+
+/// Predecessors towards `from` in a forest given by its edges ((u, v, ·) triples), enough to walk
+/// back from `to`; viaEdge[v] is the edge from v to its predecessor.
+std::vector<int> forestPath(int nodes, const std::vector<std::array<int, 3>>& edges, int from, int to,
+                            std::vector<int>& viaEdge) {
+  std::vector<int> start(nodes + 1, 0), adj(2 * edges.size());
+  for (const auto& e : edges) ++start[e[0] + 1], ++start[e[1] + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int k = 0; k < int(edges.size()); ++k) adj[fill[edges[k][0]]++] = k, adj[fill[edges[k][1]]++] = k;
+  std::vector<int> prev(nodes, -1);
+  viaEdge.assign(nodes, -1);
+  std::deque<int> q{from};
+  prev[from] = from;
+  while (!q.empty() && prev[to] < 0) {
+    const int u = q.front();
+    q.pop_front();
+    for (int j = start[u]; j < start[u + 1]; ++j) {
+      const auto& e = edges[adj[j]];
+      const int v = e[0] == u ? e[1] : e[0];
+      if (prev[v] < 0) prev[v] = u, viaEdge[v] = adj[j], q.push_back(v);
+    }
+  }
+  return prev;
+}
+
 /// Widest (max–min) path between two mouths through the region: a ball moving from cell to
 /// cell along the Voronoi edge of their shared triangle shrinks to the triangle's circumradius
 /// where the edge crosses it (an index-2 saddle) and otherwise stays above the smaller
 /// circumradius of the two cells. Kruskal on the region's cells plus one node per mouth, edges by
 /// decreasing width: the first edge that joins two different mouths gives the pair with the
 /// widest passage and its bottleneck; the path is read off the spanning forest built so far.
-PathResult widestPath(const RestrictedDelaunay& rd, const FlowComplex& fc, const SaddleIndex& si, const Feature& f) {
+/// `regionIndex[c]` is c's position in its feature's cells (or -1 outside every feature).
+PathResult widestPath(const RestrictedDelaunay& rd, const FlowComplex& fc, const SaddleIndex& si, const Feature& f,
+                      const std::vector<int>& regionIndex) {
   const Tetrahedralization& t = rd.del;
-  std::unordered_map<int, int> local;  // cell -> node; mouth nodes after the cells
-  for (int c : f.cells) local.emplace(c, int(local.size()));
+  auto node = [&](int c) {
+    const int k = regionIndex[c];
+    return k >= 0 && f.cells[k] == c ? k : -1;
+  };
+  const RegionBalls balls(t, f.cells);
   const int firstMouth = int(f.cells.size()), nodes = firstMouth + int(f.mouths.size());
-  struct Edge {
-    double w;
-    int u, v;
-    Vec3 at;  // where the ball is narrowest on this step
-  };
-  std::vector<Edge> edges;
-  auto stepWeight = [&](int c, int i, Vec3& at) {
-    const int s = si.find(c, i);
-    const int n = t.neighbors[c][i];
-    if (s >= 0) {
-      at = fc.saddles[s].position;
-      return fc.saddles[s].h;
-    }
-    at = t.isInfinite(n) ? circumcenter(t, c) : (circumcenter(t, c) + circumcenter(t, n)) * 0.5;
-    return std::min(circumradius(t, c), circumradius(t, n));
-  };
-  for (int c : f.cells)
+  std::vector<Step> steps;
+  Vec3 at;
+  for (int u = 0; u < firstMouth; ++u)
     for (int i = 0; i < 4; ++i) {
-      const int n = t.neighbors[c][i];
-      auto it = local.find(n);
-      if (it != local.end() && n > c) {
-        Edge e{0, local[c], it->second, {}};
-        e.w = stepWeight(c, i, e.at);
-        edges.push_back(e);
-      }
+      const int n = t.neighbors[f.cells[u]][i];
+      if (const int v = node(n); v >= 0 && n > f.cells[u])
+        steps.push_back({stepWidth(t, fc, si, f, balls, node, u, i, at), u, v, i, int(steps.size())});
     }
   for (int k = 0; k < int(f.mouths.size()); ++k)
     for (const auto& [c, i] : f.mouths[k].triangles) {
-      Edge e{0, local[c], firstMouth + k, {}};
-      e.w = stepWeight(c, i, e.at);
-      edges.push_back(e);
+      const int u = node(c);
+      steps.push_back({stepWidth(t, fc, si, f, balls, node, u, i, at), u, firstMouth + k, i, int(steps.size())});
     }
-  std::stable_sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) { return x.w > y.w; });
+  StepsByWidth order(std::move(steps));
   UnionFind uf(nodes);
   std::vector<int> mouthOfRoot(nodes, -1);  // a mouth node in the component, if any
   for (int k = 0; k < int(f.mouths.size()); ++k) mouthOfRoot[firstMouth + k] = firstMouth + k;
-  std::vector<std::vector<std::pair<int, int>>> tree(nodes);  // (neighbour, edge)
+  std::vector<std::array<int, 3>> forest;  // (u, v, facet) of the steps taken
+  std::vector<double> forestWidth;
   PathResult r;
   int from = -1, to = -1;
-  for (int e = 0; e < int(edges.size()) && from < 0; ++e) {
-    const int ru = uf.find(edges[e].u), rv = uf.find(edges[e].v);
+  while (from < 0) {
+    const Step* e = order.next();
+    if (!e) break;
+    const int ru = uf.find(e->u), rv = uf.find(e->v);
     if (ru == rv) continue;
     const int mu = mouthOfRoot[ru], mv = mouthOfRoot[rv];
     uf.unite(ru, rv);
     mouthOfRoot[uf.find(ru)] = mu >= 0 ? mu : mv;
-    tree[edges[e].u].push_back({edges[e].v, e});
-    tree[edges[e].v].push_back({edges[e].u, e});
-    if (mu >= 0 && mv >= 0) from = mu, to = mv, r.bottleneck = edges[e].w;
+    forest.push_back({e->u, e->v, e->facet});
+    forestWidth.push_back(e->w);
+    if (mu >= 0 && mv >= 0) from = mu, to = mv, r.bottleneck = e->w;
   }
   if (from < 0) return r;
   r.mouths = {from - firstMouth, to - firstMouth};
-  std::vector<int> prevNode(nodes, -1), prevEdge(nodes, -1);
-  std::deque<int> q{from};
-  prevNode[from] = from;
-  while (!q.empty()) {
-    const int u = q.front();
-    q.pop_front();
-    for (const auto& [v, e] : tree[u])
-      if (prevNode[v] < 0) prevNode[v] = u, prevEdge[v] = e, q.push_back(v);
-  }
+  std::vector<int> viaEdge;
+  const std::vector<int> prevNode = forestPath(nodes, forest, from, to, viaEdge);
   std::vector<ProfilePoint> rev;
   for (int v = to; v != from; v = prevNode[v]) {
-    const Edge& e = edges[prevEdge[v]];
+    const auto& e = forest[viaEdge[v]];
     if (v < firstMouth) {
-      const int c = f.cells[v];
-      r.cells.push_back(c);
-      rev.push_back({0, circumradius(t, c), circumcenter(t, c)});
+      r.cells.push_back(f.cells[v]);
+      rev.push_back({0, balls.radius[v], balls.center[v]});
     }
-    rev.push_back({0, e.w, e.at});
+    Vec3 narrowest;
+    stepWidth(t, fc, si, f, balls, node, e[0], e[2], narrowest);
+    rev.push_back({0, forestWidth[viaEdge[v]], narrowest});
   }
   r.profile.assign(rev.rbegin(), rev.rend());
   for (std::size_t k = 1; k < r.profile.size(); ++k)
@@ -207,21 +291,37 @@ PrincipalTunnel principalTunnel(const RestrictedDelaunay& rd, const FlowComplex&
   return p;
 }
 
+/// Depth: the wall point farthest from the nearest mouth plane (0 for voids). A point is left as
+/// soon as some plane is no farther than the depth so far (it cannot raise the maximum); the
+/// plane that stopped or was nearest to the previous point is tried first (neighbouring wall
+/// points are usually nearest the same mouth).
+double depth(const Feature& f, const std::vector<Vec3>& wall) {
+  if (f.mouths.empty()) return 0;
+  double deepest = 0;
+  std::size_t first = 0;
+  for (const Vec3& p : wall) {
+    double nearest = std::numeric_limits<double>::infinity();
+    auto visit = [&](std::size_t m) {
+      if (const double d = std::abs(dot(p - f.mouths[m].centroid, f.mouths[m].normal)); d < nearest) nearest = d, first = m;
+    };
+    visit(first);
+    for (std::size_t m = 0; m < f.mouths.size() && nearest > deepest; ++m) visit(m);
+    deepest = std::max(deepest, nearest);
+  }
+  return deepest;
+}
+
 }  // namespace
 
-void measureFeature(const RestrictedDelaunay& rd, const FlowComplex& fc, const SaddleIndex& si, Feature& f) {
+void measureFeature(const RestrictedDelaunay& rd, const FlowComplex& fc, const SaddleIndex& si,
+                    const std::vector<int>& regionIndex, Feature& f) {
   measureMouths(rd, fc, f);
   measureShape(rd, f);
   for (int m : f.maxima) f.inscribedRadius = std::max(f.inscribedRadius, fc.maxima[m].h);
   const std::vector<Vec3> wall = wallPoints(rd, f);
-  // Depth: the wall point farthest from the nearest mouth plane (0 for voids).
-  for (const Vec3& p : wall) {
-    double nearest = f.mouths.empty() ? 0 : std::numeric_limits<double>::infinity();
-    for (const Mouth& m : f.mouths) nearest = std::min(nearest, std::abs(dot(p - m.centroid, m.normal)));
-    f.depth = std::max(f.depth, nearest);
-  }
+  f.depth = depth(f, wall);
   if (f.type == FeatureType::Tunnel) {
-    PathResult best = widestPath(rd, fc, si, f);
+    PathResult best = widestPath(rd, fc, si, f, regionIndex);
     if (best.mouths[0] >= 0) f.principal = principalTunnel(rd, fc, f, best);
     f.bottleneckRadius = best.bottleneck;
     f.profile = std::move(best.profile);

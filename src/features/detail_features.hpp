@@ -31,7 +31,9 @@ double cellVolume(const Tetrahedralization& t, int c);
 double circumradius(const Tetrahedralization& t, int c);  // infinite for infinite cells
 
 /// Geometric attributes of one feature whose cells, wall and mouths are set (paper §3.4).
-void measureFeature(const RestrictedDelaunay& rd, const FlowComplex& fc, const SaddleIndex& saddles, Feature& f);
+/// regionIndex[c]: the position of cell c in its feature's cells, -1 for cells of no feature.
+void measureFeature(const RestrictedDelaunay& rd, const FlowComplex& fc, const SaddleIndex& saddles,
+                    const std::vector<int>& regionIndex, Feature& f);
 
 /// Importance of every feature, ranking, ids, and noise marks.
 void rankFeatures(FeatureSet& set, const FeatureOptions& opt);

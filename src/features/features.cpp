@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include <tbb/parallel_for.h>
+
 #include "features/detail_features.hpp"
 
 namespace isocurate {
@@ -231,7 +233,12 @@ FeatureSet detectFeatures(const RestrictedDelaunay& rd, const FlowComplex& fc, c
   const detail::SaddleIndex si(rd.del, fc);
   FeatureSet set;
   set.features = buildFeatures(rd, fc, clusterMaxima(fc), si);
-  for (Feature& f : set.features) detail::measureFeature(rd, fc, si, f);
+  std::vector<int> regionIndex(rd.del.cells.size(), -1);
+  for (const Feature& f : set.features)
+    for (int k = 0; k < int(f.cells.size()); ++k) regionIndex[f.cells[k]] = k;
+  // Features are measured independently, each writing only its own attributes.
+  tbb::parallel_for(std::size_t(0), set.features.size(),
+                    [&](std::size_t k) { detail::measureFeature(rd, fc, si, regionIndex, set.features[k]); });
   detail::rankFeatures(set, opt);
   const std::vector<std::uint8_t> background = backgroundCells(fc, set.features);
   const int loops = std::max(0, cellSetHomology(rd.del, background).b1);
