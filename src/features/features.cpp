@@ -7,6 +7,7 @@
 #include <limits>
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include "features/detail_features.hpp"
 
@@ -172,17 +173,38 @@ std::vector<ChamberlessTunnel> chamberlessTunnels(const RestrictedDelaunay& rd, 
   return out;
 }
 
-/// Enclosed cavities (components of the outside complex, connected as cellSetHomology counts
-/// them: through the vertices of its cells, the infinite vertex included) that hold a cell of a
-/// significant feature.
-int significantCavities(const RestrictedDelaunay& rd, const std::vector<Feature>& features) {
+/// What the topology check needs of the surface and the outside complex alone, independent of
+/// the features (computed while they are built): the genus, the outside's homology, and its
+/// components as cellSetHomology counts them (through the vertices of its cells, the infinite
+/// vertex included) for the significant cavities.
+struct OutsideTopology {
+  int genus = 0;
+  CellSetHomology homology;
+  UnionFind vertexComponents{0};
+};
+
+OutsideTopology outsideTopology(const RestrictedDelaunay& rd) {
+  const Tetrahedralization& t = rd.del;
+  OutsideTopology o;
+  o.genus = analyzeMesh(rd.surface).totalGenus();
+  std::vector<std::uint8_t> outside(rd.inside.size());
+  for (std::size_t c = 0; c < outside.size(); ++c) outside[c] = !rd.inside[c];
+  o.homology = cellSetHomology(t, outside);
+  const int infinite = int(t.points.size());
+  auto vid = [&](int v) { return v == Tetrahedralization::kInfinite ? infinite : v; };
+  o.vertexComponents = UnionFind(infinite + 1);
+  for (int c = 0; c < t.cellCount(); ++c)
+    if (!rd.inside[c])
+      for (int i = 1; i < 4; ++i) o.vertexComponents.unite(vid(t.cells[c][0]), vid(t.cells[c][i]));
+  return o;
+}
+
+/// Enclosed cavities (components of the outside complex other than the infinite vertex's) that
+/// hold a cell of a significant feature.
+int significantCavities(const RestrictedDelaunay& rd, const std::vector<Feature>& features, UnionFind& uf) {
   const Tetrahedralization& t = rd.del;
   const int infinite = int(t.points.size());
   auto vid = [&](int v) { return v == Tetrahedralization::kInfinite ? infinite : v; };
-  UnionFind uf(infinite + 1);
-  for (int c = 0; c < t.cellCount(); ++c)
-    if (!rd.inside[c])
-      for (int i = 1; i < 4; ++i) uf.unite(vid(t.cells[c][0]), vid(t.cells[c][i]));
   std::vector<int> roots;
   for (const Feature& f : features)
     if (!f.noise)
@@ -192,20 +214,18 @@ int significantCavities(const RestrictedDelaunay& rd, const std::vector<Feature>
   return int(std::unique(roots.begin(), roots.end()) - roots.begin());
 }
 
-TopologyCheck checkTopology(const RestrictedDelaunay& rd, const std::vector<Feature>& features, int chamberless) {
+TopologyCheck checkTopology(const RestrictedDelaunay& rd, const std::vector<Feature>& features, int chamberless,
+                            OutsideTopology& outside) {
   TopologyCheck ck;
-  ck.genus = analyzeMesh(rd.surface).totalGenus();
+  ck.genus = outside.genus;
   ck.chamberless = chamberless;
   for (const Feature& f : features) {
     if (f.type == FeatureType::Tunnel && !f.noise) ck.tunnelTerm += int(f.mouths.size()) - 1;
     if (f.type == FeatureType::Void && !f.noise) ++ck.voidFeatures;
   }
-  std::vector<std::uint8_t> outside(rd.inside.size());
-  for (std::size_t c = 0; c < outside.size(); ++c) outside[c] = !rd.inside[c];
-  const CellSetHomology out = cellSetHomology(rd.del, outside);
-  ck.outsideB1 = out.b1;
-  ck.enclosedCavities = out.b0 - 1;
-  ck.significantCavities = significantCavities(rd, features);
+  ck.outsideB1 = outside.homology.b1;
+  ck.enclosedCavities = outside.homology.b0 - 1;
+  ck.significantCavities = significantCavities(rd, features, outside.vertexComponents);
   ck.leftover = ck.genus - ck.tunnelTerm - ck.chamberless;
   if (ck.leftover != 0) {
     int bridging = 0;
@@ -216,6 +236,23 @@ TopologyCheck checkTopology(const RestrictedDelaunay& rd, const std::vector<Feat
                         "loops that mouths do not count";
   }
   return ck;
+}
+
+/// Features, measured and ranked, and the chamberless tunnels; returns the background's loops.
+int findFeatures(const RestrictedDelaunay& rd, const FlowComplex& fc, const FeatureOptions& opt, FeatureSet& set) {
+  const detail::SaddleIndex si(rd.del, fc);
+  set.features = buildFeatures(rd, fc, clusterMaxima(fc), si);
+  std::vector<int> regionIndex(rd.del.cells.size(), -1);
+  for (const Feature& f : set.features)
+    for (int k = 0; k < int(f.cells.size()); ++k) regionIndex[f.cells[k]] = k;
+  // Features are measured independently, each writing only its own attributes.
+  tbb::parallel_for(std::size_t(0), set.features.size(),
+                    [&](std::size_t k) { detail::measureFeature(rd, fc, si, regionIndex, set.features[k]); });
+  detail::rankFeatures(set, opt);
+  const std::vector<std::uint8_t> background = backgroundCells(fc, set.features);
+  const int loops = std::max(0, cellSetHomology(rd.del, background).b1);
+  set.chamberless = chamberlessTunnels(rd, fc, background, loops);
+  return loops;
 }
 
 }  // namespace
@@ -230,20 +267,11 @@ const char* featureTypeName(FeatureType t) {
 }
 
 FeatureSet detectFeatures(const RestrictedDelaunay& rd, const FlowComplex& fc, const FeatureOptions& opt) {
-  const detail::SaddleIndex si(rd.del, fc);
   FeatureSet set;
-  set.features = buildFeatures(rd, fc, clusterMaxima(fc), si);
-  std::vector<int> regionIndex(rd.del.cells.size(), -1);
-  for (const Feature& f : set.features)
-    for (int k = 0; k < int(f.cells.size()); ++k) regionIndex[f.cells[k]] = k;
-  // Features are measured independently, each writing only its own attributes.
-  tbb::parallel_for(std::size_t(0), set.features.size(),
-                    [&](std::size_t k) { detail::measureFeature(rd, fc, si, regionIndex, set.features[k]); });
-  detail::rankFeatures(set, opt);
-  const std::vector<std::uint8_t> background = backgroundCells(fc, set.features);
-  const int loops = std::max(0, cellSetHomology(rd.del, background).b1);
-  set.chamberless = chamberlessTunnels(rd, fc, background, loops);
-  set.check = checkTopology(rd, set.features, loops);
+  OutsideTopology outside;
+  int loops = 0;
+  tbb::parallel_invoke([&] { outside = outsideTopology(rd); }, [&] { loops = findFeatures(rd, fc, opt, set); });
+  set.check = checkTopology(rd, set.features, loops, outside);
   return set;
 }
 
