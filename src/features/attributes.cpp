@@ -71,14 +71,25 @@ void measureShape(const RestrictedDelaunay& rd, Feature& f) {
 }
 
 /// Wall samples of the feature (vertices of its wall triangles).
+/// In increasing order of sample: sorted for a small wall, marked in a table of all samples for a
+/// wall with many.
 std::vector<Vec3> wallPoints(const RestrictedDelaunay& rd, const Feature& f) {
+  const std::vector<Vec3>& points = rd.del.points;
+  std::vector<Vec3> out;
+  if (16 * f.wall.size() > points.size()) {
+    std::vector<std::uint8_t> onWall(points.size(), 0);
+    for (int w : f.wall)
+      for (int v : facetVertices(rd.del, rd.facets[w].cell, rd.facets[w].facet)) onWall[v] = 1;
+    for (std::size_t v = 0; v < points.size(); ++v)
+      if (onWall[v]) out.push_back(points[v]);
+    return out;
+  }
   std::vector<int> ids;
   for (int w : f.wall)
     for (int v : facetVertices(rd.del, rd.facets[w].cell, rd.facets[w].facet)) ids.push_back(v);
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  std::vector<Vec3> out;
-  for (int v : ids) out.push_back(rd.del.points[v]);
+  for (int v : ids) out.push_back(points[v]);
   return out;
 }
 

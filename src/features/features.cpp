@@ -89,6 +89,42 @@ std::vector<std::vector<std::array<int, 2>>> edgeComponents(const Tetrahedraliza
   return out;
 }
 
+/// Components, through shared edges, of every feature's wall. Each Σ_P triangle is on at most
+/// one wall, so one table of the triangles at each sample serves all walls: a wall triangle is
+/// joined to the triangles of the same wall that hold both ends of one of its edges.
+void countWallComponents(const RestrictedDelaunay& rd, std::vector<Feature>& features) {
+  const int n = int(rd.facets.size());
+  std::vector<std::array<int, 3>> corners(n);
+  std::vector<int> start(rd.del.points.size() + 1, 0);
+  for (int w = 0; w < n; ++w) {
+    corners[w] = detail::facetVertices(rd.del, rd.facets[w].cell, rd.facets[w].facet);
+    for (int v : corners[w]) ++start[v + 1];
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<int> at(n * std::size_t(3)), fill(start.begin(), start.end() - 1);
+  for (int w = 0; w < n; ++w)
+    for (int v : corners[w]) at[fill[v]++] = w;
+  std::vector<int> owner(n, -1), local(n, -1);
+  for (int k = 0; k < int(features.size()); ++k)
+    for (int j = 0; j < int(features[k].wall.size()); ++j) owner[features[k].wall[j]] = k, local[features[k].wall[j]] = j;
+  tbb::parallel_for(0, int(features.size()), [&](int k) {
+    Feature& f = features[k];
+    UnionFind uf(f.wall.size());
+    for (int w : f.wall)
+      for (int e = 0; e < 3; ++e) {
+        const int a = corners[w][e], b = corners[w][(e + 1) % 3];
+        for (int j = start[a]; j < start[a + 1]; ++j) {
+          const int o = at[j];
+          const auto& oc = corners[o];
+          if (o != w && owner[o] == k && (oc[0] == b || oc[1] == b || oc[2] == b)) uf.unite(local[w], local[o]);
+        }
+      }
+    int roots = 0;
+    for (int j = 0; j < int(f.wall.size()); ++j) roots += uf.find(j) == j;
+    f.wallComponents = roots;
+  });
+}
+
 /// Regions, walls, mouths and the cluster's saddles of every cluster.
 std::vector<Feature> buildFeatures(const RestrictedDelaunay& rd, const FlowComplex& fc,
                                    const std::vector<std::vector<int>>& clusters, const detail::SaddleIndex& si) {
@@ -122,11 +158,9 @@ std::vector<Feature> buildFeatures(const RestrictedDelaunay& rd, const FlowCompl
         if (const int s = si.find(c, i); s >= 0) m.saddles.push_back(s);
       f.mouths.push_back(std::move(m));
     }
-    std::vector<std::array<int, 2>> wall;
-    for (int w : f.wall) wall.push_back({rd.facets[w].cell, rd.facets[w].facet});
-    f.wallComponents = int(edgeComponents(t, wall).size());
     f.type = f.mouths.empty() ? FeatureType::Void : (f.mouths.size() == 1 ? FeatureType::Pocket : FeatureType::Tunnel);
   }
+  countWallComponents(rd, features);
   for (int s = 0; s < int(fc.saddles.size()); ++s) {
     const IndexTwoSaddle& sd = fc.saddles[s];
     if (sd.location == Location::Interior) continue;
