@@ -46,17 +46,19 @@ void measureMouths(const RestrictedDelaunay& rd, const FlowComplex& fc, Feature&
 void measureShape(const RestrictedDelaunay& rd, Feature& f) {
   const Tetrahedralization& t = rd.del;
   Vec3 weighted{};
-  for (int c : f.cells) {
-    const double v = cellVolume(t, c);
+  std::vector<double> volume(f.cells.size());
+  for (std::size_t k = 0; k < f.cells.size(); ++k) {
+    const int c = f.cells[k];
+    const double v = volume[k] = cellVolume(t, c);
     f.volume += v;
     const auto& p = t.cells[c];
     weighted += (t.points[p[0]] + t.points[p[1]] + t.points[p[2]] + t.points[p[3]]) * (v / 4.0);
   }
   f.centroid = f.volume > 0 ? weighted / f.volume : Vec3{};
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (int c : f.cells) {
-    const double v = cellVolume(t, c);
-    const auto& p = t.cells[c];
+  for (std::size_t k = 0; k < f.cells.size(); ++k) {
+    const double v = volume[k];
+    const auto& p = t.cells[f.cells[k]];
     const Vec3 d = (t.points[p[0]] + t.points[p[1]] + t.points[p[2]] + t.points[p[3]]) / 4.0 - f.centroid;
     const Eigen::Vector3d e(d.x, d.y, d.z);
     cov += v * e * e.transpose();
@@ -153,6 +155,32 @@ double stepWidth(const Tetrahedralization& t, const FlowComplex& fc, const Saddl
   return std::min(balls.radius[u], circumradius(t, n));
 }
 
+/// The steps between region cells, each once (from the lower cell), in order of cell and facet:
+/// blocks of cells in parallel, concatenated in order; `room` more steps are reserved.
+template <class NodeOf>
+std::vector<Step> regionSteps(const Tetrahedralization& t, const FlowComplex& fc, const SaddleIndex& si,
+                              const Feature& f, const RegionBalls& balls, NodeOf node, std::size_t room) {
+  constexpr int kBlock = 1 << 14;
+  const int cells = int(f.cells.size());
+  std::vector<std::vector<Step>> blocks((cells + kBlock - 1) / kBlock);
+  tbb::parallel_for(0, int(blocks.size()), [&](int b) {
+    Vec3 at;
+    for (int u = b * kBlock; u < std::min(cells, (b + 1) * kBlock); ++u)
+      for (int i = 0; i < 4; ++i) {
+        const int n = t.neighbors[f.cells[u]][i];
+        if (const int v = node(n); v >= 0 && n > f.cells[u])
+          blocks[b].push_back({stepWidth(t, fc, si, f, balls, node, u, i, at), u, v, i, 0});
+      }
+  });
+  std::size_t total = 0;
+  for (const auto& b : blocks) total += b.size();
+  std::vector<Step> steps;
+  steps.reserve(total + room);
+  for (const auto& b : blocks)
+    for (const Step& s : b) steps.push_back(s), steps.back().seq = int(steps.size()) - 1;
+  return steps;
+}
+
 /// The steps in order of decreasing width, sorted a slice at a time: Kruskal below stops at the
 /// first edge joining two mouths, usually long before the narrow end.
 class StepsByWidth {
@@ -216,14 +244,10 @@ PathResult widestPath(const RestrictedDelaunay& rd, const FlowComplex& fc, const
   };
   const RegionBalls balls(t, f.cells);
   const int firstMouth = int(f.cells.size()), nodes = firstMouth + int(f.mouths.size());
-  std::vector<Step> steps;
+  std::size_t mouthSteps = 0;
+  for (const Mouth& m : f.mouths) mouthSteps += m.triangles.size();
+  std::vector<Step> steps = regionSteps(t, fc, si, f, balls, node, mouthSteps);
   Vec3 at;
-  for (int u = 0; u < firstMouth; ++u)
-    for (int i = 0; i < 4; ++i) {
-      const int n = t.neighbors[f.cells[u]][i];
-      if (const int v = node(n); v >= 0 && n > f.cells[u])
-        steps.push_back({stepWidth(t, fc, si, f, balls, node, u, i, at), u, v, i, int(steps.size())});
-    }
   for (int k = 0; k < int(f.mouths.size()); ++k)
     for (const auto& [c, i] : f.mouths[k].triangles) {
       const int u = node(c);
