@@ -57,6 +57,12 @@
 // features (1.4x) dominate now; the stable-manifold patches and index-1 saddles (memory-bound
 // ring walks) cost 2-3x the rest of computeFlow. fs = --decimate 3 --feature-sensitivity 0.3, whose
 // feature-size estimate costs 0.16 s (1GRM) / 2.2 s (1EVE) in sampling_s.
+// detectFeatures on GroEL (branch groel; one region of 6.5M cells, 628 mouths, 3.9M wall
+// triangles dominates): widest path with cached balls and early-stopping sorted slices, wall
+// components from a per-sample triangle table, the outside's topology overlapped with the
+// features. main's build and groel's in the same session, one run each, load 2.7-2.8:
+//   GroEL 256  features 19.4 s [1.27] -> 11.0 s [0.72] (7.8 s [0.53] at load 1.9-2.6)
+//   1EVE 1 Å   features 0.17-0.20 s both (3 alternating runs; [0.45-0.55])
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
