@@ -1,5 +1,6 @@
 // Stable-manifold patches of index-2 saddles, blue edges, index-1 saddles (DESIGN.md §6).
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 
@@ -15,17 +16,26 @@ struct InterfaceTriangle {
   std::array<int, 3> v;
 };
 
-/// Triangles between cells of different basins, each once.
+/// Triangles between cells of different basins, each once, in (cell, facet) order (per block of
+/// cells in parallel, concatenated in block order).
 std::vector<InterfaceTriangle> interfaceTriangles(const Tetrahedralization& t, const std::vector<int>& basin) {
+  constexpr int kBlock = 8192;
+  std::vector<std::vector<InterfaceTriangle>> perBlock((t.cellCount() + kBlock - 1) / kBlock);
+  tbb::parallel_for(0, int(perBlock.size()), [&](int blk) {
+    for (int c = blk * kBlock; c < std::min(t.cellCount(), (blk + 1) * kBlock); ++c)
+      for (int i = 0; i < 4; ++i) {
+        const int n = t.neighbors[c][i];
+        if (basin[c] >= basin[n]) continue;
+        InterfaceTriangle tri{c, i, {}};
+        for (int k = 0; k < 3; ++k) tri.v[k] = t.cells[c][kOutwardFacet[i][k]];
+        perBlock[blk].push_back(tri);
+      }
+  });
+  std::size_t total = 0;
+  for (const auto& b : perBlock) total += b.size();
   std::vector<InterfaceTriangle> out;
-  for (int c = 0; c < t.cellCount(); ++c)
-    for (int i = 0; i < 4; ++i) {
-      const int n = t.neighbors[c][i];
-      if (basin[c] == basin[n] || basin[c] > basin[n]) continue;
-      InterfaceTriangle tri{c, i, {}};
-      for (int k = 0; k < 3; ++k) tri.v[k] = t.cells[c][kOutwardFacet[i][k]];
-      out.push_back(tri);
-    }
+  out.reserve(total);
+  for (const auto& b : perBlock) out.insert(out.end(), b.begin(), b.end());
   return out;
 }
 
@@ -42,15 +52,16 @@ InterfaceAdjacency interfaceAdjacency(const Tetrahedralization& t, const std::ve
     auto key() const { return std::tie(lo, hi, a, b); }
   };
   std::vector<EdgeUse> uses;
-  uses.reserve(3 * tris.size());
-  for (int k = 0; k < int(tris.size()); ++k) {
+  uses.resize(3 * tris.size());
+  tbb::parallel_for(0, int(tris.size()), [&](int k) {
     const int lo = basin[tris[k].cell], hi = basin[t.neighbors[tris[k].cell][tris[k].facet]];
     for (int j = 0; j < 3; ++j) {
       const auto [a, b] = std::minmax(tris[k].v[j], tris[k].v[(j + 1) % 3]);
-      uses.push_back({lo, hi, a, b, k});
+      uses[3 * std::size_t(k) + j] = {lo, hi, a, b, k};
     }
-  }
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
+  });
+  // A total order (tri breaks every tie), so the parallel sort's result is deterministic.
+  tbb::parallel_sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
     return x.key() < y.key() || (x.key() == y.key() && x.tri < y.tri);
   });
   // Two passes over the groups of equal edges: count, then fill in the same order.
@@ -105,9 +116,13 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
   const Tetrahedralization& t = rd.del;
   const std::vector<InterfaceTriangle> tris = interfaceTriangles(t, fc.basin);
   const InterfaceAdjacency adj = interfaceAdjacency(t, fc.basin, tris);
-  // Index of each interface triangle by (cell, facet) of either side.
-  std::vector<int> byFacet(4 * t.cells.size(), -1);  // 4 × cell + facet -> interface triangle
-  for (int k = 0; k < int(tris.size()); ++k) byFacet[4 * std::size_t(tris[k].cell) + tris[k].facet] = k;
+  // The interface triangle of (cell, facet) on the lower basin's side: tris is in that order.
+  auto triangleAt = [&](int c, int f) {
+    const auto it = std::lower_bound(tris.begin(), tris.end(), std::pair{c, f}, [](const InterfaceTriangle& x, auto key) {
+      return std::pair{x.cell, x.facet} < key;
+    });
+    return it != tris.end() && it->cell == c && it->facet == f ? int(it - tris.begin()) : -1;
+  };
   std::vector<int> owner(tris.size(), -1);
   std::vector<int> queue;  // breadth-first: read from `head`, append at the back
   fc.patches.assign(fc.saddles.size(), {});
@@ -118,7 +133,7 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
     int c = sd.cell, f = sd.facet;
     const int n = t.neighbors[c][f];
     if (fc.basin[c] > fc.basin[n]) f = t.mirrorIndex(c, f), c = n;
-    const int k = byFacet[4 * std::size_t(c) + f];
+    const int k = triangleAt(c, f);
     if (k < 0 || owner[k] >= 0) {
       // Both sides in one basin (or a shared triangle): the patch is the saddle's triangle.
       fc.patches[s].triangles.push_back({c, f});
@@ -135,18 +150,20 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
   }
   for (int k = 0; k < int(tris.size()); ++k)
     if (owner[k] >= 0) fc.patches[owner[k]].triangles.push_back({tris[k].cell, tris[k].facet});
-  for (StableManifoldPatch& p : fc.patches) {
+  tbb::parallel_for(std::size_t(0), fc.patches.size(), [&](std::size_t s) {
+    StableManifoldPatch& p = fc.patches[s];
     for (const auto& [c, f] : p.triangles)
       for (int j = 0; j < 3; ++j) p.vertices.push_back(t.cells[c][kOutwardFacet[f][j]]);
     std::sort(p.vertices.begin(), p.vertices.end());
     p.vertices.erase(std::unique(p.vertices.begin(), p.vertices.end()), p.vertices.end());
-  }
+  });
   addBlueEdges(fc, int(t.points.size()));
 }
 
 std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
   const Tetrahedralization& t = rd.del;
   constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  constexpr int kOffEdge[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};  // the other two
   // Walks the ring of cells around edge (a, b) starting in cell c, calling visit(cell, vertex)
   // with each cell and the link vertex it adds (the one the walk moves towards), so every link
   // vertex comes once. Stops early when visit returns false; returns whether it went round.
@@ -174,19 +191,22 @@ std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
   std::vector<std::vector<IndexOneSaddle>> perBlock((t.cellCount() + 4095) / 4096);
   tbb::parallel_for(0, int(perBlock.size()), [&](int blk) {
     for (int c = blk * 4096; c < std::min(t.cellCount(), (blk + 1) * 4096); ++c) {
-      for (const auto& e : kEdges) {
-        const int a = t.cells[c][e[0]], b = t.cells[c][e[1]];
+      const auto& cv = t.cells[c];
+      for (int ei = 0; ei < 6; ++ei) {
+        const int a = cv[kEdges[ei][0]], b = cv[kEdges[ei][1]];
         if (a < 0 || b < 0) continue;
-        // Each edge once, from the lowest cell of its ring.
-        if (!walkRing(c, a, b, [&](int x, int) { return x >= c; })) continue;
-        // Gabriel: no link vertex strictly inside the diametral ball of ab.
         const Vec3 pa = t.points[a], pb = t.points[b];
+        // Gabriel: no link vertex strictly inside the diametral ball of ab. The two link
+        // vertices in c itself are tested first: most edges fail there, without a ring walk.
+        auto outside = [&](int v) { return v < 0 || !detail::insideDiametralBall(pa, pb, t.points[v]); };
+        if (!outside(cv[kOffEdge[ei][0]]) || !outside(cv[kOffEdge[ei][1]])) continue;
+        // One walk for both: each edge once, from the lowest cell of its ring, and Gabriel.
         bool anyIn = false, anyOut = false;
-        const bool gabriel = walkRing(c, a, b, [&](int x, int v) {
+        const bool owned = walkRing(c, a, b, [&](int x, int v) {
           (rd.inside[x] ? anyIn : anyOut) = true;
-          return v < 0 || !detail::insideDiametralBall(pa, pb, t.points[v]);
+          return x >= c && outside(v);
         });
-        if (!gabriel) continue;
+        if (!owned) continue;
         IndexOneSaddle s;
         s.vertices = {std::min(a, b), std::max(a, b)};
         s.h = 0.5 * distance(t.points[a], t.points[b]);
