@@ -3,6 +3,8 @@
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <atomic>
+#include <limits>
 
 #include "delaunay/detail_cgal.hpp"
 #include "flow/detail_manifolds.hpp"
@@ -110,6 +112,37 @@ void addBlueEdges(FlowComplex& fc, int samples) {
   fc.graph.blue = std::move(blue);
 }
 
+/// Walks the ring of cells around edge (a, b) starting in cell c, calling visit(cell, vertex,
+/// ia, ib) with each cell, the link vertex it adds (the one the walk moves towards; every link
+/// vertex comes once) and the local indices of a and b in the cell. Stops early when visit
+/// returns false; returns whether it went round.
+template <class Visit>
+bool walkRing(const Tetrahedralization& t, int c, int a, int b, Visit&& visit) {
+  int cur = c;
+  // Leave c across the facet opposite one of its two non-edge vertices.
+  int cross = -1;
+  for (int k = 0; k < 4; ++k)
+    if (t.cells[c][k] != a && t.cells[c][k] != b) {
+      cross = t.cells[c][k];
+      break;
+    }
+  for (int guard = 0; guard < 10000; ++guard) {
+    int local = -1, keep = -1, ia = -1, ib = -1;
+    for (int k = 0; k < 4; ++k) {
+      const int v = t.cells[cur][k];
+      if (v == a) ia = k;
+      else if (v == b) ib = k;
+      else if (v == cross) local = k;
+      else keep = v;
+    }
+    if (!visit(cur, keep, ia, ib)) return false;
+    cross = keep;  // in the next cell, move away from the vertex shared with cur
+    cur = t.neighbors[cur][local];
+    if (cur == c) break;
+  }
+  return true;
+}
+
 }  // namespace
 
 void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
@@ -164,35 +197,21 @@ std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
   const Tetrahedralization& t = rd.del;
   constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
   constexpr int kOffEdge[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};  // the other two
-  // Walks the ring of cells around edge (a, b) starting in cell c, calling visit(cell, vertex)
-  // with each cell and the link vertex it adds (the one the walk moves towards), so every link
-  // vertex comes once. Stops early when visit returns false; returns whether it went round.
-  auto walkRing = [&](int c, int a, int b, auto&& visit) {
-    int cur = c;
-    // Leave c across the facet opposite one of its two non-edge vertices.
-    int cross = -1;
-    for (int k = 0; k < 4; ++k)
-      if (t.cells[c][k] != a && t.cells[c][k] != b) { cross = t.cells[c][k]; break; }
-    for (int guard = 0; guard < 10000; ++guard) {
-      int local = -1, keep = -1;
-      for (int k = 0; k < 4; ++k) {
-        const int v = t.cells[cur][k];
-        if (v == a || v == b) continue;
-        if (v == cross) local = k; else keep = v;
-      }
-      if (!visit(cur, keep)) return false;
-      const int next = t.neighbors[cur][local];
-      cross = keep;  // in the next cell, move away from the vertex shared with cur
-      cur = next;
-      if (cur == c) break;
-    }
-    return true;
-  };
-  std::vector<std::vector<IndexOneSaddle>> perBlock((t.cellCount() + 4095) / 4096);
+  constexpr int kEdgeOf[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
+  // Each ring is walked about once: a walk marks the edge in every cell of the ring (bits of
+  // `walked`, atomic since rings cross blocks) and the cells skip marked edges. The walker
+  // records the edge under its lowest ring cell and that cell's edge index; sorting by this key
+  // (and dropping the rare duplicates of two walks started at once, equal by construction)
+  // gives the order of a sequential scan, whatever the schedule.
+  constexpr int kBlock = 4096;
+  std::vector<std::uint8_t> walked(t.cells.size(), 0);
+  using Keyed = std::pair<long long, IndexOneSaddle>;
+  std::vector<std::vector<Keyed>> perBlock((t.cellCount() + kBlock - 1) / kBlock);
   tbb::parallel_for(0, int(perBlock.size()), [&](int blk) {
-    for (int c = blk * 4096; c < std::min(t.cellCount(), (blk + 1) * 4096); ++c) {
+    for (int c = blk * kBlock; c < std::min(t.cellCount(), (blk + 1) * kBlock); ++c) {
       const auto& cv = t.cells[c];
       for (int ei = 0; ei < 6; ++ei) {
+        if (std::atomic_ref<std::uint8_t>(walked[c]).load(std::memory_order_relaxed) >> ei & 1) continue;
         const int a = cv[kEdges[ei][0]], b = cv[kEdges[ei][1]];
         if (a < 0 || b < 0) continue;
         const Vec3 pa = t.points[a], pb = t.points[b];
@@ -200,23 +219,32 @@ std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
         // vertices in c itself are tested first: most edges fail there, without a ring walk.
         auto outside = [&](int v) { return v < 0 || !detail::insideDiametralBall(pa, pb, t.points[v]); };
         if (!outside(cv[kOffEdge[ei][0]]) || !outside(cv[kOffEdge[ei][1]])) continue;
-        // One walk for both: each edge once, from the lowest cell of its ring, and Gabriel.
-        bool anyIn = false, anyOut = false;
-        const bool owned = walkRing(c, a, b, [&](int x, int v) {
+        bool anyIn = false, anyOut = false, gabriel = true;
+        long long key = std::numeric_limits<long long>::max();
+        walkRing(t, c, a, b, [&](int x, int v, int ia, int ib) {
           (rd.inside[x] ? anyIn : anyOut) = true;
-          return x >= c && outside(v);
+          const int ex = kEdgeOf[ia][ib];
+          std::atomic_ref<std::uint8_t>(walked[x]).fetch_or(std::uint8_t(1u << ex), std::memory_order_relaxed);
+          key = std::min(key, 6ll * x + ex);
+          if (gabriel && !outside(v)) gabriel = false;
+          return true;
         });
-        if (!owned) continue;
+        if (!gabriel) continue;
         IndexOneSaddle s;
         s.vertices = {std::min(a, b), std::max(a, b)};
         s.h = 0.5 * distance(t.points[a], t.points[b]);
         s.location = anyIn && anyOut ? Location::Straddling : (anyIn ? Location::Interior : Location::Exterior);
-        perBlock[blk].push_back(s);
+        perBlock[blk].push_back({key, s});
       }
     }
   });
+  std::vector<Keyed> keyed;
+  for (auto& v : perBlock) keyed.insert(keyed.end(), v.begin(), v.end());
+  tbb::parallel_sort(keyed.begin(), keyed.end(), [](const Keyed& x, const Keyed& y) { return x.first < y.first; });
   std::vector<IndexOneSaddle> all;
-  for (auto& v : perBlock) all.insert(all.end(), v.begin(), v.end());
+  all.reserve(keyed.size());
+  for (std::size_t k = 0; k < keyed.size(); ++k)
+    if (k == 0 || keyed[k].first != keyed[k - 1].first) all.push_back(keyed[k].second);
   return all;
 }
 
