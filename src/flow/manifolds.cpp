@@ -149,27 +149,34 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
   const Tetrahedralization& t = rd.del;
   const std::vector<InterfaceTriangle> tris = interfaceTriangles(t, fc.basin);
   const InterfaceAdjacency adj = interfaceAdjacency(t, fc.basin, tris);
-  // The interface triangle of (cell, facet) on the lower basin's side: tris is in that order.
-  auto triangleAt = [&](int c, int f) {
-    const auto it = std::lower_bound(tris.begin(), tris.end(), std::pair{c, f}, [](const InterfaceTriangle& x, auto key) {
-      return std::pair{x.cell, x.facet} < key;
-    });
-    return it != tris.end() && it->cell == c && it->facet == f ? int(it - tris.begin()) : -1;
-  };
+  // Each saddle's triangle as (cell, facet) on the lower basin's side, and the interface
+  // triangle it is (-1: none), by a merge of the sorted keys with tris (in (cell, facet) order):
+  // sequential reads instead of a binary search or a 4-per-cell index.
+  const int saddles = int(fc.saddles.size());
+  std::vector<std::pair<long long, int>> keyOf(saddles);
+  tbb::parallel_for(0, saddles, [&](int s) {
+    int c = fc.saddles[s].cell, f = fc.saddles[s].facet;
+    const int n = t.neighbors[c][f];
+    if (fc.basin[c] > fc.basin[n]) f = t.mirrorIndex(c, f), c = n;
+    keyOf[s] = {4ll * c + f, s};
+  });
+  std::vector<std::pair<long long, int>> sorted = keyOf;
+  tbb::parallel_sort(sorted.begin(), sorted.end());
+  std::vector<int> triOf(saddles, -1);
+  for (std::size_t i = 0, k = 0; i < sorted.size(); ++i) {
+    while (k < tris.size() && 4ll * tris[k].cell + tris[k].facet < sorted[i].first) ++k;
+    if (k < tris.size() && 4ll * tris[k].cell + tris[k].facet == sorted[i].first) triOf[sorted[i].second] = int(k);
+  }
   std::vector<int> owner(tris.size(), -1);
   std::vector<int> queue;  // breadth-first: read from `head`, append at the back
   fc.patches.assign(fc.saddles.size(), {});
-  for (int s = 0; s < int(fc.saddles.size()); ++s) {
-    IndexTwoSaddle& sd = fc.saddles[s];
-    sd.patch = s;
+  for (int s = 0; s < saddles; ++s) {
+    fc.saddles[s].patch = s;
     fc.patches[s].saddle = s;
-    int c = sd.cell, f = sd.facet;
-    const int n = t.neighbors[c][f];
-    if (fc.basin[c] > fc.basin[n]) f = t.mirrorIndex(c, f), c = n;
-    const int k = triangleAt(c, f);
+    const int k = triOf[s];
     if (k < 0 || owner[k] >= 0) {
       // Both sides in one basin (or a shared triangle): the patch is the saddle's triangle.
-      fc.patches[s].triangles.push_back({c, f});
+      fc.patches[s].triangles.push_back({int(keyOf[s].first / 4), int(keyOf[s].first % 4)});
       continue;
     }
     owner[k] = s;
@@ -198,11 +205,29 @@ std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
   constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
   constexpr int kOffEdge[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};  // the other two
   constexpr int kEdgeOf[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
-  // Each ring is walked about once: a walk marks the edge in every cell of the ring (bits of
-  // `walked`, atomic since rings cross blocks) and the cells skip marked edges. The walker
-  // records the edge under its lowest ring cell and that cell's edge index; sorting by this key
-  // (and dropping the rare duplicates of two walks started at once, equal by construction)
-  // gives the order of a sequential scan, whatever the schedule.
+  // Bit e of gabrielHere[c]: edge e of cell c has both its link vertices in c (off the edge)
+  // outside its diametral ball. The edge is Gabriel (no sample strictly inside) iff the bit is
+  // set in every cell of its ring; most edges fail in their first cell, without a walk.
+  std::vector<std::uint8_t> gabrielHere(t.cells.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 4096), [&](const tbb::blocked_range<int>& r) {
+    for (int c = r.begin(); c != r.end(); ++c) {
+      const auto& cv = t.cells[c];
+      std::uint8_t bits = 0;
+      for (int ei = 0; ei < 6; ++ei) {
+        const int a = cv[kEdges[ei][0]], b = cv[kEdges[ei][1]];
+        if (a < 0 || b < 0) continue;
+        auto outside = [&](int v) { return v < 0 || !detail::insideDiametralBall(t.points[a], t.points[b], t.points[v]); };
+        if (outside(cv[kOffEdge[ei][0]]) && outside(cv[kOffEdge[ei][1]])) bits |= std::uint8_t(1u << ei);
+      }
+      gabrielHere[c] = bits;
+    }
+  });
+  // Each ring is walked about once: a walk marks the edge in the cells it visits (bits of
+  // `walked`, atomic since rings cross blocks) and the cells skip marked edges. A walk stops at
+  // the first cell without the Gabriel bit (so a marked cell is one of a non-Gabriel edge, or of
+  // a complete walk). The complete walker records the edge under its lowest ring cell and that
+  // cell's edge index; sorting by this key (and dropping the rare duplicates of two walks
+  // started at once, equal by construction) gives the order of a sequential scan.
   constexpr int kBlock = 4096;
   std::vector<std::uint8_t> walked(t.cells.size(), 0);
   using Keyed = std::pair<long long, IndexOneSaddle>;
@@ -210,24 +235,19 @@ std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
   tbb::parallel_for(0, int(perBlock.size()), [&](int blk) {
     for (int c = blk * kBlock; c < std::min(t.cellCount(), (blk + 1) * kBlock); ++c) {
       const auto& cv = t.cells[c];
+      const unsigned todo =
+          gabrielHere[c] & ~unsigned(std::atomic_ref<std::uint8_t>(walked[c]).load(std::memory_order_relaxed));
       for (int ei = 0; ei < 6; ++ei) {
-        if (std::atomic_ref<std::uint8_t>(walked[c]).load(std::memory_order_relaxed) >> ei & 1) continue;
+        if (!(todo >> ei & 1)) continue;
         const int a = cv[kEdges[ei][0]], b = cv[kEdges[ei][1]];
-        if (a < 0 || b < 0) continue;
-        const Vec3 pa = t.points[a], pb = t.points[b];
-        // Gabriel: no link vertex strictly inside the diametral ball of ab. The two link
-        // vertices in c itself are tested first: most edges fail there, without a ring walk.
-        auto outside = [&](int v) { return v < 0 || !detail::insideDiametralBall(pa, pb, t.points[v]); };
-        if (!outside(cv[kOffEdge[ei][0]]) || !outside(cv[kOffEdge[ei][1]])) continue;
-        bool anyIn = false, anyOut = false, gabriel = true;
+        bool anyIn = false, anyOut = false;
         long long key = std::numeric_limits<long long>::max();
-        walkRing(t, c, a, b, [&](int x, int v, int ia, int ib) {
+        const bool gabriel = walkRing(t, c, a, b, [&](int x, int, int ia, int ib) {
           (rd.inside[x] ? anyIn : anyOut) = true;
           const int ex = kEdgeOf[ia][ib];
           std::atomic_ref<std::uint8_t>(walked[x]).fetch_or(std::uint8_t(1u << ex), std::memory_order_relaxed);
           key = std::min(key, 6ll * x + ex);
-          if (gabriel && !outside(v)) gabriel = false;
-          return true;
+          return bool(gabrielHere[x] >> ex & 1);
         });
         if (!gabriel) continue;
         IndexOneSaddle s;
