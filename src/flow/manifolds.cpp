@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <limits>
 
 #include "delaunay/detail_cgal.hpp"
@@ -97,51 +98,120 @@ void addBlueEdges(FlowComplex& fc, int samples) {
   std::vector<int> saddlesAt(start.back()), fill(start.begin(), start.end() - 1);
   for (const StableManifoldPatch& p : fc.patches)  // patches in saddle order: rows come out sorted
     for (int v : p.vertices) saddlesAt[fill[v]++] = p.saddle;
-  std::vector<int> stamp(fc.patches.size(), -1), partners;
+  // Per block of patches in parallel, concatenated in order.
+  constexpr int kBlock = 1024;
+  const int patches = int(fc.patches.size());
+  std::vector<std::vector<std::array<int, 2>>> perBlock((patches + kBlock - 1) / kBlock);
+  tbb::parallel_for(0, int(perBlock.size()), [&](int blk) {
+    std::vector<int> partners;
+    for (int s = blk * kBlock; s < std::min(patches, (blk + 1) * kBlock); ++s) {
+      const StableManifoldPatch& p = fc.patches[s];
+      partners.clear();
+      for (int v : p.vertices)
+        for (int k = start[v]; k < start[v + 1]; ++k)
+          if (const int q = saddlesAt[k]; q > p.saddle) partners.push_back(q);
+      std::sort(partners.begin(), partners.end());
+      partners.erase(std::unique(partners.begin(), partners.end()), partners.end());
+      for (int q : partners) perBlock[blk].push_back({p.saddle, q});
+    }
+  });
   std::vector<std::array<int, 2>> blue;
-  for (const StableManifoldPatch& p : fc.patches) {
-    partners.clear();
-    for (int v : p.vertices)
-      for (int k = start[v]; k < start[v + 1]; ++k) {
-        const int q = saddlesAt[k];
-        if (q > p.saddle && stamp[q] != p.saddle) stamp[q] = p.saddle, partners.push_back(q);
-      }
-    std::sort(partners.begin(), partners.end());
-    for (int q : partners) blue.push_back({p.saddle, q});
-  }
+  for (const auto& b : perBlock) blue.insert(blue.end(), b.begin(), b.end());
   fc.graph.blue = std::move(blue);
 }
 
-/// Walks the ring of cells around edge (a, b) starting in cell c, calling visit(cell, vertex,
-/// ia, ib) with each cell, the link vertex it adds (the one the walk moves towards; every link
-/// vertex comes once) and the local indices of a and b in the cell. Stops early when visit
-/// returns false; returns whether it went round.
-template <class Visit>
-bool walkRing(const Tetrahedralization& t, int c, int a, int b, Visit&& visit) {
-  int cur = c;
-  // Leave c across the facet opposite one of its two non-edge vertices.
-  int cross = -1;
-  for (int k = 0; k < 4; ++k)
-    if (t.cells[c][k] != a && t.cells[c][k] != b) {
-      cross = t.cells[c][k];
-      break;
+constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+constexpr int kOffEdge[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};  // the other two
+constexpr int kEdgeOf[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
+
+/// An index-1 saddle with the key of its lowest ring cell and edge index there (6 × cell + edge).
+using Keyed = std::pair<long long, IndexOneSaddle>;
+
+/// Ring walks around the edges of a range of cells (see findIndexOneSaddles), kLanes at a time.
+class RingWalks {
+ public:
+  RingWalks(const Tetrahedralization& t, const std::vector<std::uint8_t>& inside,
+            const std::vector<std::uint8_t>& gabrielHere, std::vector<std::uint8_t>& walked, std::vector<Keyed>& out)
+      : t_(t), inside_(inside), gabrielHere_(gabrielHere), walked_(walked), out_(out) {}
+
+  void run(int lo, int hi) {
+    cell_ = lo, hi_ = hi;
+    int active = 0;
+    while (active < kLanes && start(lane_[active])) ++active;
+    while (active > 0)
+      for (int i = 0; i < active;)
+        if (!step(lane_[i]) && !start(lane_[i])) lane_[i] = lane_[--active];
+        else ++i;
+  }
+
+ private:
+  static constexpr int kLanes = 8;
+  struct Walk {
+    int c, a, b, cur, cross, steps;
+    bool anyIn, anyOut;
+    long long key;
+  };
+
+  /// The next (cell, edge) of the range with its Gabriel bit and not yet walked.
+  bool start(Walk& w) {
+    for (; cell_ < hi_; ++cell_, todo_ = -1) {
+      if (todo_ < 0)
+        todo_ = int(gabrielHere_[cell_] &
+                    ~unsigned(std::atomic_ref<std::uint8_t>(walked_[cell_]).load(std::memory_order_relaxed)));
+      if (todo_ == 0) continue;
+      const int ei = std::countr_zero(unsigned(todo_));
+      todo_ &= todo_ - 1;
+      const auto& cv = t_.cells[cell_];
+      w = Walk{cell_, cv[kEdges[ei][0]], cv[kEdges[ei][1]], cell_, cv[kOffEdge[ei][0]], 0, false, false,
+               std::numeric_limits<long long>::max()};
+      return true;
     }
-  for (int guard = 0; guard < 10000; ++guard) {
+    return false;
+  }
+
+  /// One cell of w's ring (leaving it across the facet opposite `cross`, away from the vertex
+  /// shared with the previous cell); false when the walk is over (recorded if it went round).
+  bool step(Walk& w) {
     int local = -1, keep = -1, ia = -1, ib = -1;
     for (int k = 0; k < 4; ++k) {
-      const int v = t.cells[cur][k];
-      if (v == a) ia = k;
-      else if (v == b) ib = k;
-      else if (v == cross) local = k;
+      const int v = t_.cells[w.cur][k];
+      if (v == w.a) ia = k;
+      else if (v == w.b) ib = k;
+      else if (v == w.cross) local = k;
       else keep = v;
     }
-    if (!visit(cur, keep, ia, ib)) return false;
-    cross = keep;  // in the next cell, move away from the vertex shared with cur
-    cur = t.neighbors[cur][local];
-    if (cur == c) break;
+    (inside_[w.cur] ? w.anyIn : w.anyOut) = true;
+    const int ex = kEdgeOf[ia][ib];
+    std::atomic_ref<std::uint8_t>(walked_[w.cur]).fetch_or(std::uint8_t(1u << ex), std::memory_order_relaxed);
+    w.key = std::min(w.key, 6ll * w.cur + ex);
+    if (!(gabrielHere_[w.cur] >> ex & 1)) return false;  // a link vertex inside the ball
+    w.cross = keep;
+    w.cur = t_.neighbors[w.cur][local];
+    if (w.cur == w.c || ++w.steps == 10000) return record(w), false;
+    __builtin_prefetch(&t_.cells[w.cur]);
+    __builtin_prefetch(&t_.neighbors[w.cur]);
+    __builtin_prefetch(&walked_[w.cur]);
+    __builtin_prefetch(&gabrielHere_[w.cur]);
+    __builtin_prefetch(&inside_[w.cur]);
+    return true;
   }
-  return true;
-}
+
+  void record(const Walk& w) {
+    IndexOneSaddle s;
+    s.vertices = {std::min(w.a, w.b), std::max(w.a, w.b)};
+    s.h = 0.5 * distance(t_.points[w.a], t_.points[w.b]);
+    s.location = w.anyIn && w.anyOut ? Location::Straddling : (w.anyIn ? Location::Interior : Location::Exterior);
+    out_.push_back({w.key, s});
+  }
+
+  const Tetrahedralization& t_;
+  const std::vector<std::uint8_t>& inside_;
+  const std::vector<std::uint8_t>& gabrielHere_;
+  std::vector<std::uint8_t>& walked_;
+  std::vector<Keyed>& out_;
+  Walk lane_[kLanes];
+  int cell_ = 0, hi_ = 0, todo_ = -1;
+};
 
 }  // namespace
 
@@ -188,10 +258,18 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
     for (int e = adj.start[k]; e < adj.start[k + 1]; ++e)
       if (const int m = adj.list[e]; owner[m] < 0) owner[m] = owner[k], queue.push_back(m);
   }
+  // Each patch's triangles in interface order: rows by owner (counting sort), then per patch.
+  std::vector<int> rowStart(fc.patches.size() + 1, 0);
+  for (int o : owner)
+    if (o >= 0) ++rowStart[o + 1];
+  for (std::size_t s = 0; s < fc.patches.size(); ++s) rowStart[s + 1] += rowStart[s];
+  std::vector<int> rows(rowStart.back()), rowFill(rowStart.begin(), rowStart.end() - 1);
   for (int k = 0; k < int(tris.size()); ++k)
-    if (owner[k] >= 0) fc.patches[owner[k]].triangles.push_back({tris[k].cell, tris[k].facet});
+    if (owner[k] >= 0) rows[rowFill[owner[k]]++] = k;
   tbb::parallel_for(std::size_t(0), fc.patches.size(), [&](std::size_t s) {
     StableManifoldPatch& p = fc.patches[s];
+    for (int r = rowStart[s]; r < rowStart[s + 1]; ++r)
+      p.triangles.push_back({tris[rows[r]].cell, tris[rows[r]].facet});
     for (const auto& [c, f] : p.triangles)
       for (int j = 0; j < 3; ++j) p.vertices.push_back(t.cells[c][kOutwardFacet[f][j]]);
     std::sort(p.vertices.begin(), p.vertices.end());
@@ -202,9 +280,6 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
 
 std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
   const Tetrahedralization& t = rd.del;
-  constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-  constexpr int kOffEdge[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};  // the other two
-  constexpr int kEdgeOf[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
   // Bit e of gabrielHere[c]: edge e of cell c has both its link vertices in c (off the edge)
   // outside its diametral ball. The edge is Gabriel (no sample strictly inside) iff the bit is
   // set in every cell of its ring; most edges fail in their first cell, without a walk.
@@ -228,35 +303,15 @@ std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
   // a complete walk). The complete walker records the edge under its lowest ring cell and that
   // cell's edge index; sorting by this key (and dropping the rare duplicates of two walks
   // started at once, equal by construction) gives the order of a sequential scan.
+  // The walks are memory-bound chains of dependent loads (cell row -> neighbour -> next row):
+  // each task keeps kLanes walks in flight, stepping them in turn and prefetching the next cell
+  // of each, so the misses of different walks overlap.
   constexpr int kBlock = 4096;
   std::vector<std::uint8_t> walked(t.cells.size(), 0);
-  using Keyed = std::pair<long long, IndexOneSaddle>;
   std::vector<std::vector<Keyed>> perBlock((t.cellCount() + kBlock - 1) / kBlock);
   tbb::parallel_for(0, int(perBlock.size()), [&](int blk) {
-    for (int c = blk * kBlock; c < std::min(t.cellCount(), (blk + 1) * kBlock); ++c) {
-      const auto& cv = t.cells[c];
-      const unsigned todo =
-          gabrielHere[c] & ~unsigned(std::atomic_ref<std::uint8_t>(walked[c]).load(std::memory_order_relaxed));
-      for (int ei = 0; ei < 6; ++ei) {
-        if (!(todo >> ei & 1)) continue;
-        const int a = cv[kEdges[ei][0]], b = cv[kEdges[ei][1]];
-        bool anyIn = false, anyOut = false;
-        long long key = std::numeric_limits<long long>::max();
-        const bool gabriel = walkRing(t, c, a, b, [&](int x, int, int ia, int ib) {
-          (rd.inside[x] ? anyIn : anyOut) = true;
-          const int ex = kEdgeOf[ia][ib];
-          std::atomic_ref<std::uint8_t>(walked[x]).fetch_or(std::uint8_t(1u << ex), std::memory_order_relaxed);
-          key = std::min(key, 6ll * x + ex);
-          return bool(gabrielHere[x] >> ex & 1);
-        });
-        if (!gabriel) continue;
-        IndexOneSaddle s;
-        s.vertices = {std::min(a, b), std::max(a, b)};
-        s.h = 0.5 * distance(t.points[a], t.points[b]);
-        s.location = anyIn && anyOut ? Location::Straddling : (anyIn ? Location::Interior : Location::Exterior);
-        perBlock[blk].push_back({key, s});
-      }
-    }
+    RingWalks walks(t, rd.inside, gabrielHere, walked, perBlock[blk]);
+    walks.run(blk * kBlock, std::min(t.cellCount(), (blk + 1) * kBlock));
   });
   std::vector<Keyed> keyed;
   for (auto& v : perBlock) keyed.insert(keyed.end(), v.begin(), v.end());
