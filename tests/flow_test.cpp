@@ -5,6 +5,7 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 
 #include <cmath>
+#include <map>
 #include <random>
 #include <set>
 
@@ -161,6 +162,55 @@ TEST(FlowComplex, CriticalPointsMatchExactBruteForce) {
       if (n < 0 || t.isInfinite(n)) continue;
       EXPECT_GT(distance(circumcenter(t, n), t.points[t.cells[n][0]]),
                 distance(circumcenter(t, c), t.points[t.cells[c][0]]));
+    }
+  }
+}
+
+// Index-1 saddles against a reference built from scratch: every finite edge of Del(P) with the
+// link vertices of all its cells (a map from the edge to its cells), Gabriel by CGAL's exact
+// predicate, the location from the labels of those cells, listed from the lowest cell of each
+// edge in cell, then edge order. Enough points for many blocks of cells, so the parallel walks
+// meet rings that cross blocks.
+TEST(FlowComplex, IndexOneSaddlesMatchReferenceInOrder) {
+  constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  auto edge = [](int a, int b) { return std::pair{std::min(a, b), std::max(a, b)}; };
+  for (unsigned seed : {4u, 5u}) {
+    const RestrictedDelaunay rd = triangulateRandom(6000, seed);
+    const Tetrahedralization& t = rd.del;
+    ASSERT_GT(t.cellCount(), 8 * 4096);
+    std::map<std::pair<int, int>, std::vector<int>> cellsOf;
+    for (int c = 0; c < t.cellCount(); ++c)
+      for (const auto& e : kEdges) {
+        const int a = t.cells[c][e[0]], b = t.cells[c][e[1]];
+        if (a >= 0 && b >= 0) cellsOf[edge(a, b)].push_back(c);
+      }
+    std::vector<std::pair<std::pair<int, int>, IndexOneSaddle>> ordered;  // ((lowest cell, edge), saddle)
+    for (const auto& [ab, cells] : cellsOf) {
+      bool gabriel = true, anyIn = false, anyOut = false;
+      for (int c : cells) {
+        (rd.inside[c] ? anyIn : anyOut) = true;
+        for (int v : t.cells[c])
+          if (v >= 0 && v != ab.first && v != ab.second &&
+              EK().side_of_bounded_sphere_3_object()(exact(t.points[ab.first]), exact(t.points[ab.second]),
+                                                     exact(t.points[v])) == CGAL::ON_BOUNDED_SIDE)
+            gabriel = false;
+      }
+      if (!gabriel) continue;
+      const int c = cells.front();  // cells were listed in increasing order
+      int local = -1;
+      for (int e = 0; e < 6; ++e)
+        if (edge(t.cells[c][kEdges[e][0]], t.cells[c][kEdges[e][1]]) == ab) local = e;
+      IndexOneSaddle s;
+      s.vertices = {ab.first, ab.second};
+      s.location = anyIn && anyOut ? Location::Straddling : (anyIn ? Location::Interior : Location::Exterior);
+      ordered.push_back({{c, local}, s});
+    }
+    std::sort(ordered.begin(), ordered.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    const FlowComplex fc = computeFlow(rd);
+    ASSERT_EQ(fc.indexOneSaddles.size(), ordered.size()) << "seed " << seed;
+    for (std::size_t k = 0; k < ordered.size(); ++k) {
+      EXPECT_EQ(fc.indexOneSaddles[k].vertices, ordered[k].second.vertices) << k;
+      EXPECT_EQ(fc.indexOneSaddles[k].location, ordered[k].second.location) << k;
     }
   }
 }
