@@ -57,6 +57,19 @@
 // features (1.4x) dominate now; the stable-manifold patches and index-1 saddles (memory-bound
 // ring walks) cost 2-3x the rest of computeFlow. fs = --decimate 3 --feature-sensitivity 0.3, whose
 // feature-size estimate costs 0.16 s (1GRM) / 2.2 s (1EVE) in sampling_s.
+// Patches and index-1 saddles (branch flowperf): per-cell Gabriel bits of the six edges in one
+// pass, each edge's ring walked about once (marked in its cells, walks stop at the first cell
+// without the bit), 8 walks in flight per task with prefetch, results sorted by lowest ring cell;
+// patches with parallel interface triangles/sort/vertices/blue edges, saddle triangles by a merge.
+// main's build and flowperf's in the same session, alternating; extra = flow_s - flow_core_s:
+//   input      load   flow_s (core)                     extra                 flow ratio    after
+//   1EVE 1 Å   ~1     0.37 (0.11) -> 0.31 (0.11)        0.26-0.31 -> 0.20-0.23  1.11 -> 0.92  (min of 5)
+//   GroEL 256  1.2    18.4 (4.9) -> 12.6 (5.1)          13.5 -> 7.6           1.58 -> 1.09  3.50 -> 3.02
+//   GroEL 256  2.3-3  33.5/29.8 (8.8/8.5) ->            24.7/21.3 ->          2.67/2.44 ->  5.5/5.2 ->
+//                     27.8/18.3 (11.1/8.6)              16.7/9.7              1.98/1.44     4.5/3.3
+// perf on GroEL before the walks were interleaved (CPU s): Gabriel-bit pass 2.8, walks 6.4,
+// patches ~5 (half serial: breadth-first growth, rows of saddles per sample).
+// Still over the target: features_s (~1.3x cgal_s) and refine_s (~0.6x) dominate after_ratio.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>

@@ -291,18 +291,20 @@ std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
       for (int ei = 0; ei < 6; ++ei) {
         const int a = cv[kEdges[ei][0]], b = cv[kEdges[ei][1]];
         if (a < 0 || b < 0) continue;
-        auto outside = [&](int v) { return v < 0 || !detail::insideDiametralBall(t.points[a], t.points[b], t.points[v]); };
+        auto outside = [&](int v) {
+          return v < 0 || !detail::insideDiametralBall(t.points[a], t.points[b], t.points[v]);
+        };
         if (outside(cv[kOffEdge[ei][0]]) && outside(cv[kOffEdge[ei][1]])) bits |= std::uint8_t(1u << ei);
       }
       gabrielHere[c] = bits;
     }
   });
   // Each ring is walked about once: a walk marks the edge in the cells it visits (bits of
-  // `walked`, atomic since rings cross blocks) and the cells skip marked edges. A walk stops at
-  // the first cell without the Gabriel bit (so a marked cell is one of a non-Gabriel edge, or of
-  // a complete walk). The complete walker records the edge under its lowest ring cell and that
-  // cell's edge index; sorting by this key (and dropping the rare duplicates of two walks
-  // started at once, equal by construction) gives the order of a sequential scan.
+  // `walked`, atomic since rings cross blocks) and the cells skip marked edges. That is safe:
+  // a walk stops early only at a cell without the Gabriel bit, otherwise it goes round and
+  // records the edge, under its lowest ring cell and that cell's edge index. Sorting by this key
+  // (and dropping the rare duplicates of walks started before the marks arrived, equal by
+  // construction) gives the order of a sequential scan, whatever the schedule.
   // The walks are memory-bound chains of dependent loads (cell row -> neighbour -> next row):
   // each task keeps kLanes walks in flight, stepping them in turn and prefetching the next cell
   // of each, so the misses of different walks overlap.
