@@ -1,7 +1,11 @@
 // Stable-manifold patches of index-2 saddles, blue edges, index-1 saddles (DESIGN.md §6).
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <atomic>
+#include <bit>
+#include <limits>
 
 #include "delaunay/detail_cgal.hpp"
 #include "flow/detail_manifolds.hpp"
@@ -15,17 +19,26 @@ struct InterfaceTriangle {
   std::array<int, 3> v;
 };
 
-/// Triangles between cells of different basins, each once.
+/// Triangles between cells of different basins, each once, in (cell, facet) order (per block of
+/// cells in parallel, concatenated in block order).
 std::vector<InterfaceTriangle> interfaceTriangles(const Tetrahedralization& t, const std::vector<int>& basin) {
+  constexpr int kBlock = 8192;
+  std::vector<std::vector<InterfaceTriangle>> perBlock((t.cellCount() + kBlock - 1) / kBlock);
+  tbb::parallel_for(0, int(perBlock.size()), [&](int blk) {
+    for (int c = blk * kBlock; c < std::min(t.cellCount(), (blk + 1) * kBlock); ++c)
+      for (int i = 0; i < 4; ++i) {
+        const int n = t.neighbors[c][i];
+        if (basin[c] >= basin[n]) continue;
+        InterfaceTriangle tri{c, i, {}};
+        for (int k = 0; k < 3; ++k) tri.v[k] = t.cells[c][kOutwardFacet[i][k]];
+        perBlock[blk].push_back(tri);
+      }
+  });
+  std::size_t total = 0;
+  for (const auto& b : perBlock) total += b.size();
   std::vector<InterfaceTriangle> out;
-  for (int c = 0; c < t.cellCount(); ++c)
-    for (int i = 0; i < 4; ++i) {
-      const int n = t.neighbors[c][i];
-      if (basin[c] == basin[n] || basin[c] > basin[n]) continue;
-      InterfaceTriangle tri{c, i, {}};
-      for (int k = 0; k < 3; ++k) tri.v[k] = t.cells[c][kOutwardFacet[i][k]];
-      out.push_back(tri);
-    }
+  out.reserve(total);
+  for (const auto& b : perBlock) out.insert(out.end(), b.begin(), b.end());
   return out;
 }
 
@@ -42,15 +55,16 @@ InterfaceAdjacency interfaceAdjacency(const Tetrahedralization& t, const std::ve
     auto key() const { return std::tie(lo, hi, a, b); }
   };
   std::vector<EdgeUse> uses;
-  uses.reserve(3 * tris.size());
-  for (int k = 0; k < int(tris.size()); ++k) {
+  uses.resize(3 * tris.size());
+  tbb::parallel_for(0, int(tris.size()), [&](int k) {
     const int lo = basin[tris[k].cell], hi = basin[t.neighbors[tris[k].cell][tris[k].facet]];
     for (int j = 0; j < 3; ++j) {
       const auto [a, b] = std::minmax(tris[k].v[j], tris[k].v[(j + 1) % 3]);
-      uses.push_back({lo, hi, a, b, k});
+      uses[3 * std::size_t(k) + j] = {lo, hi, a, b, k};
     }
-  }
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
+  });
+  // A total order (tri breaks every tie), so the parallel sort's result is deterministic.
+  tbb::parallel_sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
     return x.key() < y.key() || (x.key() == y.key() && x.tri < y.tri);
   });
   // Two passes over the groups of equal edges: count, then fill in the same order.
@@ -84,20 +98,120 @@ void addBlueEdges(FlowComplex& fc, int samples) {
   std::vector<int> saddlesAt(start.back()), fill(start.begin(), start.end() - 1);
   for (const StableManifoldPatch& p : fc.patches)  // patches in saddle order: rows come out sorted
     for (int v : p.vertices) saddlesAt[fill[v]++] = p.saddle;
-  std::vector<int> stamp(fc.patches.size(), -1), partners;
+  // Per block of patches in parallel, concatenated in order.
+  constexpr int kBlock = 1024;
+  const int patches = int(fc.patches.size());
+  std::vector<std::vector<std::array<int, 2>>> perBlock((patches + kBlock - 1) / kBlock);
+  tbb::parallel_for(0, int(perBlock.size()), [&](int blk) {
+    std::vector<int> partners;
+    for (int s = blk * kBlock; s < std::min(patches, (blk + 1) * kBlock); ++s) {
+      const StableManifoldPatch& p = fc.patches[s];
+      partners.clear();
+      for (int v : p.vertices)
+        for (int k = start[v]; k < start[v + 1]; ++k)
+          if (const int q = saddlesAt[k]; q > p.saddle) partners.push_back(q);
+      std::sort(partners.begin(), partners.end());
+      partners.erase(std::unique(partners.begin(), partners.end()), partners.end());
+      for (int q : partners) perBlock[blk].push_back({p.saddle, q});
+    }
+  });
   std::vector<std::array<int, 2>> blue;
-  for (const StableManifoldPatch& p : fc.patches) {
-    partners.clear();
-    for (int v : p.vertices)
-      for (int k = start[v]; k < start[v + 1]; ++k) {
-        const int q = saddlesAt[k];
-        if (q > p.saddle && stamp[q] != p.saddle) stamp[q] = p.saddle, partners.push_back(q);
-      }
-    std::sort(partners.begin(), partners.end());
-    for (int q : partners) blue.push_back({p.saddle, q});
-  }
+  for (const auto& b : perBlock) blue.insert(blue.end(), b.begin(), b.end());
   fc.graph.blue = std::move(blue);
 }
+
+constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+constexpr int kOffEdge[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};  // the other two
+constexpr int kEdgeOf[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
+
+/// An index-1 saddle with the key of its lowest ring cell and edge index there (6 × cell + edge).
+using Keyed = std::pair<long long, IndexOneSaddle>;
+
+/// Ring walks around the edges of a range of cells (see findIndexOneSaddles), kLanes at a time.
+class RingWalks {
+ public:
+  RingWalks(const Tetrahedralization& t, const std::vector<std::uint8_t>& inside,
+            const std::vector<std::uint8_t>& gabrielHere, std::vector<std::uint8_t>& walked, std::vector<Keyed>& out)
+      : t_(t), inside_(inside), gabrielHere_(gabrielHere), walked_(walked), out_(out) {}
+
+  void run(int lo, int hi) {
+    cell_ = lo, hi_ = hi;
+    int active = 0;
+    while (active < kLanes && start(lane_[active])) ++active;
+    while (active > 0)
+      for (int i = 0; i < active;)
+        if (!step(lane_[i]) && !start(lane_[i])) lane_[i] = lane_[--active];
+        else ++i;
+  }
+
+ private:
+  static constexpr int kLanes = 8;
+  struct Walk {
+    int c, a, b, cur, cross, steps;
+    bool anyIn, anyOut;
+    long long key;
+  };
+
+  /// The next (cell, edge) of the range with its Gabriel bit and not yet walked.
+  bool start(Walk& w) {
+    for (; cell_ < hi_; ++cell_, todo_ = -1) {
+      if (todo_ < 0)
+        todo_ = int(gabrielHere_[cell_] &
+                    ~unsigned(std::atomic_ref<std::uint8_t>(walked_[cell_]).load(std::memory_order_relaxed)));
+      if (todo_ == 0) continue;
+      const int ei = std::countr_zero(unsigned(todo_));
+      todo_ &= todo_ - 1;
+      const auto& cv = t_.cells[cell_];
+      w = Walk{cell_, cv[kEdges[ei][0]], cv[kEdges[ei][1]], cell_, cv[kOffEdge[ei][0]], 0, false, false,
+               std::numeric_limits<long long>::max()};
+      return true;
+    }
+    return false;
+  }
+
+  /// One cell of w's ring (leaving it across the facet opposite `cross`, away from the vertex
+  /// shared with the previous cell); false when the walk is over (recorded if it went round).
+  bool step(Walk& w) {
+    int local = -1, keep = -1, ia = -1, ib = -1;
+    for (int k = 0; k < 4; ++k) {
+      const int v = t_.cells[w.cur][k];
+      if (v == w.a) ia = k;
+      else if (v == w.b) ib = k;
+      else if (v == w.cross) local = k;
+      else keep = v;
+    }
+    (inside_[w.cur] ? w.anyIn : w.anyOut) = true;
+    const int ex = kEdgeOf[ia][ib];
+    std::atomic_ref<std::uint8_t>(walked_[w.cur]).fetch_or(std::uint8_t(1u << ex), std::memory_order_relaxed);
+    w.key = std::min(w.key, 6ll * w.cur + ex);
+    if (!(gabrielHere_[w.cur] >> ex & 1)) return false;  // a link vertex inside the ball
+    w.cross = keep;
+    w.cur = t_.neighbors[w.cur][local];
+    if (w.cur == w.c || ++w.steps == 10000) return record(w), false;
+    __builtin_prefetch(&t_.cells[w.cur]);
+    __builtin_prefetch(&t_.neighbors[w.cur]);
+    __builtin_prefetch(&walked_[w.cur]);
+    __builtin_prefetch(&gabrielHere_[w.cur]);
+    __builtin_prefetch(&inside_[w.cur]);
+    return true;
+  }
+
+  void record(const Walk& w) {
+    IndexOneSaddle s;
+    s.vertices = {std::min(w.a, w.b), std::max(w.a, w.b)};
+    s.h = 0.5 * distance(t_.points[w.a], t_.points[w.b]);
+    s.location = w.anyIn && w.anyOut ? Location::Straddling : (w.anyIn ? Location::Interior : Location::Exterior);
+    out_.push_back({w.key, s});
+  }
+
+  const Tetrahedralization& t_;
+  const std::vector<std::uint8_t>& inside_;
+  const std::vector<std::uint8_t>& gabrielHere_;
+  std::vector<std::uint8_t>& walked_;
+  std::vector<Keyed>& out_;
+  Walk lane_[kLanes];
+  int cell_ = 0, hi_ = 0, todo_ = -1;
+};
 
 }  // namespace
 
@@ -105,23 +219,34 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
   const Tetrahedralization& t = rd.del;
   const std::vector<InterfaceTriangle> tris = interfaceTriangles(t, fc.basin);
   const InterfaceAdjacency adj = interfaceAdjacency(t, fc.basin, tris);
-  // Index of each interface triangle by (cell, facet) of either side.
-  std::vector<int> byFacet(4 * t.cells.size(), -1);  // 4 × cell + facet -> interface triangle
-  for (int k = 0; k < int(tris.size()); ++k) byFacet[4 * std::size_t(tris[k].cell) + tris[k].facet] = k;
+  // Each saddle's triangle as (cell, facet) on the lower basin's side, and the interface
+  // triangle it is (-1: none), by a merge of the sorted keys with tris (in (cell, facet) order):
+  // sequential reads instead of a binary search or a 4-per-cell index.
+  const int saddles = int(fc.saddles.size());
+  std::vector<std::pair<long long, int>> keyOf(saddles);
+  tbb::parallel_for(0, saddles, [&](int s) {
+    int c = fc.saddles[s].cell, f = fc.saddles[s].facet;
+    const int n = t.neighbors[c][f];
+    if (fc.basin[c] > fc.basin[n]) f = t.mirrorIndex(c, f), c = n;
+    keyOf[s] = {4ll * c + f, s};
+  });
+  std::vector<std::pair<long long, int>> sorted = keyOf;
+  tbb::parallel_sort(sorted.begin(), sorted.end());
+  std::vector<int> triOf(saddles, -1);
+  for (std::size_t i = 0, k = 0; i < sorted.size(); ++i) {
+    while (k < tris.size() && 4ll * tris[k].cell + tris[k].facet < sorted[i].first) ++k;
+    if (k < tris.size() && 4ll * tris[k].cell + tris[k].facet == sorted[i].first) triOf[sorted[i].second] = int(k);
+  }
   std::vector<int> owner(tris.size(), -1);
   std::vector<int> queue;  // breadth-first: read from `head`, append at the back
   fc.patches.assign(fc.saddles.size(), {});
-  for (int s = 0; s < int(fc.saddles.size()); ++s) {
-    IndexTwoSaddle& sd = fc.saddles[s];
-    sd.patch = s;
+  for (int s = 0; s < saddles; ++s) {
+    fc.saddles[s].patch = s;
     fc.patches[s].saddle = s;
-    int c = sd.cell, f = sd.facet;
-    const int n = t.neighbors[c][f];
-    if (fc.basin[c] > fc.basin[n]) f = t.mirrorIndex(c, f), c = n;
-    const int k = byFacet[4 * std::size_t(c) + f];
+    const int k = triOf[s];
     if (k < 0 || owner[k] >= 0) {
       // Both sides in one basin (or a shared triangle): the patch is the saddle's triangle.
-      fc.patches[s].triangles.push_back({c, f});
+      fc.patches[s].triangles.push_back({int(keyOf[s].first / 4), int(keyOf[s].first % 4)});
       continue;
     }
     owner[k] = s;
@@ -133,70 +258,70 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
     for (int e = adj.start[k]; e < adj.start[k + 1]; ++e)
       if (const int m = adj.list[e]; owner[m] < 0) owner[m] = owner[k], queue.push_back(m);
   }
+  // Each patch's triangles in interface order: rows by owner (counting sort), then per patch.
+  std::vector<int> rowStart(fc.patches.size() + 1, 0);
+  for (int o : owner)
+    if (o >= 0) ++rowStart[o + 1];
+  for (std::size_t s = 0; s < fc.patches.size(); ++s) rowStart[s + 1] += rowStart[s];
+  std::vector<int> rows(rowStart.back()), rowFill(rowStart.begin(), rowStart.end() - 1);
   for (int k = 0; k < int(tris.size()); ++k)
-    if (owner[k] >= 0) fc.patches[owner[k]].triangles.push_back({tris[k].cell, tris[k].facet});
-  for (StableManifoldPatch& p : fc.patches) {
+    if (owner[k] >= 0) rows[rowFill[owner[k]]++] = k;
+  tbb::parallel_for(std::size_t(0), fc.patches.size(), [&](std::size_t s) {
+    StableManifoldPatch& p = fc.patches[s];
+    for (int r = rowStart[s]; r < rowStart[s + 1]; ++r)
+      p.triangles.push_back({tris[rows[r]].cell, tris[rows[r]].facet});
     for (const auto& [c, f] : p.triangles)
       for (int j = 0; j < 3; ++j) p.vertices.push_back(t.cells[c][kOutwardFacet[f][j]]);
     std::sort(p.vertices.begin(), p.vertices.end());
     p.vertices.erase(std::unique(p.vertices.begin(), p.vertices.end()), p.vertices.end());
-  }
+  });
   addBlueEdges(fc, int(t.points.size()));
 }
 
 std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
   const Tetrahedralization& t = rd.del;
-  constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-  // Walks the ring of cells around edge (a, b) starting in cell c, calling visit(cell, vertex)
-  // with each cell and the link vertex it adds (the one the walk moves towards), so every link
-  // vertex comes once. Stops early when visit returns false; returns whether it went round.
-  auto walkRing = [&](int c, int a, int b, auto&& visit) {
-    int cur = c;
-    // Leave c across the facet opposite one of its two non-edge vertices.
-    int cross = -1;
-    for (int k = 0; k < 4; ++k)
-      if (t.cells[c][k] != a && t.cells[c][k] != b) { cross = t.cells[c][k]; break; }
-    for (int guard = 0; guard < 10000; ++guard) {
-      int local = -1, keep = -1;
-      for (int k = 0; k < 4; ++k) {
-        const int v = t.cells[cur][k];
-        if (v == a || v == b) continue;
-        if (v == cross) local = k; else keep = v;
-      }
-      if (!visit(cur, keep)) return false;
-      const int next = t.neighbors[cur][local];
-      cross = keep;  // in the next cell, move away from the vertex shared with cur
-      cur = next;
-      if (cur == c) break;
-    }
-    return true;
-  };
-  std::vector<std::vector<IndexOneSaddle>> perBlock((t.cellCount() + 4095) / 4096);
-  tbb::parallel_for(0, int(perBlock.size()), [&](int blk) {
-    for (int c = blk * 4096; c < std::min(t.cellCount(), (blk + 1) * 4096); ++c) {
-      for (const auto& e : kEdges) {
-        const int a = t.cells[c][e[0]], b = t.cells[c][e[1]];
+  // Bit e of gabrielHere[c]: edge e of cell c has both its link vertices in c (off the edge)
+  // outside its diametral ball. The edge is Gabriel (no sample strictly inside) iff the bit is
+  // set in every cell of its ring; most edges fail in their first cell, without a walk.
+  std::vector<std::uint8_t> gabrielHere(t.cells.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 4096), [&](const tbb::blocked_range<int>& r) {
+    for (int c = r.begin(); c != r.end(); ++c) {
+      const auto& cv = t.cells[c];
+      std::uint8_t bits = 0;
+      for (int ei = 0; ei < 6; ++ei) {
+        const int a = cv[kEdges[ei][0]], b = cv[kEdges[ei][1]];
         if (a < 0 || b < 0) continue;
-        // Each edge once, from the lowest cell of its ring.
-        if (!walkRing(c, a, b, [&](int x, int) { return x >= c; })) continue;
-        // Gabriel: no link vertex strictly inside the diametral ball of ab.
-        const Vec3 pa = t.points[a], pb = t.points[b];
-        bool anyIn = false, anyOut = false;
-        const bool gabriel = walkRing(c, a, b, [&](int x, int v) {
-          (rd.inside[x] ? anyIn : anyOut) = true;
-          return v < 0 || !detail::insideDiametralBall(pa, pb, t.points[v]);
-        });
-        if (!gabriel) continue;
-        IndexOneSaddle s;
-        s.vertices = {std::min(a, b), std::max(a, b)};
-        s.h = 0.5 * distance(t.points[a], t.points[b]);
-        s.location = anyIn && anyOut ? Location::Straddling : (anyIn ? Location::Interior : Location::Exterior);
-        perBlock[blk].push_back(s);
+        auto outside = [&](int v) {
+          return v < 0 || !detail::insideDiametralBall(t.points[a], t.points[b], t.points[v]);
+        };
+        if (outside(cv[kOffEdge[ei][0]]) && outside(cv[kOffEdge[ei][1]])) bits |= std::uint8_t(1u << ei);
       }
+      gabrielHere[c] = bits;
     }
   });
+  // Each ring is walked about once: a walk marks the edge in the cells it visits (bits of
+  // `walked`, atomic since rings cross blocks) and the cells skip marked edges. That is safe:
+  // a walk stops early only at a cell without the Gabriel bit, otherwise it goes round and
+  // records the edge, under its lowest ring cell and that cell's edge index. Sorting by this key
+  // (and dropping the rare duplicates of walks started before the marks arrived, equal by
+  // construction) gives the order of a sequential scan, whatever the schedule.
+  // The walks are memory-bound chains of dependent loads (cell row -> neighbour -> next row):
+  // each task keeps kLanes walks in flight, stepping them in turn and prefetching the next cell
+  // of each, so the misses of different walks overlap.
+  constexpr int kBlock = 4096;
+  std::vector<std::uint8_t> walked(t.cells.size(), 0);
+  std::vector<std::vector<Keyed>> perBlock((t.cellCount() + kBlock - 1) / kBlock);
+  tbb::parallel_for(0, int(perBlock.size()), [&](int blk) {
+    RingWalks walks(t, rd.inside, gabrielHere, walked, perBlock[blk]);
+    walks.run(blk * kBlock, std::min(t.cellCount(), (blk + 1) * kBlock));
+  });
+  std::vector<Keyed> keyed;
+  for (auto& v : perBlock) keyed.insert(keyed.end(), v.begin(), v.end());
+  tbb::parallel_sort(keyed.begin(), keyed.end(), [](const Keyed& x, const Keyed& y) { return x.first < y.first; });
   std::vector<IndexOneSaddle> all;
-  for (auto& v : perBlock) all.insert(all.end(), v.begin(), v.end());
+  all.reserve(keyed.size());
+  for (std::size_t k = 0; k < keyed.size(); ++k)
+    if (k == 0 || keyed[k].first != keyed[k - 1].first) all.push_back(keyed[k].second);
   return all;
 }
 
