@@ -76,6 +76,14 @@
 // perf on GroEL before the walks were interleaved (CPU s): Gabriel-bit pass 2.8, walks 6.4,
 // patches ~5 (half serial: breadth-first growth, rows of saddles per sample).
 // Still over the target (measured on each branch alone; both are merged): see the idle run below.
+// All three merged (main, idle, load < 1, one run each; ratios to cgal_s of the same run):
+//   input      cgal_s  refine  flow (core s)       features  after  bytes/sample
+//   1GRM 1 Å   0.040   0.20    0.94 (0.013)        0.26      1.40   1560
+//   1EVE 1 Å   0.353   0.79    1.03 (0.125)        0.26      2.08   1636
+//   GroEL 256  12.3    0.64    1.20 (5.3)          0.41      2.25   1485
+// The largest remaining items: the flow's patches and index-1 saddles (GroEL flow_s - core =
+// 9.4 s), the first refinement round (every cell exported, labelled, facets searched) and, on
+// 1EVE, the refinement's five rounds.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
