@@ -346,6 +346,19 @@ int badEdgesFrom(int v, const std::vector<std::array<int, 3>>& around, Bad&& bad
   return count;
 }
 
+// Adds a bad vertex v, whose restricted triangles are `around` (numbered like v), to the check:
+// its bad edges and the ring of samples around it. `point` maps that numbering to the points.
+template <class Bad, class ToPoint>
+void addBadVertex(ManifoldCheck& check, int v, const std::vector<std::array<int, 3>>& around, Bad&& bad,
+                  ToPoint&& point, std::vector<int>& partners) {
+  ++check.badVertices;
+  check.badPoint[point(v)] = 1;
+  check.nearBad[point(v)] = 1;
+  check.badEdges += badEdgesFrom(v, around, bad, partners);
+  for (const auto& t : around)
+    for (int u : t) check.nearBad[point(u)] = 1;
+}
+
 }  // namespace
 
 ManifoldCheck checkManifold(const RestrictedDelaunay& rd) {
@@ -378,13 +391,10 @@ ManifoldCheck checkManifold(const RestrictedDelaunay& rd) {
   std::vector<std::array<int, 3>> around;
   for (int v = 0; v < nv; ++v) {
     if (!bad[v]) continue;
-    ++check.badVertices;
-    check.badPoint[rd.surfaceSample[v]] = 1;
     around.clear();
     for (int k = start[v]; k < start[v + 1]; ++k) around.push_back(m.triangles[incident[k]]);
-    check.badEdges += badEdgesFrom(v, around, [&](int u) { return bad[u] != 0; }, partners);
-    for (const auto& t : around)
-      for (int u : t) check.nearBad[rd.surfaceSample[u]] = 1;
+    addBadVertex(check, v, around, [&](int u) { return bad[u] != 0; }, [&](int u) { return rd.surfaceSample[u]; },
+                 partners);
   }
   return check;
 }
@@ -472,11 +482,8 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
   std::vector<std::array<int, 3>> around;
   for (int p = 0; p < int(bad_.size()); ++p) {
     if (!bad_[p]) continue;
-    ++check.badVertices;
     starTriangles(t, p, star, around);
-    check.badEdges += badEdgesFrom(p, around, [&](int u) { return bad_[u] != 0; }, partners);
-    for (const auto& tri : around)
-      for (int u : tri) check.nearBad[u] = 1;
+    addBadVertex(check, p, around, [&](int u) { return bad_[u] != 0; }, [](int u) { return u; }, partners);
   }
   return check;
 }
