@@ -42,49 +42,100 @@ std::vector<InterfaceTriangle> interfaceTriangles(const Tetrahedralization& t, c
   return out;
 }
 
+/// Per vertex a, the interface triangle edges (a, b) with a < b (compressed rows), each as
+/// (b << 32 | tri), the triangle's basin pair and the edge's rank among the triangle's three
+/// edges in (a, b) order; rows sorted by (b, tri).
+struct EdgeRows {
+  struct Use {
+    std::uint64_t key;  // b << 32 | tri
+    int lo, hi, rank;
+    int tri() const { return int(key & 0xffffffffu); }
+    int b() const { return int(key >> 32); }
+  };
+  std::vector<int> start;
+  std::vector<Use> uses;
+};
+
+EdgeRows edgeRows(const Tetrahedralization& t, const std::vector<int>& basin,
+                  const std::vector<InterfaceTriangle>& tris) {
+  auto edgesOf = [&](int k) {
+    std::array<std::pair<int, int>, 3> e;
+    for (int j = 0; j < 3; ++j) e[j] = std::minmax(tris[k].v[j], tris[k].v[(j + 1) % 3]);
+    std::sort(e.begin(), e.end());
+    return e;
+  };
+  auto bump = [](int& x) { return std::atomic_ref<int>(x).fetch_add(1, std::memory_order_relaxed); };
+  EdgeRows rows;
+  rows.start.assign(t.points.size() + 1, 0);
+  tbb::parallel_for(0, int(tris.size()), [&](int k) {
+    for (const auto& [a, b] : edgesOf(k)) bump(rows.start[a + 1]);
+  });
+  for (std::size_t v = 0; v + 1 < rows.start.size(); ++v) rows.start[v + 1] += rows.start[v];
+  // Filled in any order (atomic cursors), then each row sorted: the result does not depend on
+  // the schedule.
+  rows.uses.resize(rows.start.back());
+  std::vector<int> fill(rows.start.begin(), rows.start.end() - 1);
+  tbb::parallel_for(0, int(tris.size()), [&](int k) {
+    const int lo = basin[tris[k].cell], hi = basin[t.neighbors[tris[k].cell][tris[k].facet]];
+    const auto e = edgesOf(k);
+    for (int r = 0; r < 3; ++r)
+      rows.uses[bump(fill[e[r].first])] = {std::uint64_t(e[r].second) << 32 | unsigned(k), lo, hi, r};
+  });
+  tbb::parallel_for(tbb::blocked_range<int>(0, int(fill.size()), 1024), [&](const tbb::blocked_range<int>& r) {
+    for (int v = r.begin(); v != r.end(); ++v)
+      std::sort(rows.uses.begin() + rows.start[v], rows.uses.begin() + rows.start[v + 1],
+                [](const EdgeRows::Use& x, const EdgeRows::Use& y) { return x.key < y.key; });
+  });
+  return rows;
+}
+
 /// For each interface triangle, the triangles of the same basin pair sharing an edge with it
-/// (compressed rows: the neighbours of k are list[start[k] .. start[k+1])).
+/// (compressed rows: the neighbours of k are list[start[k] .. start[k+1])), by edge in (a, b)
+/// order, then by triangle.
 struct InterfaceAdjacency {
   std::vector<int> start, list;
 };
 
 InterfaceAdjacency interfaceAdjacency(const Tetrahedralization& t, const std::vector<int>& basin,
                                       const std::vector<InterfaceTriangle>& tris) {
-  struct EdgeUse {
-    int lo, hi, a, b, tri;
-    auto key() const { return std::tie(lo, hi, a, b); }
+  const EdgeRows rows = edgeRows(t, basin, tris);
+  using Use = EdgeRows::Use;
+  // Visits, per use p, the uses q != p of the same edge and basin pair (groups of equal b in a
+  // row), rows in parallel.
+  auto forGroups = [&](auto&& visit) {
+    tbb::parallel_for(tbb::blocked_range<int>(0, int(rows.start.size()) - 1, 1024),
+                      [&](const tbb::blocked_range<int>& r) {
+      for (int v = r.begin(); v != r.end(); ++v)
+        for (int i = rows.start[v], end = rows.start[v + 1]; i < end;) {
+          int j = i;
+          while (j < end && rows.uses[j].b() == rows.uses[i].b()) ++j;
+          for (int p = i; p < j; ++p) visit(rows.uses[p], [&](auto&& each) {
+            for (int q = i; q < j; ++q)
+              if (q != p && rows.uses[q].lo == rows.uses[p].lo && rows.uses[q].hi == rows.uses[p].hi)
+                each(rows.uses[q]);
+          });
+          i = j;
+        }
+    });
   };
-  std::vector<EdgeUse> uses;
-  uses.resize(3 * tris.size());
-  tbb::parallel_for(0, int(tris.size()), [&](int k) {
-    const int lo = basin[tris[k].cell], hi = basin[t.neighbors[tris[k].cell][tris[k].facet]];
-    for (int j = 0; j < 3; ++j) {
-      const auto [a, b] = std::minmax(tris[k].v[j], tris[k].v[(j + 1) % 3]);
-      uses[3 * std::size_t(k) + j] = {lo, hi, a, b, k};
-    }
+  // Neighbours per (triangle, edge rank), then rows per triangle; each use writes its own slot.
+  std::vector<int> count(3 * tris.size(), 0);
+  forGroups([&](const Use& p, auto&& partners) {
+    int n = 0;
+    partners([&](const Use&) { ++n; });
+    count[3 * std::size_t(p.tri()) + p.rank] = n;
   });
-  // A total order (tri breaks every tie), so the parallel sort's result is deterministic.
-  tbb::parallel_sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
-    return x.key() < y.key() || (x.key() == y.key() && x.tri < y.tri);
-  });
-  // Two passes over the groups of equal edges: count, then fill in the same order.
   InterfaceAdjacency adj;
   adj.start.assign(tris.size() + 1, 0);
-  auto forPairs = [&](auto&& visit) {
-    for (std::size_t i = 0; i < uses.size();) {
-      std::size_t j = i;
-      while (j < uses.size() && uses[j].key() == uses[i].key()) ++j;
-      for (std::size_t p = i; p < j; ++p)
-        for (std::size_t q = i; q < j; ++q)
-          if (p != q) visit(uses[p].tri, uses[q].tri);
-      i = j;
-    }
-  };
-  forPairs([&](int from, int) { ++adj.start[from + 1]; });
-  for (std::size_t k = 0; k < tris.size(); ++k) adj.start[k + 1] += adj.start[k];
+  for (std::size_t k = 0; k < tris.size(); ++k)
+    adj.start[k + 1] = adj.start[k] + count[3 * k] + count[3 * k + 1] + count[3 * k + 2];
   adj.list.resize(adj.start.back());
-  std::vector<int> fill(adj.start.begin(), adj.start.end() - 1);
-  forPairs([&](int from, int to) { adj.list[fill[from]++] = to; });
+  forGroups([&](const Use& p, auto&& partners) {
+    const std::size_t k = std::size_t(p.tri());
+    int at = adj.start[k];
+    for (int r = 0; r < p.rank; ++r) at += count[3 * k + r];
+    partners([&](const Use& q) { adj.list[at++] = q.tri(); });
+  });
   return adj;
 }
 
