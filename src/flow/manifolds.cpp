@@ -1,10 +1,12 @@
 // Stable-manifold patches of index-2 saddles, blue edges, index-1 saddles (DESIGN.md §6).
 #include <tbb/parallel_for.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <atomic>
 #include <bit>
+#include <functional>
 #include <limits>
 
 #include "delaunay/detail_cgal.hpp"
@@ -42,51 +44,55 @@ std::vector<InterfaceTriangle> interfaceTriangles(const Tetrahedralization& t, c
   return out;
 }
 
-/// Per vertex a, the interface triangle edges (a, b) with a < b (compressed rows), each as
-/// (b << 32 | tri), the triangle's basin pair and the edge's rank among the triangle's three
-/// edges in (a, b) order; rows sorted by (b, tri).
-struct EdgeRows {
-  struct Use {
-    std::uint64_t key;  // b << 32 | tri
-    int lo, hi, rank;
-    int tri() const { return int(key & 0xffffffffu); }
-    int b() const { return int(key >> 32); }
-  };
+/// Compressed rows (row r: entries[start[r] .. start[r + 1])) of what items [0, n) emit, each
+/// row sorted by `less`, a total order on a row's entries. emit(i, put) calls put(row, entry);
+/// the rows are filled in parallel through atomic cursors, so only the sort fixes the order,
+/// whatever the schedule.
+template <class Entry>
+struct Rows {
   std::vector<int> start;
-  std::vector<Use> uses;
+  std::vector<Entry> entries;
 };
 
-EdgeRows edgeRows(const Tetrahedralization& t, const std::vector<int>& basin,
-                  const std::vector<InterfaceTriangle>& tris) {
-  auto edgesOf = [&](int k) {
-    std::array<std::pair<int, int>, 3> e;
-    for (int j = 0; j < 3; ++j) e[j] = std::minmax(tris[k].v[j], tris[k].v[(j + 1) % 3]);
-    std::sort(e.begin(), e.end());
-    return e;
-  };
+template <class Entry, class Emit, class Less>
+Rows<Entry> buildRows(std::size_t rowCount, int n, const Emit& emit, const Less& less) {
   auto bump = [](int& x) { return std::atomic_ref<int>(x).fetch_add(1, std::memory_order_relaxed); };
-  EdgeRows rows;
-  rows.start.assign(t.points.size() + 1, 0);
-  tbb::parallel_for(0, int(tris.size()), [&](int k) {
-    for (const auto& [a, b] : edgesOf(k)) bump(rows.start[a + 1]);
-  });
-  for (std::size_t v = 0; v + 1 < rows.start.size(); ++v) rows.start[v + 1] += rows.start[v];
-  // Filled in any order (atomic cursors), then each row sorted: the result does not depend on
-  // the schedule.
-  rows.uses.resize(rows.start.back());
+  Rows<Entry> rows;
+  rows.start.assign(rowCount + 1, 0);
+  tbb::parallel_for(0, n, [&](int i) { emit(i, [&](int r, const Entry&) { bump(rows.start[r + 1]); }); });
+  for (std::size_t r = 0; r < rowCount; ++r) rows.start[r + 1] += rows.start[r];
+  rows.entries.resize(rows.start.back());
   std::vector<int> fill(rows.start.begin(), rows.start.end() - 1);
-  tbb::parallel_for(0, int(tris.size()), [&](int k) {
-    const int lo = basin[tris[k].cell], hi = basin[t.neighbors[tris[k].cell][tris[k].facet]];
-    const auto e = edgesOf(k);
-    for (int r = 0; r < 3; ++r)
-      rows.uses[bump(fill[e[r].first])] = {std::uint64_t(e[r].second) << 32 | unsigned(k), lo, hi, r};
-  });
-  tbb::parallel_for(tbb::blocked_range<int>(0, int(fill.size()), 1024), [&](const tbb::blocked_range<int>& r) {
-    for (int v = r.begin(); v != r.end(); ++v)
-      std::sort(rows.uses.begin() + rows.start[v], rows.uses.begin() + rows.start[v + 1],
-                [](const EdgeRows::Use& x, const EdgeRows::Use& y) { return x.key < y.key; });
+  tbb::parallel_for(0, n, [&](int i) { emit(i, [&](int r, const Entry& e) { rows.entries[bump(fill[r])] = e; }); });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rowCount, 1024), [&](const auto& range) {
+    for (std::size_t r = range.begin(); r != range.end(); ++r)
+      std::sort(rows.entries.begin() + rows.start[r], rows.entries.begin() + rows.start[r + 1], less);
   });
   return rows;
+}
+
+/// An interface triangle's edge (a, b), a < b, in the row of a: (b << 32 | tri), the
+/// triangle's basin pair and the edge's rank among the triangle's three edges in (a, b) order.
+struct EdgeUse {
+  std::uint64_t key;
+  int lo, hi, rank;
+  int tri() const { return int(key & 0xffffffffu); }
+  int b() const { return int(key >> 32); }
+};
+
+/// The edges of the interface triangles per lower vertex, rows sorted by (b, tri).
+Rows<EdgeUse> edgeRows(const Tetrahedralization& t, const std::vector<int>& basin,
+                       const std::vector<InterfaceTriangle>& tris) {
+  return buildRows<EdgeUse>(
+      t.points.size(), int(tris.size()),
+      [&](int k, auto&& put) {
+        std::array<std::pair<int, int>, 3> e;
+        for (int j = 0; j < 3; ++j) e[j] = std::minmax(tris[k].v[j], tris[k].v[(j + 1) % 3]);
+        std::sort(e.begin(), e.end());
+        const int lo = basin[tris[k].cell], hi = basin[t.neighbors[tris[k].cell][tris[k].facet]];
+        for (int r = 0; r < 3; ++r) put(e[r].first, EdgeUse{std::uint64_t(e[r].second) << 32 | unsigned(k), lo, hi, r});
+      },
+      [](const EdgeUse& x, const EdgeUse& y) { return x.key < y.key; });
 }
 
 /// For each interface triangle, the triangles of the same basin pair sharing an edge with it
@@ -98,8 +104,8 @@ struct InterfaceAdjacency {
 
 InterfaceAdjacency interfaceAdjacency(const Tetrahedralization& t, const std::vector<int>& basin,
                                       const std::vector<InterfaceTriangle>& tris) {
-  const EdgeRows rows = edgeRows(t, basin, tris);
-  using Use = EdgeRows::Use;
+  const Rows<EdgeUse> rows = edgeRows(t, basin, tris);
+  using Use = EdgeUse;
   // Visits, per use p, the uses q != p of the same edge and basin pair (groups of equal b in a
   // row), rows in parallel.
   auto forGroups = [&](auto&& visit) {
@@ -108,11 +114,11 @@ InterfaceAdjacency interfaceAdjacency(const Tetrahedralization& t, const std::ve
       for (int v = r.begin(); v != r.end(); ++v)
         for (int i = rows.start[v], end = rows.start[v + 1]; i < end;) {
           int j = i;
-          while (j < end && rows.uses[j].b() == rows.uses[i].b()) ++j;
-          for (int p = i; p < j; ++p) visit(rows.uses[p], [&](auto&& each) {
+          while (j < end && rows.entries[j].b() == rows.entries[i].b()) ++j;
+          for (int p = i; p < j; ++p) visit(rows.entries[p], [&](auto&& each) {
             for (int q = i; q < j; ++q)
-              if (q != p && rows.uses[q].lo == rows.uses[p].lo && rows.uses[q].hi == rows.uses[p].hi)
-                each(rows.uses[q]);
+              if (q != p && rows.entries[q].lo == rows.entries[p].lo && rows.entries[q].hi == rows.entries[p].hi)
+                each(rows.entries[q]);
           });
           i = j;
         }
@@ -140,35 +146,37 @@ InterfaceAdjacency interfaceAdjacency(const Tetrahedralization& t, const std::ve
 }
 
 void addBlueEdges(FlowComplex& fc, int samples) {
-  // Saddles per sample (compressed rows), then per saddle p the saddles q > p met at its
-  // vertices, each once (stamp), sorted: the pairs come out sorted and unique.
-  std::vector<int> start(samples + 1, 0);
-  for (const StableManifoldPatch& p : fc.patches)
-    for (int v : p.vertices) ++start[v + 1];
-  for (int v = 0; v < samples; ++v) start[v + 1] += start[v];
-  std::vector<int> saddlesAt(start.back()), fill(start.begin(), start.end() - 1);
-  for (const StableManifoldPatch& p : fc.patches)  // patches in saddle order: rows come out sorted
-    for (int v : p.vertices) saddlesAt[fill[v]++] = p.saddle;
+  // The saddles per sample, sorted; then per saddle p the saddles q > p met at its vertices,
+  // each once (a per-thread stamp), sorted: the pairs come out sorted and unique.
+  const int patches = int(fc.patches.size());
+  const Rows<int> at = buildRows<int>(
+      std::size_t(samples), patches,
+      [&](int s, auto&& put) {
+        for (int v : fc.patches[s].vertices) put(v, fc.patches[s].saddle);
+      },
+      std::less<int>());
   // Per block of patches in parallel, concatenated in order.
   constexpr int kBlock = 1024;
-  const int patches = int(fc.patches.size());
   std::vector<std::vector<std::array<int, 2>>> perBlock((patches + kBlock - 1) / kBlock);
+  tbb::enumerable_thread_specific<std::vector<int>> stamps(std::vector<int>(fc.saddles.size(), -1));
   tbb::parallel_for(0, int(perBlock.size()), [&](int blk) {
+    std::vector<int>& stamp = stamps.local();
     std::vector<int> partners;
     for (int s = blk * kBlock; s < std::min(patches, (blk + 1) * kBlock); ++s) {
-      const StableManifoldPatch& p = fc.patches[s];
+      const int p = fc.patches[s].saddle;
       partners.clear();
-      for (int v : p.vertices)
-        for (int k = start[v]; k < start[v + 1]; ++k)
-          if (const int q = saddlesAt[k]; q > p.saddle) partners.push_back(q);
+      for (int v : fc.patches[s].vertices)
+        for (int k = at.start[v + 1] - 1; k >= at.start[v] && at.entries[k] > p; --k)
+          if (const int q = at.entries[k]; stamp[q] != p) stamp[q] = p, partners.push_back(q);
       std::sort(partners.begin(), partners.end());
-      partners.erase(std::unique(partners.begin(), partners.end()), partners.end());
-      for (int q : partners) perBlock[blk].push_back({p.saddle, q});
+      for (int q : partners) perBlock[blk].push_back({p, q});
     }
   });
-  std::vector<std::array<int, 2>> blue;
-  for (const auto& b : perBlock) blue.insert(blue.end(), b.begin(), b.end());
-  fc.graph.blue = std::move(blue);
+  std::size_t total = 0;
+  for (const auto& b : perBlock) total += b.size();
+  fc.graph.blue.clear();
+  fc.graph.blue.reserve(total);
+  for (const auto& b : perBlock) fc.graph.blue.insert(fc.graph.blue.end(), b.begin(), b.end());
 }
 
 constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
@@ -290,41 +298,47 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
   }
   std::vector<int> owner(tris.size(), -1);
   std::vector<int> queue;  // breadth-first: read from `head`, append at the back
-  fc.patches.assign(fc.saddles.size(), {});
-  for (int s = 0; s < saddles; ++s) {
-    fc.saddles[s].patch = s;
-    fc.patches[s].saddle = s;
-    const int k = triOf[s];
-    if (k < 0 || owner[k] >= 0) {
-      // Both sides in one basin (or a shared triangle): the patch is the saddle's triangle.
-      fc.patches[s].triangles.push_back({int(keyOf[s].first / 4), int(keyOf[s].first % 4)});
-      continue;
-    }
-    owner[k] = s;
-    queue.push_back(k);
-  }
+  for (int s = 0; s < saddles; ++s)
+    if (const int k = triOf[s]; k >= 0 && owner[k] < 0) owner[k] = s, queue.push_back(k);
   // Breadth-first growth from all saddles at once: each triangle joins the first saddle to reach it.
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const int k = queue[head];
     for (int e = adj.start[k]; e < adj.start[k + 1]; ++e)
       if (const int m = adj.list[e]; owner[m] < 0) owner[m] = owner[k], queue.push_back(m);
   }
-  // Each patch's triangles in interface order: rows by owner (counting sort), then per patch.
-  std::vector<int> rowStart(fc.patches.size() + 1, 0);
-  for (int o : owner)
-    if (o >= 0) ++rowStart[o + 1];
-  for (std::size_t s = 0; s < fc.patches.size(); ++s) rowStart[s + 1] += rowStart[s];
-  std::vector<int> rows(rowStart.back()), rowFill(rowStart.begin(), rowStart.end() - 1);
-  for (int k = 0; k < int(tris.size()); ++k)
-    if (owner[k] >= 0) rows[rowFill[owner[k]]++] = k;
-  tbb::parallel_for(std::size_t(0), fc.patches.size(), [&](std::size_t s) {
-    StableManifoldPatch& p = fc.patches[s];
-    for (int r = rowStart[s]; r < rowStart[s + 1]; ++r)
-      p.triangles.push_back({tris[rows[r]].cell, tris[rows[r]].facet});
-    for (const auto& [c, f] : p.triangles)
-      for (int j = 0; j < 3; ++j) p.vertices.push_back(t.cells[c][kOutwardFacet[f][j]]);
-    std::sort(p.vertices.begin(), p.vertices.end());
-    p.vertices.erase(std::unique(p.vertices.begin(), p.vertices.end()), p.vertices.end());
+  // Each patch's triangles in interface order: rows by owner, then per patch.
+  const Rows<int> owned = buildRows<int>(
+      std::size_t(saddles), int(tris.size()),
+      [&](int k, auto&& put) {
+        if (owner[k] >= 0) put(owner[k], k);
+      },
+      std::less<int>());
+  const std::vector<int>& rowStart = owned.start;
+  const std::vector<int>& rows = owned.entries;
+  // A saddle that owns no triangle (both sides in one basin, or its triangle reached first from
+  // another saddle) has its own triangle as patch.
+  fc.patches.assign(fc.saddles.size(), {});
+  tbb::enumerable_thread_specific<std::vector<int>> scratch;
+  tbb::parallel_for(tbb::blocked_range<int>(0, saddles, 512), [&](const tbb::blocked_range<int>& range) {
+    std::vector<int>& vs = scratch.local();
+    for (int s = range.begin(); s != range.end(); ++s) {
+      StableManifoldPatch& p = fc.patches[s];
+      fc.saddles[s].patch = p.saddle = s;
+      vs.clear();
+      if (rowStart[s] == rowStart[s + 1]) {
+        const int c = int(keyOf[s].first / 4), f = int(keyOf[s].first % 4);
+        p.triangles.push_back({c, f});
+        for (int j = 0; j < 3; ++j) vs.push_back(t.cells[c][kOutwardFacet[f][j]]);
+      }
+      p.triangles.reserve(rowStart[s + 1] - rowStart[s]);
+      for (int r = rowStart[s]; r < rowStart[s + 1]; ++r) {
+        const InterfaceTriangle& tri = tris[rows[r]];
+        p.triangles.push_back({tri.cell, tri.facet});
+        vs.insert(vs.end(), tri.v.begin(), tri.v.end());
+      }
+      std::sort(vs.begin(), vs.end());
+      p.vertices.assign(vs.begin(), std::unique(vs.begin(), vs.end()));
+    }
   });
   addBlueEdges(fc, int(t.points.size()));
 }
