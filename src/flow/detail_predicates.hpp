@@ -87,21 +87,28 @@ inline double powerOfTwoAbove(double m) {
 /// intermediate far from underflow and overflow, so the static bound holds.
 inline bool filterScaleOk(double m) { return m >= 0x1p-40 && m < 0x1p40; }
 
-/// t strictly inside the ball with diameter pq (side_of_bounded_sphere(p, q, t) ==
-/// ON_BOUNDED_SIDE), exactly.
-inline bool insideDiametralBall(const Vec3& p, const Vec3& q, const Vec3& t) {
-  const double ptx = p.x - t.x, pty = p.y - t.y, ptz = p.z - t.z;
-  const double qtx = q.x - t.x, qty = q.y - t.y, qtz = q.z - t.z;
-  const double m = std::max({std::abs(ptx), std::abs(pty), std::abs(ptz), std::abs(qtx), std::abs(qty),
-                             std::abs(qtz)});
+/// Largest absolute coordinate of a vector (the filters' scale).
+inline double maxAbs(const Vec3& d) { return std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}); }
+
+/// insideDiametralBall given the translated pt = p - t, qt = q - t and m = max(maxAbs(pt),
+/// maxAbs(qt)), for callers that share the translations between tests.
+inline bool insideDiametralBall(const Vec3& pt, const Vec3& qt, double m, const Vec3& p, const Vec3& q,
+                                const Vec3& t) {
   if (filterScaleOk(m)) {
     const double s = powerOfTwoAbove(m);
     const double bound = DiametralEpsilon::get().ball * (s * s);
-    const double v = diametralBallValue(ptx, pty, ptz, qtx, qty, qtz);
+    const double v = diametralBallValue(pt.x, pt.y, pt.z, qt.x, qt.y, qt.z);
     if (v > bound) return true;
     if (v < -bound) return false;
   }
   return Kernel().side_of_bounded_sphere_3_object()(toPoint(p), toPoint(q), toPoint(t)) == CGAL::ON_BOUNDED_SIDE;
+}
+
+/// t strictly inside the ball with diameter pq (side_of_bounded_sphere(p, q, t) ==
+/// ON_BOUNDED_SIDE), exactly.
+inline bool insideDiametralBall(const Vec3& p, const Vec3& q, const Vec3& t) {
+  const Vec3 pt{p.x - t.x, p.y - t.y, p.z - t.z}, qt{q.x - t.x, q.y - t.y, q.z - t.z};
+  return insideDiametralBall(pt, qt, std::max(maxAbs(pt), maxAbs(qt)), p, q, t);
 }
 
 /// t strictly inside the sphere whose equator is the circumcircle of p, q, s

@@ -183,15 +183,47 @@ constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 constexpr int kOffEdge[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};  // the other two
 constexpr int kEdgeOf[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
 
-/// An index-1 saddle with the key of its lowest ring cell and edge index there (6 × cell + edge).
-using Keyed = std::pair<long long, IndexOneSaddle>;
+/// Per cell, what the index-1 saddle search knows: bits 0-5 the Gabriel bit of each edge (see
+/// findIndexOneSaddles), bit 6 the cell's label (inside), bits 8-13 the edges already walked.
+constexpr int kInsideBit = 6, kWalkedShift = 8;
+
+/// Bit e: both vertices of cell c off its edge e lie outside the edge's diametral ball. The
+/// translations to each vertex u are shared by the three tests with u off the edge (the same
+/// filtered test and bound as detail::insideDiametralBall, exact fallback).
+std::uint8_t gabrielBits(const Tetrahedralization& t, int c) {
+  const auto& cv = t.cells[c];
+  unsigned inBall = 0;  // bit e: a vertex off edge e inside its ball
+  if (t.isInfinite(c)) {
+    for (int e = 0; e < 6; ++e) {
+      const int a = cv[kEdges[e][0]], b = cv[kEdges[e][1]];
+      if (a < 0 || b < 0) inBall |= 1u << e;
+      for (int j = 0; j < 2 && a >= 0 && b >= 0; ++j)
+        if (const int v = cv[kOffEdge[e][j]]; v >= 0 && detail::insideDiametralBall(t.points[a], t.points[b], t.points[v]))
+          inBall |= 1u << e;
+    }
+    return std::uint8_t(~inBall & 63u);
+  }
+  const Vec3 p[4] = {t.points[cv[0]], t.points[cv[1]], t.points[cv[2]], t.points[cv[3]]};
+  for (int u = 0; u < 4; ++u) {
+    Vec3 d[4];
+    double m[4];
+    for (int k = 0; k < 4; ++k) d[k] = p[k] - p[u], m[k] = detail::maxAbs(d[k]);
+    for (int e = 0; e < 6; ++e) {
+      const int i = kEdges[e][0], j = kEdges[e][1];
+      if (i == u || j == u || (inBall >> e & 1)) continue;
+      if (detail::insideDiametralBall(d[i], d[j], std::max(m[i], m[j]), p[i], p[j], p[u])) inBall |= 1u << e;
+    }
+  }
+  return std::uint8_t(~inBall & 63u);
+}
 
 /// Ring walks around the edges of a range of cells (see findIndexOneSaddles), kLanes at a time.
+/// A walk that goes round sets, in its lowest ring cell, the bit of that cell's edge in `in`
+/// or `out` (bits 0-5, 8-13 of found) by the labels of the ring cells.
 class RingWalks {
  public:
-  RingWalks(const Tetrahedralization& t, const std::vector<std::uint8_t>& inside,
-            const std::vector<std::uint8_t>& gabrielHere, std::vector<std::uint8_t>& walked, std::vector<Keyed>& out)
-      : t_(t), inside_(inside), gabrielHere_(gabrielHere), walked_(walked), out_(out) {}
+  RingWalks(const Tetrahedralization& t, std::vector<std::uint16_t>& state, std::vector<std::uint16_t>& found)
+      : t_(t), state_(state), found_(found) {}
 
   void run(int lo, int hi) {
     cell_ = lo, hi_ = hi;
@@ -208,21 +240,26 @@ class RingWalks {
   struct Walk {
     int c, a, b, cur, cross, steps;
     bool anyIn, anyOut;
-    long long key;
+    int low, lowEdge;  // lowest ring cell so far and the edge's index there
   };
+
+  std::uint16_t load(int c) const {
+    return std::atomic_ref<std::uint16_t>(state_[c]).load(std::memory_order_relaxed);
+  }
 
   /// The next (cell, edge) of the range with its Gabriel bit and not yet walked.
   bool start(Walk& w) {
     for (; cell_ < hi_; ++cell_, todo_ = -1) {
-      if (todo_ < 0)
-        todo_ = int(gabrielHere_[cell_] &
-                    ~unsigned(std::atomic_ref<std::uint8_t>(walked_[cell_]).load(std::memory_order_relaxed)));
+      if (todo_ < 0) {
+        const unsigned st = load(cell_);
+        todo_ = int(st & ~(st >> kWalkedShift) & 63u);
+      }
       if (todo_ == 0) continue;
       const int ei = std::countr_zero(unsigned(todo_));
       todo_ &= todo_ - 1;
       const auto& cv = t_.cells[cell_];
       w = Walk{cell_, cv[kEdges[ei][0]], cv[kEdges[ei][1]], cell_, cv[kOffEdge[ei][0]], 0, false, false,
-               std::numeric_limits<long long>::max()};
+               std::numeric_limits<int>::max(), 0};
       return true;
     }
     return false;
@@ -239,35 +276,33 @@ class RingWalks {
       else if (v == w.cross) local = k;
       else keep = v;
     }
-    (inside_[w.cur] ? w.anyIn : w.anyOut) = true;
     const int ex = kEdgeOf[ia][ib];
-    std::atomic_ref<std::uint8_t>(walked_[w.cur]).fetch_or(std::uint8_t(1u << ex), std::memory_order_relaxed);
-    w.key = std::min(w.key, 6ll * w.cur + ex);
-    if (!(gabrielHere_[w.cur] >> ex & 1)) return false;  // a link vertex inside the ball
+    // The walked mark is a hint (a lost one costs a second walk of the same result), so a
+    // relaxed load and store suffice: the other bits of the word never change.
+    const unsigned st = load(w.cur);
+    if (!(st >> (kWalkedShift + ex) & 1))
+      std::atomic_ref<std::uint16_t>(state_[w.cur]).store(std::uint16_t(st | 1u << (kWalkedShift + ex)),
+                                                          std::memory_order_relaxed);
+    (st >> kInsideBit & 1 ? w.anyIn : w.anyOut) = true;
+    if (w.cur < w.low) w.low = w.cur, w.lowEdge = ex;
+    if (!(st >> ex & 1)) return false;  // a link vertex inside the ball
     w.cross = keep;
     w.cur = t_.neighbors[w.cur][local];
     if (w.cur == w.c || ++w.steps == 10000) return record(w), false;
     __builtin_prefetch(&t_.cells[w.cur]);
     __builtin_prefetch(&t_.neighbors[w.cur]);
-    __builtin_prefetch(&walked_[w.cur]);
-    __builtin_prefetch(&gabrielHere_[w.cur]);
-    __builtin_prefetch(&inside_[w.cur]);
+    __builtin_prefetch(&state_[w.cur]);
     return true;
   }
 
   void record(const Walk& w) {
-    IndexOneSaddle s;
-    s.vertices = {std::min(w.a, w.b), std::max(w.a, w.b)};
-    s.h = 0.5 * distance(t_.points[w.a], t_.points[w.b]);
-    s.location = w.anyIn && w.anyOut ? Location::Straddling : (w.anyIn ? Location::Interior : Location::Exterior);
-    out_.push_back({w.key, s});
+    const unsigned bits = (w.anyIn ? 1u << w.lowEdge : 0u) | (w.anyOut ? 1u << (8 + w.lowEdge) : 0u);
+    std::atomic_ref<std::uint16_t>(found_[w.low]).fetch_or(std::uint16_t(bits), std::memory_order_relaxed);
   }
 
   const Tetrahedralization& t_;
-  const std::vector<std::uint8_t>& inside_;
-  const std::vector<std::uint8_t>& gabrielHere_;
-  std::vector<std::uint8_t>& walked_;
-  std::vector<Keyed>& out_;
+  std::vector<std::uint16_t>& state_;
+  std::vector<std::uint16_t>& found_;
   Walk lane_[kLanes];
   int cell_ = 0, hi_ = 0, todo_ = -1;
 };
@@ -345,48 +380,50 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
 
 std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
   const Tetrahedralization& t = rd.del;
-  // Bit e of gabrielHere[c]: edge e of cell c has both its link vertices in c (off the edge)
-  // outside its diametral ball. The edge is Gabriel (no sample strictly inside) iff the bit is
-  // set in every cell of its ring; most edges fail in their first cell, without a walk.
-  std::vector<std::uint8_t> gabrielHere(t.cells.size(), 0);
+  // The Gabriel bit of edge e of cell c: both its link vertices in c (off the edge) lie outside
+  // its diametral ball. The edge is Gabriel (no sample strictly inside) iff the bit is set in
+  // every cell of its ring; most edges fail in their first cell, without a walk.
+  std::vector<std::uint16_t> state(t.cells.size(), 0), found(t.cells.size(), 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 4096), [&](const tbb::blocked_range<int>& r) {
-    for (int c = r.begin(); c != r.end(); ++c) {
-      const auto& cv = t.cells[c];
-      std::uint8_t bits = 0;
-      for (int ei = 0; ei < 6; ++ei) {
-        const int a = cv[kEdges[ei][0]], b = cv[kEdges[ei][1]];
-        if (a < 0 || b < 0) continue;
-        auto outside = [&](int v) {
-          return v < 0 || !detail::insideDiametralBall(t.points[a], t.points[b], t.points[v]);
-        };
-        if (outside(cv[kOffEdge[ei][0]]) && outside(cv[kOffEdge[ei][1]])) bits |= std::uint8_t(1u << ei);
-      }
-      gabrielHere[c] = bits;
-    }
+    for (int c = r.begin(); c != r.end(); ++c)
+      state[c] = std::uint16_t(gabrielBits(t, c) | (rd.inside[c] ? 1u << kInsideBit : 0u));
   });
-  // Each ring is walked about once: a walk marks the edge in the cells it visits (bits of
-  // `walked`, atomic since rings cross blocks) and the cells skip marked edges. That is safe:
-  // a walk stops early only at a cell without the Gabriel bit, otherwise it goes round and
-  // records the edge, under its lowest ring cell and that cell's edge index. Sorting by this key
-  // (and dropping the rare duplicates of walks started before the marks arrived, equal by
-  // construction) gives the order of a sequential scan, whatever the schedule.
+  // Each ring is walked about once: a walk marks the edge in the cells it visits and the cells
+  // skip marked edges. That is safe: a walk stops early only at a cell without the Gabriel bit,
+  // otherwise it goes round and records the edge in `found` under its lowest ring cell and that
+  // cell's edge index. Reading `found` in cell order then gives the order of a sequential scan,
+  // whatever the schedule, and the rare second walk of a ring (started before the marks
+  // arrived) sets the same bit.
   // The walks are memory-bound chains of dependent loads (cell row -> neighbour -> next row):
   // each task keeps kLanes walks in flight, stepping them in turn and prefetching the next cell
   // of each, so the misses of different walks overlap.
   constexpr int kBlock = 4096;
-  std::vector<std::uint8_t> walked(t.cells.size(), 0);
-  std::vector<std::vector<Keyed>> perBlock((t.cellCount() + kBlock - 1) / kBlock);
-  tbb::parallel_for(0, int(perBlock.size()), [&](int blk) {
-    RingWalks walks(t, rd.inside, gabrielHere, walked, perBlock[blk]);
-    walks.run(blk * kBlock, std::min(t.cellCount(), (blk + 1) * kBlock));
+  const int blocks = (t.cellCount() + kBlock - 1) / kBlock;
+  tbb::parallel_for(0, blocks, [&](int blk) {
+    RingWalks(t, state, found).run(blk * kBlock, std::min(t.cellCount(), (blk + 1) * kBlock));
   });
-  std::vector<Keyed> keyed;
-  for (auto& v : perBlock) keyed.insert(keyed.end(), v.begin(), v.end());
-  tbb::parallel_sort(keyed.begin(), keyed.end(), [](const Keyed& x, const Keyed& y) { return x.first < y.first; });
-  std::vector<IndexOneSaddle> all;
-  all.reserve(keyed.size());
-  for (std::size_t k = 0; k < keyed.size(); ++k)
-    if (k == 0 || keyed[k].first != keyed[k - 1].first) all.push_back(keyed[k].second);
+  // The saddles in (cell, edge) order: counts per block, offsets, then each block fills its part.
+  auto edges = [&](int c) { return unsigned(found[c] | found[c] >> 8) & 63u; };
+  std::vector<int> offset(blocks + 1, 0);
+  tbb::parallel_for(0, blocks, [&](int blk) {
+    for (int c = blk * kBlock; c < std::min(t.cellCount(), (blk + 1) * kBlock); ++c)
+      offset[blk + 1] += std::popcount(edges(c));
+  });
+  for (int blk = 0; blk < blocks; ++blk) offset[blk + 1] += offset[blk];
+  std::vector<IndexOneSaddle> all(offset.back());
+  tbb::parallel_for(0, blocks, [&](int blk) {
+    int k = offset[blk];
+    for (int c = blk * kBlock; c < std::min(t.cellCount(), (blk + 1) * kBlock); ++c)
+      for (unsigned bits = edges(c); bits != 0; bits &= bits - 1) {
+        const int e = std::countr_zero(bits);
+        const int a = t.cells[c][kEdges[e][0]], b = t.cells[c][kEdges[e][1]];
+        const bool in = found[c] >> e & 1, out = found[c] >> (8 + e) & 1;
+        IndexOneSaddle& s = all[k++];
+        s.vertices = {std::min(a, b), std::max(a, b)};
+        s.h = 0.5 * distance(t.points[a], t.points[b]);
+        s.location = in && out ? Location::Straddling : (in ? Location::Interior : Location::Exterior);
+      }
+  });
   return all;
 }
 
