@@ -8,6 +8,7 @@
 #include <bit>
 #include <functional>
 #include <limits>
+#include <type_traits>
 
 #include "delaunay/detail_cgal.hpp"
 #include "flow/detail_manifolds.hpp"
@@ -44,30 +45,32 @@ std::vector<InterfaceTriangle> interfaceTriangles(const Tetrahedralization& t, c
   return out;
 }
 
-/// Compressed rows (row r: entries[start[r] .. start[r + 1])) of what items [0, n) emit, each
-/// row sorted by `less`, a total order on a row's entries. emit(i, put) calls put(row, entry);
-/// the rows are filled in parallel through atomic cursors, so only the sort fixes the order,
-/// whatever the schedule.
+/// Compressed rows (row r: entries[start[r] .. start[r + 1])) of what items [0, n) emit, in
+/// item order, then each row sorted by `less` if given. emit(i, put) calls put(row, entry).
+/// Counted and filled in one thread: the writes scatter over the rows, and plain increments
+/// overlap their cache misses where atomic ones in parallel serialize on them.
 template <class Entry>
 struct Rows {
   std::vector<int> start;
   std::vector<Entry> entries;
 };
 
-template <class Entry, class Emit, class Less>
-Rows<Entry> buildRows(std::size_t rowCount, int n, const Emit& emit, const Less& less) {
-  auto bump = [](int& x) { return std::atomic_ref<int>(x).fetch_add(1, std::memory_order_relaxed); };
+struct ItemOrder {};
+
+template <class Entry, class Emit, class Less = ItemOrder>
+Rows<Entry> buildRows(std::size_t rowCount, int n, const Emit& emit, const Less& less = {}) {
   Rows<Entry> rows;
   rows.start.assign(rowCount + 1, 0);
-  tbb::parallel_for(0, n, [&](int i) { emit(i, [&](int r, const Entry&) { bump(rows.start[r + 1]); }); });
+  for (int i = 0; i < n; ++i) emit(i, [&](int r, const Entry&) { ++rows.start[r + 1]; });
   for (std::size_t r = 0; r < rowCount; ++r) rows.start[r + 1] += rows.start[r];
   rows.entries.resize(rows.start.back());
   std::vector<int> fill(rows.start.begin(), rows.start.end() - 1);
-  tbb::parallel_for(0, n, [&](int i) { emit(i, [&](int r, const Entry& e) { rows.entries[bump(fill[r])] = e; }); });
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rowCount, 1024), [&](const auto& range) {
-    for (std::size_t r = range.begin(); r != range.end(); ++r)
-      std::sort(rows.entries.begin() + rows.start[r], rows.entries.begin() + rows.start[r + 1], less);
-  });
+  for (int i = 0; i < n; ++i) emit(i, [&](int r, const Entry& e) { rows.entries[fill[r]++] = e; });
+  if constexpr (!std::is_same_v<Less, ItemOrder>)
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rowCount, 1024), [&](const auto& range) {
+      for (std::size_t r = range.begin(); r != range.end(); ++r)
+        std::sort(rows.entries.begin() + rows.start[r], rows.entries.begin() + rows.start[r + 1], less);
+    });
   return rows;
 }
 
@@ -153,8 +156,7 @@ void addBlueEdges(FlowComplex& fc, int samples) {
       std::size_t(samples), patches,
       [&](int s, auto&& put) {
         for (int v : fc.patches[s].vertices) put(v, fc.patches[s].saddle);
-      },
-      std::less<int>());
+      });
   // Per block of patches in parallel, concatenated in order.
   constexpr int kBlock = 1024;
   std::vector<std::vector<std::array<int, 2>>> perBlock((patches + kBlock - 1) / kBlock);
@@ -346,8 +348,7 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
       std::size_t(saddles), int(tris.size()),
       [&](int k, auto&& put) {
         if (owner[k] >= 0) put(owner[k], k);
-      },
-      std::less<int>());
+      });
   const std::vector<int>& rowStart = owned.start;
   const std::vector<int>& rows = owned.entries;
   // A saddle that owns no triangle (both sides in one basin, or its triangle reached first from
