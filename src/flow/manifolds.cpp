@@ -22,6 +22,17 @@ struct InterfaceTriangle {
   std::array<int, 3> v;
 };
 
+/// The blocks' vectors one after another, copied in parallel.
+template <class T>
+std::vector<T> concatenate(const std::vector<std::vector<T>>& blocks) {
+  std::vector<std::size_t> at(blocks.size() + 1, 0);
+  for (std::size_t b = 0; b < blocks.size(); ++b) at[b + 1] = at[b] + blocks[b].size();
+  std::vector<T> out(at.back());
+  tbb::parallel_for(std::size_t(0), blocks.size(),
+                    [&](std::size_t b) { std::copy(blocks[b].begin(), blocks[b].end(), out.begin() + at[b]); });
+  return out;
+}
+
 /// Triangles between cells of different basins, each once, in (cell, facet) order (per block of
 /// cells in parallel, concatenated in block order).
 std::vector<InterfaceTriangle> interfaceTriangles(const Tetrahedralization& t, const std::vector<int>& basin) {
@@ -37,12 +48,7 @@ std::vector<InterfaceTriangle> interfaceTriangles(const Tetrahedralization& t, c
         perBlock[blk].push_back(tri);
       }
   });
-  std::size_t total = 0;
-  for (const auto& b : perBlock) total += b.size();
-  std::vector<InterfaceTriangle> out;
-  out.reserve(total);
-  for (const auto& b : perBlock) out.insert(out.end(), b.begin(), b.end());
-  return out;
+  return concatenate(perBlock);
 }
 
 /// Compressed rows (row r: entries[start[r] .. start[r + 1])) of what items [0, n) emit, in
@@ -174,11 +180,7 @@ void addBlueEdges(FlowComplex& fc, int samples) {
       for (int q : partners) perBlock[blk].push_back({p, q});
     }
   });
-  std::size_t total = 0;
-  for (const auto& b : perBlock) total += b.size();
-  fc.graph.blue.clear();
-  fc.graph.blue.reserve(total);
-  for (const auto& b : perBlock) fc.graph.blue.insert(fc.graph.blue.end(), b.begin(), b.end());
+  fc.graph.blue = concatenate(perBlock);
 }
 
 constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
