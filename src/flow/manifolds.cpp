@@ -81,12 +81,15 @@ Rows<Entry> buildRows(std::size_t rowCount, int n, const Emit& emit, const Less&
 }
 
 /// An interface triangle's edge (a, b), a < b, in the row of a: (b << 32 | tri), the
-/// triangle's basin pair and the edge's rank among the triangle's three edges in (a, b) order.
+/// triangle's basin pair and the edge's rank among the triangle's three edges in (a, b) order
+/// (packed with hi: 16 bytes, the rows are memory-bound).
 struct EdgeUse {
   std::uint64_t key;
-  int lo, hi, rank;
+  int lo, hiRank;  // hi << 2 | rank
   int tri() const { return int(key & 0xffffffffu); }
   int b() const { return int(key >> 32); }
+  int rank() const { return hiRank & 3; }
+  bool samePair(const EdgeUse& o) const { return lo == o.lo && (hiRank >> 2) == (o.hiRank >> 2); }
 };
 
 /// The edges of the interface triangles per lower vertex, rows sorted by (b, tri).
@@ -99,7 +102,7 @@ Rows<EdgeUse> edgeRows(const Tetrahedralization& t, const std::vector<int>& basi
         for (int j = 0; j < 3; ++j) e[j] = std::minmax(tris[k].v[j], tris[k].v[(j + 1) % 3]);
         std::sort(e.begin(), e.end());
         const int lo = basin[tris[k].cell], hi = basin[t.neighbors[tris[k].cell][tris[k].facet]];
-        for (int r = 0; r < 3; ++r) put(e[r].first, EdgeUse{std::uint64_t(e[r].second) << 32 | unsigned(k), lo, hi, r});
+        for (int r = 0; r < 3; ++r) put(e[r].first, EdgeUse{std::uint64_t(e[r].second) << 32 | unsigned(k), lo, hi << 2 | r});
       },
       [](const EdgeUse& x, const EdgeUse& y) { return x.key < y.key; });
 }
@@ -126,7 +129,7 @@ InterfaceAdjacency interfaceAdjacency(const Tetrahedralization& t, const std::ve
           while (j < end && rows.entries[j].b() == rows.entries[i].b()) ++j;
           for (int p = i; p < j; ++p) visit(rows.entries[p], [&](auto&& each) {
             for (int q = i; q < j; ++q)
-              if (q != p && rows.entries[q].lo == rows.entries[p].lo && rows.entries[q].hi == rows.entries[p].hi)
+              if (q != p && rows.entries[q].samePair(rows.entries[p]))
                 each(rows.entries[q]);
           });
           i = j;
@@ -138,7 +141,7 @@ InterfaceAdjacency interfaceAdjacency(const Tetrahedralization& t, const std::ve
   forGroups([&](const Use& p, auto&& partners) {
     int n = 0;
     partners([&](const Use&) { ++n; });
-    count[3 * std::size_t(p.tri()) + p.rank] = n;
+    count[3 * std::size_t(p.tri()) + p.rank()] = n;
   });
   InterfaceAdjacency adj;
   adj.start.assign(tris.size() + 1, 0);
@@ -148,7 +151,7 @@ InterfaceAdjacency interfaceAdjacency(const Tetrahedralization& t, const std::ve
   forGroups([&](const Use& p, auto&& partners) {
     const std::size_t k = std::size_t(p.tri());
     int at = adj.start[k];
-    for (int r = 0; r < p.rank; ++r) at += count[3 * k + r];
+    for (int r = 0; r < p.rank(); ++r) at += count[3 * k + r];
     partners([&](const Use& q) { adj.list[at++] = q.tri(); });
   });
   return adj;
