@@ -84,6 +84,24 @@
 // The largest remaining items: the flow's patches and index-1 saddles (GroEL flow_s - core =
 // 9.4 s), the first refinement round (every cell exported, labelled, facets searched) and, on
 // 1EVE, the refinement's five rounds.
+// Patches and index-1 saddles restructured (branch flowperf): interface adjacency from edge rows
+// per lower vertex (no global sort of the edge uses; the pairs in parallel), blue partners
+// deduplicated by a per-thread stamp, patch vertices through a scratch buffer, index-1 saddles
+// recorded as a bit of their lowest ring cell (read back in cell order: no keyed vector or sort),
+// Gabriel tests sharing each vertex's translations. Output identical. main's build (f817e0f)
+// and flowperf's in the same session, alternating, one other agent on the 2 cores (load 4-5:
+// about one core for us, times ~2x idle; compare within a row). extra = flow_s - flow_core_s
+// (3 runs each) and, for GroEL, computePatches / findIndexOneSaddles timed alone (wall, after
+// the same Del(P), min of 1-2 repetitions per run):
+//   input      extra (s)                           extra / flow_core_s
+//   1GRM 1 Å   0.054 0.073 0.068 -> 0.040 0.044 0.045   1.74 2.23 1.76 -> 1.06 1.19 1.03
+//   1EVE 1 Å   0.54  0.75  0.78  -> 0.54  0.66  0.49    1.93 1.74 2.57 -> 1.16 1.59 1.20
+//   GroEL 256  patches 7.6 5.9 -> 6.1 4.6 s, index-1 saddles 7.8 7.9 -> 4.0 6.5 s (load 2.5-5;
+//              one more flowperf run at load 5: 10.9 / 11.5 s, the load dominates these)
+// Of GroEL's remaining extra (CPU s, one run): ring walks 4.5, Gabriel bits 2.8, interface edge
+// rows and adjacency 2.6, blue edges 2.0, patch vectors 1.0 (4.6M patches, two allocations
+// each), breadth-first growth 0.4 (serial); the walks showed ~1 core of CPU per wall second in
+// both GroEL runs (the Gabriel pass 2), which is not explained yet.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
