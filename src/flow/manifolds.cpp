@@ -1,12 +1,11 @@
 // Stable-manifold patches of index-2 saddles, blue edges, index-1 saddles (DESIGN.md §6).
-#include <tbb/parallel_for.h>
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <atomic>
 #include <bit>
-#include <functional>
 #include <limits>
 #include <type_traits>
 
@@ -51,10 +50,7 @@ std::vector<InterfaceTriangle> interfaceTriangles(const Tetrahedralization& t, c
   return concatenate(perBlock);
 }
 
-/// Compressed rows (row r: entries[start[r] .. start[r + 1])) of what items [0, n) emit, in
-/// item order, then each row sorted by `less` if given. emit(i, put) calls put(row, entry).
-/// Counted and filled in one thread: the writes scatter over the rows, and plain increments
-/// overlap their cache misses where atomic ones in parallel serialize on them.
+/// Compressed rows: row r is entries[start[r] .. start[r + 1]).
 template <class Entry>
 struct Rows {
   std::vector<int> start;
@@ -63,6 +59,10 @@ struct Rows {
 
 struct ItemOrder {};
 
+/// The rows of what items [0, n) emit, in item order, then each row sorted by `less` if given;
+/// emit(i, put) calls put(row, entry). Counted and filled in one thread: the writes scatter over
+/// the rows, and plain increments overlap their cache misses where atomic ones in parallel
+/// serialize on them.
 template <class Entry, class Emit, class Less = ItemOrder>
 Rows<Entry> buildRows(std::size_t rowCount, int n, const Emit& emit, const Less& less = {}) {
   Rows<Entry> rows;
@@ -102,7 +102,8 @@ Rows<EdgeUse> edgeRows(const Tetrahedralization& t, const std::vector<int>& basi
         for (int j = 0; j < 3; ++j) e[j] = std::minmax(tris[k].v[j], tris[k].v[(j + 1) % 3]);
         std::sort(e.begin(), e.end());
         const int lo = basin[tris[k].cell], hi = basin[t.neighbors[tris[k].cell][tris[k].facet]];
-        for (int r = 0; r < 3; ++r) put(e[r].first, EdgeUse{std::uint64_t(e[r].second) << 32 | unsigned(k), lo, hi << 2 | r});
+        for (int r = 0; r < 3; ++r)
+          put(e[r].first, EdgeUse{std::uint64_t(e[r].second) << 32 | unsigned(k), lo, hi << 2 | r});
       },
       [](const EdgeUse& x, const EdgeUse& y) { return x.key < y.key; });
 }
@@ -205,7 +206,8 @@ std::uint8_t gabrielBits(const Tetrahedralization& t, int c) {
       const int a = cv[kEdges[e][0]], b = cv[kEdges[e][1]];
       if (a < 0 || b < 0) inBall |= 1u << e;
       for (int j = 0; j < 2 && a >= 0 && b >= 0; ++j)
-        if (const int v = cv[kOffEdge[e][j]]; v >= 0 && detail::insideDiametralBall(t.points[a], t.points[b], t.points[v]))
+        if (const int v = cv[kOffEdge[e][j]];
+            v >= 0 && detail::insideDiametralBall(t.points[a], t.points[b], t.points[v]))
           inBall |= 1u << e;
     }
     return std::uint8_t(~inBall & 63u);
