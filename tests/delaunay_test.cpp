@@ -228,7 +228,8 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
   for (; rounds < 8; ++rounds) {
     if (rounds == 0) detail::buildSlots(dt, rd.del, changes);
     else detail::updateSlots(dt, inserted, rd.del, changes);
-    detail::relabelSlots(rd.del, changes, v, iso, rd.inside);
+    detail::updateCenters(rd.del, changes, centers);
+    detail::relabelSlots(rd.del, changes, centers, v, iso, rd.inside);
     // Σ_P and its check kept up to date from the changed cells, against the whole surface.
     std::vector<int> renamed;
     for (const auto& iv : inserted)
@@ -250,7 +251,6 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
     EXPECT_EQ(tracked.nearBad, check.nearBad);
     for (std::size_t q = 0; q < lastBad.size(); ++q) healed |= lastBad[q] && !check.badPoint[q];
     lastBad = check.badPoint;
-    detail::updateCenters(rd.del, changes, centers);
     SCOPED_TRACE("round " + std::to_string(rounds));
     // A search stays settled only while both cells of its Voronoi edge survive.
     std::vector<std::uint8_t> created(rd.del.cells.size(), 0);

@@ -81,7 +81,7 @@ struct SamplingTimes {
   double initialSamples = 0;  // welding and decimation of the marching-tetrahedra vertices
   double triangulation = 0;   // Delaunay insertion (initial range + refinement batches)
   double exportCells = 0;     // the triangulation copied into Tetrahedralization
-  double labels = 0;          // inside/outside classification of the cells
+  double labels = 0;          // circumcenters of the cells and their inside/outside labels
   double surface = 0;         // Σ_P, its manifold check and topology
   double refinement = 0;      // Voronoi-edge/Σ crossings to insert
 };

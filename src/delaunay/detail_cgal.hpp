@@ -56,13 +56,24 @@ void updateSlots(Delaunay& dt, const std::vector<InsertedVertex>& inserted, Tetr
                  SlotChanges& changes);
 /// Slot -> index among the live slots (−1 for free ones): the numbering of exportTriangulation.
 std::vector<int> denseIndex(const SlotChanges& changes);
-/// Labels of the cells the last update created; a survivor keeps its label (same vertices, same
-/// circumcenter), a free slot is outside.
-void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, const Volume& padded, double iso,
-                  std::vector<std::uint8_t>& inside);
+struct CellCenters;  // detail_sampling.hpp
+/// Labels of the cells the last update created, from their circumcenters in `cc` (updateCenters
+/// after the same update: each circumcenter is computed once per cell); a survivor keeps its
+/// label (same vertices, same circumcenter), a free slot is outside.
+void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, const CellCenters& cc,
+                  const Volume& padded, double iso, std::vector<std::uint8_t>& inside);
 /// rd.del, rd.inside and rd.facets from slots to exportTriangulation's numbering (facets keep
 /// their order, so Σ_P is unchanged).
 void compactSlots(RestrictedDelaunay& rd, const SlotChanges& changes);
+
+/// resize(n, fill), but a growth past the capacity reserves 1/8 more: refinement adds a few
+/// percent of cells and points per round, and a reallocation copies every per-slot array (the
+/// second round's cost on 1EVE) and holds old and new at once.
+template <class T>
+void growTo(std::vector<T>& v, std::size_t n, const T& fill) {
+  if (n > v.capacity()) v.reserve(n + n / 8);
+  v.resize(n, fill);
+}
 
 inline Point toPoint(const Vec3& v) { return Point(v.x, v.y, v.z); }
 inline Vec3 toVec(const Point& p) { return Vec3{p.x(), p.y(), p.z()}; }

@@ -81,8 +81,12 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
       else detail::updateSlots(dt, inserted, rd.del, changes);
     });
     // A cell that survived the insertion has the same vertices, so the same circumcenter and
-    // label: only the cells of the conflict zones are evaluated again.
-    timed(time.labels, [&] { detail::relabelSlots(rd.del, changes, padded, iso, rd.inside); });
+    // label: only the cells of the conflict zones are evaluated again. The circumcenters serve
+    // the labels and the crossing searches.
+    timed(time.labels, [&] {
+      detail::updateCenters(rd.del, changes, centers);
+      detail::relabelSlots(rd.del, changes, centers, padded, iso, rd.inside);
+    });
     // The mesh of Σ_P is built for the topology of a manifold round and for the result.
     bool meshBuilt = false;
     const detail::ManifoldCheck check = timed(time.surface, [&] {
@@ -114,8 +118,6 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
     // A manifold of the wrong topology means the samples are too sparse somewhere the checks
     // cannot point at: tighten the size bound (DESIGN.md §4, decimated samples).
     if (rep.closedManifold) sizeBound *= 0.5;
-    // Every round that gets here refines, so `centers` always belong to the last round.
-    timed(time.refinement, [&] { detail::updateCenters(rd.del, changes, centers); });
     std::vector<Vec3> added =
         timed(time.refinement, [&] { return detail::refinementPoints(rd, centers, padded, iso, check, sizeBound, voxel); });
     while (added.empty() && rep.closedManifold && sizeBound > 0.05 * voxel) {

@@ -419,9 +419,9 @@ void SurfaceTracker::starTriangles(const Tetrahedralization& t, int p, std::vect
 ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& changes,
                                      const std::vector<int>& renamed, bool& meshBuilt) {
   const Tetrahedralization& t = rd.del;
-  mask_.resize(t.cells.size(), 0);
-  cellOf_.resize(t.points.size(), -1);
-  bad_.resize(t.points.size(), 0);
+  growTo(mask_, t.cells.size(), std::uint8_t(0));
+  growTo(cellOf_, t.points.size(), -1);
+  growTo(bad_, t.points.size(), std::uint8_t(0));
   auto restricted = [&](int c) {
     std::uint8_t m = 0;
     if (rd.inside[c])
@@ -489,16 +489,18 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
 }
 
 void updateCenters(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc) {
-  cc.center.resize(t.cells.size());
-  cc.infinite.resize(t.cells.size(), 1);
-  cc.settled.resize(t.cells.size(), 0);
+  growTo(cc.center, t.cells.size(), Vec3{});
+  growTo(cc.infinite, t.cells.size(), std::uint8_t(1));
+  growTo(cc.settled, t.cells.size(), std::uint8_t(0));
   for (int s : changes.freed) cc.infinite[s] = 1, cc.settled[s] = 0;
   for (const auto& [s, i] : changes.rewired) cc.settled[s] &= std::uint8_t(~(1u << i));
-  tbb::parallel_for(std::size_t(0), changes.created.size(), [&](std::size_t k) {
-    const int c = changes.created[k];
-    cc.infinite[c] = t.isInfinite(c);
-    cc.settled[c] = 0;
-    if (!cc.infinite[c]) cc.center[c] = circumcenter(t, c);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changes.created.size(), 4096), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      const int c = changes.created[k];
+      cc.infinite[c] = t.isInfinite(c);
+      cc.settled[c] = 0;
+      if (!cc.infinite[c]) cc.center[c] = circumcenter(t, c);
+    }
   });
 }
 

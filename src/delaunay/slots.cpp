@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "delaunay/detail_cgal.hpp"
+#include "delaunay/detail_sampling.hpp"
 
 namespace isocurate::detail {
 namespace {
@@ -60,9 +61,9 @@ void writeRow(const Delaunay& dt, const Cell& c, Tetrahedralization& t, int s) {
 void resizeSlots(const Delaunay& dt, Tetrahedralization& t, SlotChanges& changes) {
   const std::size_t n = dt.tds().cells().capacity();
   constexpr std::array<int, 4> kFree{-1, -1, -1, -1};
-  t.cells.resize(n, kFree);
-  t.neighbors.resize(n, kFree);
-  changes.alive.resize(n, 0);
+  growTo(t.cells, n, kFree);
+  growTo(t.neighbors, n, kFree);
+  growTo(changes.alive, n, std::uint8_t(0));
 }
 
 }  // namespace
@@ -113,8 +114,7 @@ void updateSlots(Delaunay& dt, const std::vector<InsertedVertex>& inserted, Tetr
   // rest of each destroyed region is reached through the old rows (a slot that is free now or
   // holds a new cell).
   auto gone = [&](int s) { return !cells.is_used(std::size_t(s)) || cells[s].info().index != s; };
-  std::vector<std::uint8_t> seen;
-  seen.resize(changes.alive.size(), 0);
+  std::vector<std::uint8_t> seen(changes.alive.size(), 0);
   std::vector<std::pair<Delaunay::Cell_handle, int>> faces;  // (survivor's new neighbour, facet)
   for (const auto& c : fresh)
     for (int i = 0; i < 4; ++i) {
@@ -158,14 +158,16 @@ std::vector<int> denseIndex(const SlotChanges& changes) {
   return dense;
 }
 
-void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, const Volume& padded, double iso,
-                  std::vector<std::uint8_t>& inside) {
+void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, const CellCenters& cc,
+                  const Volume& padded, double iso, std::vector<std::uint8_t>& inside) {
   const Interpolant f(padded);
-  inside.resize(t.cells.size(), 0);
+  growTo(inside, t.cells.size(), std::uint8_t(0));
   for (int s : changes.freed) inside[s] = 0;
-  tbb::parallel_for(std::size_t(0), changes.created.size(), [&](std::size_t k) {
-    const int c = changes.created[k];
-    inside[c] = !t.isInfinite(c) && f(circumcenter(t, c)) >= iso ? 1 : 0;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changes.created.size(), 4096), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      const int c = changes.created[k];
+      inside[c] = !cc.infinite[c] && f(cc.center[c]) >= iso ? 1 : 0;
+    }
   });
 }
 
