@@ -69,23 +69,23 @@ void resizeSlots(const Delaunay& dt, Tetrahedralization& t, SlotChanges& changes
 }  // namespace
 
 void buildSlots(Delaunay& dt, Tetrahedralization& t, SlotChanges& changes) {
-  std::vector<Delaunay::Cell_handle> cells;
-  cells.reserve(dt.tds().number_of_cells());
-  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) cells.push_back(c);
-  const SlotOf slotOf(dt.tds().cells());
+  Cells& cells = dt.tds().cells();
   changes = SlotChanges{};
-  changes.created.resize(cells.size());
-  tbb::parallel_for(std::size_t(0), cells.size(), [&](std::size_t k) {
-    changes.created[k] = cells[k]->info().index = slotOf(*cells[k]);
-  });
   t.cells.clear();
   t.neighbors.clear();
   resizeSlots(dt, t, changes);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 4096), [&](const auto& r) {
-    for (std::size_t k = r.begin(); k != r.end(); ++k) {
-      writeRow(dt, *cells[k], t, changes.created[k]);
-      changes.alive[changes.created[k]] = 1;
-    }
+  // A slot is its position in the container, so the infos are set by position in parallel (no
+  // serial walk of the cells, no address lookups) before the rows read them.
+  const std::size_t n = cells.capacity();
+  constexpr std::size_t kGrain = 1 << 14;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const auto& r) {
+    for (std::size_t s = r.begin(); s != r.end(); ++s)
+      if (cells.is_used(s)) cells[s].info().index = int(s), changes.alive[s] = 1;
+  });
+  for (std::size_t s = 0; s < n; ++s)
+    if (changes.alive[s]) changes.created.push_back(int(s));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changes.created.size(), 4096), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) writeRow(dt, cells[changes.created[k]], t, changes.created[k]);
   });
 }
 
