@@ -2,7 +2,9 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstring>
 #include <optional>
 
 #include "delaunay/detail_cgal.hpp"
@@ -399,6 +401,56 @@ ManifoldCheck checkManifold(const RestrictedDelaunay& rd) {
   return check;
 }
 
+namespace {
+
+void pushFacets(const std::vector<std::uint8_t>& mask, int c, std::vector<RestrictedFacet>& out) {
+  for (int i = 0; i < 4; ++i)
+    if (mask[c] >> i & 1) out.push_back({c, i});
+}
+
+/// Σ_P in slot order from the facet masks of every slot, by blocks in parallel.
+void allFacets(const std::vector<std::uint8_t>& mask, std::vector<RestrictedFacet>& facets) {
+  constexpr int kBlock = 1 << 16;
+  const int n = int(mask.size());
+  std::vector<std::vector<RestrictedFacet>> perBlock((n + kBlock - 1) / kBlock);
+  tbb::parallel_for(0, int(perBlock.size()), [&](int b) {
+    for (int c = b * kBlock; c < std::min(n, (b + 1) * kBlock); ++c)
+      if (mask[c]) pushFacets(mask, c, perBlock[b]);
+  });
+  facets.clear();
+  for (const auto& f : perBlock) facets.insert(facets.end(), f.begin(), f.end());
+}
+
+/// Σ_P in slot order after an update: the last list with the facets of the slots whose masks
+/// may have changed (freed, created, rewired) replaced, in one merge (a full scan of the masks
+/// cost more than the rest of a late round).
+void replaceFacets(const std::vector<std::uint8_t>& mask, const SlotChanges& changes,
+                   std::vector<RestrictedFacet>& facets) {
+  std::vector<std::uint8_t> dirty(mask.size(), 0);
+  for (int s : changes.freed) dirty[s] = 1;
+  for (int s : changes.created) dirty[s] = 1;
+  for (const auto& [s, i] : changes.rewired) dirty[s] = 1;
+  std::vector<RestrictedFacet> out;
+  out.reserve(facets.size() + facets.size() / 16);
+  std::size_t k = 0;
+  const std::size_t n = dirty.size();
+  for (std::size_t w = 0; w < n; w += 8) {  // the dirty slots in order, 8 flags at a time
+    std::uint64_t word = 0;
+    std::memcpy(&word, dirty.data() + w, std::min<std::size_t>(8, n - w));
+    if (!word) continue;
+    for (std::size_t c = w; c < std::min(n, w + 8); ++c) {
+      if (!dirty[c]) continue;
+      for (; k < facets.size() && std::size_t(facets[k].cell) < c; ++k) out.push_back(facets[k]);
+      while (k < facets.size() && std::size_t(facets[k].cell) == c) ++k;
+      pushFacets(mask, int(c), out);
+    }
+  }
+  out.insert(out.end(), facets.begin() + std::ptrdiff_t(k), facets.end());
+  facets.swap(out);
+}
+
+}  // namespace
+
 void SurfaceTracker::starTriangles(const Tetrahedralization& t, int p, std::vector<int>& star,
                                    std::vector<std::array<int, 3>>& out) const {
   star.assign(1, cellOf_[p]);
@@ -431,34 +483,29 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
   for (int s : changes.freed) mask_[s] = 0;
   for (const auto& [s, i] : changes.rewired) mask_[s] = restricted(s);
   for (int p : renamed) bad_[p] = 0, cellOf_[p] = -1;
-  tbb::parallel_for(std::size_t(0), changes.created.size(), [&](std::size_t k) {
-    mask_[changes.created[k]] = restricted(changes.created[k]);
+  // Any live cell of a vertex starts its star walk (the walk's result does not depend on where
+  // it starts), so concurrent stores may race to set it.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changes.created.size(), 4096), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      const int c = changes.created[k];
+      mask_[c] = restricted(c);
+      for (int v : t.cells[c])
+        if (v >= 0) std::atomic_ref<int>(cellOf_[v]).store(c, std::memory_order_relaxed);
+    }
   });
   // Many changes (the first round): the whole surface's check is faster than star walks, whose
   // cells are scattered in memory.
   meshBuilt = double(changes.created.size()) > wholeSurfaceAbove_ * double(t.cells.size());
   std::vector<int> touched;  // the vertices of the changed cells: their stars changed
-  for (int s : changes.created)
-    for (int v : t.cells[s])
-      if (v >= 0) {
-        if (!meshBuilt) touched.push_back(v);
-        cellOf_[v] = s;
-      }
   if (!meshBuilt) {
+    for (int s : changes.created)
+      for (int v : t.cells[s])
+        if (v >= 0) touched.push_back(v);
     std::sort(touched.begin(), touched.end());
     touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
   }
-  // Σ_P in slot order, by blocks in parallel.
-  constexpr int kBlock = 1 << 16;
-  std::vector<std::vector<RestrictedFacet>> perBlock((t.cellCount() + kBlock - 1) / kBlock);
-  tbb::parallel_for(0, int(perBlock.size()), [&](int b) {
-    for (int c = b * kBlock; c < std::min(t.cellCount(), (b + 1) * kBlock); ++c)
-      if (mask_[c])
-        for (int i = 0; i < 4; ++i)
-          if (mask_[c] >> i & 1) perBlock[b].push_back({c, i});
-  });
-  rd.facets.clear();
-  for (const auto& f : perBlock) rd.facets.insert(rd.facets.end(), f.begin(), f.end());
+  if (meshBuilt) allFacets(mask_, rd.facets);
+  else replaceFacets(mask_, changes, rd.facets);
   if (meshBuilt) {
     buildSurfaceMesh(rd);
     ManifoldCheck check = checkManifold(rd);
