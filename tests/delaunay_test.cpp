@@ -283,7 +283,25 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
     detail::updateCenters(slotsScratch.del, all, fresh);
     // The bound halves every other round: carried settled searches and fresh ones both occur.
     const double bound = 1.5 * h * std::pow(0.5, rounds / 2);
-    const std::vector<Vec3> added = detail::refinementPoints(rd, centers, v, iso, check, bound, h);
+    // The tracked check lists the cells near trouble, so settled facets elsewhere are skipped
+    // unread; the scratch check does not, so every facet is read.
+    ASSERT_TRUE(tracked.nearBadCellsKnown);
+    ASSERT_FALSE(check.nearBadCellsKnown);
+    // Trouble next to facets settled in earlier rounds (every 7th sample near a bad one): their
+    // searches run again, whether found through the listed cells or by reading every facet.
+    if (rounds > 0) {
+      detail::ManifoldCheck widened = tracked;
+      for (std::size_t q = 0; q < widened.nearBad.size(); q += 7) widened.nearBad[q] = 1;
+      surface.findNearBadCells(rd.del, widened);
+      detail::ManifoldCheck unlisted = widened;
+      unlisted.nearBadCellsKnown = false;
+      detail::CellCenters listedCenters = centers, unlistedCenters = centers;
+      const auto listedPoints = detail::refinementPoints(rd, listedCenters, v, iso, widened, bound, h);
+      EXPECT_EQ(listedPoints, detail::refinementPoints(rd, unlistedCenters, v, iso, unlisted, bound, h));
+      EXPECT_EQ(listedCenters.settled, unlistedCenters.settled);
+      EXPECT_GT(listedPoints.size(), std::size_t(0));
+    }
+    const std::vector<Vec3> added = detail::refinementPoints(rd, centers, v, iso, tracked, bound, h);
     EXPECT_EQ(added, detail::refinementPoints(slotsScratch, fresh, v, iso, check, bound, h));
     if (added.empty()) break;
     const int first = int(rd.del.points.size());

@@ -31,6 +31,10 @@ struct ManifoldCheck {
   int badVertices = 0;  // samples whose restricted triangles are not one closed disk
   std::vector<std::uint8_t> badPoint;  // per point of the triangulation
   std::vector<std::uint8_t> nearBad;   // per point: bad, or on a triangle of Σ_P with a bad vertex
+  /// With `nearBadCellsKnown` (SurfaceTracker's checks): the slots with a nearBad vertex, in
+  /// order, so that refinementPoints skips the other settled facets without reading their rows.
+  bool nearBadCellsKnown = false;
+  std::vector<int> nearBadCells;
 };
 /// From rd.surface.
 ManifoldCheck checkManifold(const RestrictedDelaunay& rd);
@@ -47,6 +51,8 @@ class SurfaceTracker {
   /// rebuilt too (it is when most of Σ_P changed, as the whole-surface check is faster then).
   ManifoldCheck update(RestrictedDelaunay& rd, const SlotChanges& changes, const std::vector<int>& renamed,
                        bool& meshBuilt);
+  /// check.nearBadCells from check.nearBad (update sets them; public for tests).
+  void findNearBadCells(const Tetrahedralization& t, ManifoldCheck& check) const;
 
  private:
   void starTriangles(const Tetrahedralization& t, int p, std::vector<int>& star,

@@ -510,6 +510,7 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
     buildSurfaceMesh(rd);
     ManifoldCheck check = checkManifold(rd);
     bad_ = check.badPoint;
+    findNearBadCells(t, check);
     return check;
   }
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, touched.size(), 512), [&](const auto& r) {
@@ -532,7 +533,22 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
     starTriangles(t, p, star, around);
     addBadVertex(check, p, around, [&](int u) { return bad_[u] != 0; }, [](int u) { return u; }, partners);
   }
+  findNearBadCells(t, check);
   return check;
+}
+
+void SurfaceTracker::findNearBadCells(const Tetrahedralization& t, ManifoldCheck& check) const {
+  check.nearBadCells.clear();
+  std::vector<int> star;
+  std::vector<std::array<int, 3>> around;
+  for (int p = 0; p < int(check.nearBad.size()); ++p)
+    if (check.nearBad[p] && cellOf_[p] >= 0) {
+      starTriangles(t, p, star, around);
+      check.nearBadCells.insert(check.nearBadCells.end(), star.begin(), star.end());
+    }
+  std::sort(check.nearBadCells.begin(), check.nearBadCells.end());
+  check.nearBadCells.erase(std::unique(check.nearBadCells.begin(), check.nearBadCells.end()), check.nearBadCells.end());
+  check.nearBadCellsKnown = true;
 }
 
 void updateCenters(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc) {
@@ -564,20 +580,27 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
   // a slot per facet would be mostly empty).
   constexpr std::size_t kBlock = 4096;
   std::vector<std::vector<Vec3>> candidates((rd.facets.size() + kBlock - 1) / kBlock);
-  std::vector<std::uint8_t> settled(rd.facets.size(), 0);  // no size-criterion point in this call
+  // Facets that yield no size-criterion point in this call, per block (settled facets skipped
+  // already are).
+  std::vector<std::vector<RestrictedFacet>> settled(candidates.size());
+  const std::vector<int>& nearCells = check.nearBadCells;
   tbb::parallel_for(std::size_t(0), candidates.size(), [&](std::size_t block) {
-    for (std::size_t k = block * kBlock; k < std::min(rd.facets.size(), (block + 1) * kBlock); ++k) {
+    const std::size_t end = std::min(rd.facets.size(), (block + 1) * kBlock);
+    auto near = std::lower_bound(nearCells.begin(), nearCells.end(), rd.facets[block * kBlock].cell);
+    for (std::size_t k = block * kBlock; k < end; ++k) {
       const RestrictedFacet& rf = rd.facets[k];
+      const bool isSettled = cc.settled[rf.cell] >> rf.facet & 1;
+      if (check.nearBadCellsKnown && isSettled) {  // facets are in slot order, as nearBadCells
+        while (near != nearCells.end() && *near < rf.cell) ++near;
+        if (near == nearCells.end() || *near != rf.cell) continue;  // no vertex near trouble
+      }
       const auto& cv = t.cells[rf.cell];
       const Vec3 p0 = t.points[cv[kOutwardFacet[rf.facet][0]]], p1 = t.points[cv[kOutwardFacet[rf.facet][1]]],
                  p2 = t.points[cv[kOutwardFacet[rf.facet][2]]];
       const bool nonManifold = nearBad[cv[kOutwardFacet[rf.facet][0]]] || nearBad[cv[kOutwardFacet[rf.facet][1]]] ||
                                nearBad[cv[kOutwardFacet[rf.facet][2]]];
       // Settled before, with the same Voronoi edge and bound: the search would find the same.
-      if (!nonManifold && (cc.settled[rf.cell] >> rf.facet & 1)) {
-        settled[k] = 1;
-        continue;
-      }
+      if (!nonManifold && isSettled) continue;
       const Vec3 a = cc.center[rf.cell];
       const int n = t.neighbors[rf.cell][rf.facet];
       const bool infinite = cc.infinite[n];
@@ -585,8 +608,10 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
       // Balls centred on the Voronoi edge grow towards its ends, so when both end balls are
       // within the bound the surface Delaunay ball is too: skip the crossing search.
       const bool small = !infinite && std::max(distance(a, p0), distance(b, p0)) <= sizeBound;
-      settled[k] = small;
-      if (!nonManifold && small) continue;
+      if (!nonManifold && small) {
+        settled[block].push_back(rf);
+        continue;
+      }
       const auto [ca, cb] = clipToGrid(f, padded, a, b);
       // The surface Delaunay ball: centred where the dual Voronoi edge crosses Σ, the crossing
       // nearest the triangle (the edge's point closest to the triangle's circumcenter).
@@ -594,12 +619,12 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
       const double along = squaredNorm(cb - ca) > 0 ? dot(cf - ca, cb - ca) / squaredNorm(cb - ca) : 0.0;
       const std::optional<Vec3> crossing = crossingNear(f, iso, ca, cb, std::clamp(along, 0.0, 1.0), 0.25 * voxel);
       const bool tooBig = crossing && distance(*crossing, p0) > sizeBound;
-      settled[k] = !tooBig;
+      if (!tooBig) settled[block].push_back(rf);
       if (crossing && (tooBig || nonManifold)) candidates[block].push_back(*crossing);
     }
   });
-  for (std::size_t k = 0; k < rd.facets.size(); ++k)
-    if (settled[k]) cc.settled[rd.facets[k].cell] |= std::uint8_t(1u << rd.facets[k].facet);
+  for (const auto& block : settled)
+    for (const RestrictedFacet& rf : block) cc.settled[rf.cell] |= std::uint8_t(1u << rf.facet);
   // Several facets around one bad vertex propose nearly the same point: keep one per 0.1 voxel.
   PoissonFilter spread(0.1 * voxel);
   std::vector<Vec3> out;
