@@ -421,31 +421,45 @@ void allFacets(const std::vector<std::uint8_t>& mask, std::vector<RestrictedFace
   for (const auto& f : perBlock) facets.insert(facets.end(), f.begin(), f.end());
 }
 
-/// Σ_P in slot order after an update: the last list with the facets of the slots whose masks
-/// may have changed (freed, created, rewired) replaced, in one merge (a full scan of the masks
-/// cost more than the rest of a late round).
+/// The slots whose masks may have changed in the last update (freed, created, rewired), in
+/// order: sorted when few, else picked from flags 8 at a time.
+std::vector<int> changedSlots(const SlotChanges& changes, std::size_t slots) {
+  std::vector<int> out(changes.freed.begin(), changes.freed.end());
+  out.insert(out.end(), changes.created.begin(), changes.created.end());
+  for (const auto& [s, i] : changes.rewired) out.push_back(s);
+  if (out.size() * 64 < slots) {
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+  std::vector<std::uint8_t> dirty(slots, 0);
+  for (int s : out) dirty[s] = 1;
+  out.clear();
+  for (std::size_t w = 0; w < slots; w += 8) {
+    std::uint64_t word = 0;
+    std::memcpy(&word, dirty.data() + w, std::min<std::size_t>(8, slots - w));
+    if (word)
+      for (std::size_t c = w; c < std::min(slots, w + 8); ++c)
+        if (dirty[c]) out.push_back(int(c));
+  }
+  return out;
+}
+
+/// Σ_P in slot order after an update: the last list with the facets of the changed slots
+/// replaced, the runs between them copied whole (a scan of every mask cost more than the rest
+/// of a late round).
 void replaceFacets(const std::vector<std::uint8_t>& mask, const SlotChanges& changes,
                    std::vector<RestrictedFacet>& facets) {
-  std::vector<std::uint8_t> dirty(mask.size(), 0);
-  for (int s : changes.freed) dirty[s] = 1;
-  for (int s : changes.created) dirty[s] = 1;
-  for (const auto& [s, i] : changes.rewired) dirty[s] = 1;
   std::vector<RestrictedFacet> out;
   out.reserve(facets.size() + facets.size() / 16);
-  std::size_t k = 0;
-  const std::size_t n = dirty.size();
-  for (std::size_t w = 0; w < n; w += 8) {  // the dirty slots in order, 8 flags at a time
-    std::uint64_t word = 0;
-    std::memcpy(&word, dirty.data() + w, std::min<std::size_t>(8, n - w));
-    if (!word) continue;
-    for (std::size_t c = w; c < std::min(n, w + 8); ++c) {
-      if (!dirty[c]) continue;
-      for (; k < facets.size() && std::size_t(facets[k].cell) < c; ++k) out.push_back(facets[k]);
-      while (k < facets.size() && std::size_t(facets[k].cell) == c) ++k;
-      pushFacets(mask, int(c), out);
-    }
+  auto k = facets.begin();
+  for (int c : changedSlots(changes, mask.size())) {
+    const auto run = std::lower_bound(k, facets.end(), c, [](const RestrictedFacet& f, int s) { return f.cell < s; });
+    out.insert(out.end(), k, run);
+    for (k = run; k != facets.end() && k->cell == c;) ++k;
+    pushFacets(mask, c, out);
   }
-  out.insert(out.end(), facets.begin() + std::ptrdiff_t(k), facets.end());
+  out.insert(out.end(), k, facets.end());
   facets.swap(out);
 }
 
