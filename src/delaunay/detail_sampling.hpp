@@ -61,6 +61,7 @@ class SurfaceTracker {
   std::vector<std::uint8_t> mask_;  // per slot: bit i when facet i is restricted
   std::vector<int> cellOf_;         // per point: a live slot with it as a vertex (−1: none)
   std::vector<std::uint8_t> bad_;   // per point: its restricted triangles are not one disk
+  std::vector<RestrictedFacet> spare_;  // the last round's facets: memory for the next list
 };
 
 /// Per cell (slot) of the current round: its circumcenter (unset for infinite cells), whether it is

@@ -448,12 +448,16 @@ std::vector<int> changedSlots(const SlotChanges& changes, std::size_t slots) {
 /// Σ_P in slot order after an update: the last list with the facets of the changed slots
 /// replaced, the runs between them copied whole (a scan of every mask cost more than the rest
 /// of a late round).
+/// `out` is scratch: its memory, already paged in by an earlier round, takes the new list (a
+/// fresh allocation's page faults cost more than the copy).
 void replaceFacets(const std::vector<std::uint8_t>& mask, const SlotChanges& changes,
-                   std::vector<RestrictedFacet>& facets) {
-  std::vector<RestrictedFacet> out;
-  out.reserve(facets.size() + facets.size() / 16);
+                   std::vector<RestrictedFacet>& facets, std::vector<RestrictedFacet>& out) {
+  const std::vector<int> changed = changedSlots(changes, mask.size());
+  const std::size_t most = facets.size() + 4 * changed.size();
+  out.clear();
+  if (out.capacity() < most) out.reserve(most + most / 8);
   auto k = facets.begin();
-  for (int c : changedSlots(changes, mask.size())) {
+  for (int c : changed) {
     const auto run = std::lower_bound(k, facets.end(), c, [](const RestrictedFacet& f, int s) { return f.cell < s; });
     out.insert(out.end(), k, run);
     for (k = run; k != facets.end() && k->cell == c;) ++k;
@@ -519,7 +523,7 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
     touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
   }
   if (meshBuilt) allFacets(mask_, rd.facets);
-  else replaceFacets(mask_, changes, rd.facets);
+  else replaceFacets(mask_, changes, rd.facets, spare_);
   if (meshBuilt) {
     buildSurfaceMesh(rd);
     ManifoldCheck check = checkManifold(rd);
