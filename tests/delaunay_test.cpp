@@ -228,8 +228,7 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
   for (; rounds < 8; ++rounds) {
     if (rounds == 0) detail::buildSlots(dt, rd.del, changes);
     else detail::updateSlots(dt, inserted, rd.del, changes);
-    detail::updateCenters(rd.del, changes, centers);
-    detail::relabelSlots(rd.del, changes, centers, v, iso, rd.inside);
+    detail::relabelSlots(rd.del, changes, centers, v, iso, rd.inside);  // and the circumcenters
     // Σ_P and its check kept up to date from the changed cells, against the whole surface.
     std::vector<int> renamed;
     for (const auto& iv : inserted)

@@ -57,11 +57,11 @@ void updateSlots(Delaunay& dt, const std::vector<InsertedVertex>& inserted, Tetr
 /// Slot -> index among the live slots (−1 for free ones): the numbering of exportTriangulation.
 std::vector<int> denseIndex(const SlotChanges& changes);
 struct CellCenters;  // detail_sampling.hpp
-/// Labels of the cells the last update created, from their circumcenters in `cc` (updateCenters
-/// after the same update: each circumcenter is computed once per cell); a survivor keeps its
-/// label (same vertices, same circumcenter), a free slot is outside.
-void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, const CellCenters& cc,
-                  const Volume& padded, double iso, std::vector<std::uint8_t>& inside);
+/// updateCenters, and in the same pass the labels of the cells the last update created from
+/// those circumcenters (each computed once per cell, kept for the crossing searches); a
+/// survivor keeps its label (same vertices, same circumcenter), a free slot is outside.
+void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc, const Volume& padded,
+                  double iso, std::vector<std::uint8_t>& inside);
 /// rd.del, rd.inside and rd.facets from slots to exportTriangulation's numbering (facets keep
 /// their order, so Σ_P is unchanged).
 void compactSlots(RestrictedDelaunay& rd, const SlotChanges& changes);

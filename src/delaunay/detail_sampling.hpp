@@ -75,7 +75,7 @@ struct CellCenters {
   std::vector<std::uint8_t> infinite, settled;
   double settledBound = -1;
 };
-/// Brings cc up to date with the last updateSlots/buildSlots (before relabelSlots, which reads it).
+/// Brings cc up to date with the last updateSlots/buildSlots (relabelSlots does too, and labels).
 void updateCenters(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc);
 
 /// Voronoi-edge/Σ crossings of the restricted facets that violate a criterion: surface

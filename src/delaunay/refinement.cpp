@@ -83,10 +83,7 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
     // A cell that survived the insertion has the same vertices, so the same circumcenter and
     // label: only the cells of the conflict zones are evaluated again. The circumcenters serve
     // the labels and the crossing searches.
-    timed(time.labels, [&] {
-      detail::updateCenters(rd.del, changes, centers);
-      detail::relabelSlots(rd.del, changes, centers, padded, iso, rd.inside);
-    });
+    timed(time.labels, [&] { detail::relabelSlots(rd.del, changes, centers, padded, iso, rd.inside); });
     // The mesh of Σ_P is built for the topology of a manifold round and for the result.
     bool meshBuilt = false;
     const detail::ManifoldCheck check = timed(time.surface, [&] {

@@ -569,7 +569,11 @@ void SurfaceTracker::findNearBadCells(const Tetrahedralization& t, ManifoldCheck
   check.nearBadCellsKnown = true;
 }
 
-void updateCenters(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc) {
+namespace {
+
+/// updateCenters, calling label(c) for each created cell once its circumcenter is set.
+template <class Label>
+void updateCentersThen(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc, Label&& label) {
   growTo(cc.center, t.cells.size(), Vec3{});
   growTo(cc.infinite, t.cells.size(), std::uint8_t(1));
   growTo(cc.settled, t.cells.size(), std::uint8_t(0));
@@ -581,8 +585,23 @@ void updateCenters(const Tetrahedralization& t, const SlotChanges& changes, Cell
       cc.infinite[c] = t.isInfinite(c);
       cc.settled[c] = 0;
       if (!cc.infinite[c]) cc.center[c] = circumcenter(t, c);
+      label(c);
     }
   });
+}
+
+}  // namespace
+
+void updateCenters(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc) {
+  updateCentersThen(t, changes, cc, [](int) {});
+}
+
+void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc, const Volume& padded,
+                  double iso, std::vector<std::uint8_t>& inside) {
+  const Interpolant f(padded);
+  growTo(inside, t.cells.size(), std::uint8_t(0));
+  for (int s : changes.freed) inside[s] = 0;
+  updateCentersThen(t, changes, cc, [&](int c) { inside[c] = !cc.infinite[c] && f(cc.center[c]) >= iso ? 1 : 0; });
 }
 
 std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc, const Volume& padded,

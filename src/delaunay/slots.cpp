@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "delaunay/detail_cgal.hpp"
-#include "delaunay/detail_sampling.hpp"
 
 namespace isocurate::detail {
 namespace {
@@ -156,19 +155,6 @@ std::vector<int> denseIndex(const SlotChanges& changes) {
   for (std::size_t s = 0; s < dense.size(); ++s)
     if (changes.alive[s]) dense[s] = n++;
   return dense;
-}
-
-void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, const CellCenters& cc,
-                  const Volume& padded, double iso, std::vector<std::uint8_t>& inside) {
-  const Interpolant f(padded);
-  growTo(inside, t.cells.size(), std::uint8_t(0));
-  for (int s : changes.freed) inside[s] = 0;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changes.created.size(), 4096), [&](const auto& r) {
-    for (std::size_t k = r.begin(); k != r.end(); ++k) {
-      const int c = changes.created[k];
-      inside[c] = !cc.infinite[c] && f(cc.center[c]) >= iso ? 1 : 0;
-    }
-  });
 }
 
 void compactSlots(RestrictedDelaunay& rd, const SlotChanges& changes) {
