@@ -6,7 +6,7 @@
 //   del_s        our CGAL insertion (initial range + refinement batches)
 //   refine_s     export to arrays, cell labels, Σ_P + manifold/topology check, refinement points
 //                (all rounds) — the "sampling/refinement" loop without its insertions
-//   labels_s     inside/outside classification of the cells (part of refine_s), as are
+//   labels_s     circumcenters and inside/outside labels of the cells (part of refine_s), as are
 //   export_s     the triangulation copied to arrays, surface_s Σ_P with its manifold and
 //                topology checks, crossings_s the refinement points
 //   flow_s       computeFlow: critical points, their classes, flow, basins, patches, graph,
@@ -84,6 +84,28 @@
 // The largest remaining items: the flow's patches and index-1 saddles (GroEL flow_s - core =
 // 9.4 s), the first refinement round (every cell exported, labelled, facets searched) and, on
 // 1EVE, the refinement's five rounds.
+// Cheaper refinement loop (branch sampling): one circumcenter per cell (the labels use those the
+// crossing searches keep), per-slot arrays grown with 1/8 headroom, the first round's slot
+// numbers set by container position in parallel, a late round's Σ_P by merging the changed slots'
+// facets into the last list (in the memory of the one before: page faults of a fresh list cost
+// more than the copy), settled crossing searches away from non-manifold trouble skipped unread
+// (the surface tracker lists the cells near trouble). f817e0f's build and sampling's in the same
+// session, alternating (3-5 pairs each, ranges), other jobs on the 2 cores (load in brackets):
+//   input      refine s [ratio]                               export/labels/surface/crossings ms
+//   1GRM 1 Å   0.0108-0.0118 -> 0.0106-0.0142 [0.25-0.29 -> 0.27-0.35]   (3.1-3.8)  no refinement round:
+//              the kept circumcenters cost ~1 ms there (labels 4.4-4.5 -> 4.5-5.8 ms)
+//   1EVE 1 Å   0.183-0.217 -> 0.161-0.167 [0.51-0.53 -> 0.42-0.47]   (2.7)  49-60/21-25/52-65/59-68 ->
+//              43-44/34-36/47-54/32-37
+//   GroEL 256  12.3 -> 9.6 [0.89 -> 0.71]   one run each (3.2 / 2.4-3.2)  2.42/1.76/3.60/4.57 s ->
+//              2.29/2.42/2.95/1.91; bytes/sample 1476 -> 1491 (the spare facet list)
+// GroEL's rounds 3-9 (a driver running buildRestrictedDelaunay alone, load ~4.5): crossings
+// 0.17-0.29 -> 0.012-0.017 s, surface 0.05-0.06 -> 0.008-0.025 s each. The first round (every
+// cell exported, labelled, its facets searched: ~7 s at that load) and round 1's star walks
+// (~0.8 s) are now nearly all of refine_s.
+// Tried and dropped (no gain or slower here): rows, circumcenters and labels in one pass (fewer
+// cache misses of the rows' neighbour lookups overlap: the first round's export+labels 2x
+// slower), Σ_P's vertex numbering and vertex-triangle rows in parallel (slower with the cores
+// shared), four crossing bisections in lockstep.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
