@@ -228,7 +228,7 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
   for (; rounds < 8; ++rounds) {
     if (rounds == 0) detail::buildSlots(dt, rd.del, changes);
     else detail::updateSlots(dt, inserted, rd.del, changes);
-    detail::relabelSlots(rd.del, changes, v, iso, rd.inside);
+    detail::relabelSlots(rd.del, changes, centers, v, iso, rd.inside);  // and the circumcenters
     // Σ_P and its check kept up to date from the changed cells, against the whole surface.
     std::vector<int> renamed;
     for (const auto& iv : inserted)
@@ -250,7 +250,6 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
     EXPECT_EQ(tracked.nearBad, check.nearBad);
     for (std::size_t q = 0; q < lastBad.size(); ++q) healed |= lastBad[q] && !check.badPoint[q];
     lastBad = check.badPoint;
-    detail::updateCenters(rd.del, changes, centers);
     SCOPED_TRACE("round " + std::to_string(rounds));
     // A search stays settled only while both cells of its Voronoi edge survive.
     std::vector<std::uint8_t> created(rd.del.cells.size(), 0);
@@ -283,7 +282,25 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
     detail::updateCenters(slotsScratch.del, all, fresh);
     // The bound halves every other round: carried settled searches and fresh ones both occur.
     const double bound = 1.5 * h * std::pow(0.5, rounds / 2);
-    const std::vector<Vec3> added = detail::refinementPoints(rd, centers, v, iso, check, bound, h);
+    // The tracked check lists the cells near trouble, so settled facets elsewhere are skipped
+    // unread; the scratch check does not, so every facet is read.
+    ASSERT_TRUE(tracked.nearBadCellsKnown);
+    ASSERT_FALSE(check.nearBadCellsKnown);
+    // Trouble next to facets settled in earlier rounds (every 7th sample near a bad one): their
+    // searches run again, whether found through the listed cells or by reading every facet.
+    if (rounds > 0) {
+      detail::ManifoldCheck widened = tracked;
+      for (std::size_t q = 0; q < widened.nearBad.size(); q += 7) widened.nearBad[q] = 1;
+      surface.findNearBadCells(rd.del, widened);
+      detail::ManifoldCheck unlisted = widened;
+      unlisted.nearBadCellsKnown = false;
+      detail::CellCenters listedCenters = centers, unlistedCenters = centers;
+      const auto listedPoints = detail::refinementPoints(rd, listedCenters, v, iso, widened, bound, h);
+      EXPECT_EQ(listedPoints, detail::refinementPoints(rd, unlistedCenters, v, iso, unlisted, bound, h));
+      EXPECT_EQ(listedCenters.settled, unlistedCenters.settled);
+      EXPECT_GT(listedPoints.size(), std::size_t(0));
+    }
+    const std::vector<Vec3> added = detail::refinementPoints(rd, centers, v, iso, tracked, bound, h);
     EXPECT_EQ(added, detail::refinementPoints(slotsScratch, fresh, v, iso, check, bound, h));
     if (added.empty()) break;
     const int first = int(rd.del.points.size());

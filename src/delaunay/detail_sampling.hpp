@@ -31,6 +31,10 @@ struct ManifoldCheck {
   int badVertices = 0;  // samples whose restricted triangles are not one closed disk
   std::vector<std::uint8_t> badPoint;  // per point of the triangulation
   std::vector<std::uint8_t> nearBad;   // per point: bad, or on a triangle of Σ_P with a bad vertex
+  /// With `nearBadCellsKnown` (SurfaceTracker's checks): the slots with a nearBad vertex, in
+  /// order, so that refinementPoints skips the other settled facets without reading their rows.
+  bool nearBadCellsKnown = false;
+  std::vector<int> nearBadCells;
 };
 /// From rd.surface.
 ManifoldCheck checkManifold(const RestrictedDelaunay& rd);
@@ -47,6 +51,8 @@ class SurfaceTracker {
   /// rebuilt too (it is when most of Σ_P changed, as the whole-surface check is faster then).
   ManifoldCheck update(RestrictedDelaunay& rd, const SlotChanges& changes, const std::vector<int>& renamed,
                        bool& meshBuilt);
+  /// check.nearBadCells from check.nearBad (update sets them; public for tests).
+  void findNearBadCells(const Tetrahedralization& t, ManifoldCheck& check) const;
 
  private:
   void starTriangles(const Tetrahedralization& t, int p, std::vector<int>& star,
@@ -55,6 +61,7 @@ class SurfaceTracker {
   std::vector<std::uint8_t> mask_;  // per slot: bit i when facet i is restricted
   std::vector<int> cellOf_;         // per point: a live slot with it as a vertex (−1: none)
   std::vector<std::uint8_t> bad_;   // per point: its restricted triangles are not one disk
+  std::vector<RestrictedFacet> spare_;  // the last round's facets: memory for the next list
 };
 
 /// Per cell (slot) of the current round: its circumcenter (unset for infinite cells), whether it is
@@ -68,7 +75,7 @@ struct CellCenters {
   std::vector<std::uint8_t> infinite, settled;
   double settledBound = -1;
 };
-/// Brings cc up to date with the last updateSlots/buildSlots.
+/// Brings cc up to date with the last updateSlots/buildSlots (relabelSlots does too, and labels).
 void updateCenters(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc);
 
 /// Voronoi-edge/Σ crossings of the restricted facets that violate a criterion: surface

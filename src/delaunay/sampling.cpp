@@ -2,7 +2,9 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstring>
 #include <optional>
 
 #include "delaunay/detail_cgal.hpp"
@@ -399,6 +401,74 @@ ManifoldCheck checkManifold(const RestrictedDelaunay& rd) {
   return check;
 }
 
+namespace {
+
+void pushFacets(const std::vector<std::uint8_t>& mask, int c, std::vector<RestrictedFacet>& out) {
+  for (int i = 0; i < 4; ++i)
+    if (mask[c] >> i & 1) out.push_back({c, i});
+}
+
+/// Σ_P in slot order from the facet masks of every slot, by blocks in parallel.
+void allFacets(const std::vector<std::uint8_t>& mask, std::vector<RestrictedFacet>& facets) {
+  constexpr int kBlock = 1 << 16;
+  const int n = int(mask.size());
+  std::vector<std::vector<RestrictedFacet>> perBlock((n + kBlock - 1) / kBlock);
+  tbb::parallel_for(0, int(perBlock.size()), [&](int b) {
+    for (int c = b * kBlock; c < std::min(n, (b + 1) * kBlock); ++c)
+      if (mask[c]) pushFacets(mask, c, perBlock[b]);
+  });
+  facets.clear();
+  for (const auto& f : perBlock) facets.insert(facets.end(), f.begin(), f.end());
+}
+
+/// The slots whose masks may have changed in the last update (freed, created, rewired), in
+/// order: sorted when few, else picked from flags 8 at a time.
+std::vector<int> changedSlots(const SlotChanges& changes, std::size_t slots) {
+  std::vector<int> out(changes.freed.begin(), changes.freed.end());
+  out.insert(out.end(), changes.created.begin(), changes.created.end());
+  for (const auto& [s, i] : changes.rewired) out.push_back(s);
+  if (out.size() * 64 < slots) {
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+  std::vector<std::uint8_t> dirty(slots, 0);
+  for (int s : out) dirty[s] = 1;
+  out.clear();
+  for (std::size_t w = 0; w < slots; w += 8) {
+    std::uint64_t word = 0;
+    std::memcpy(&word, dirty.data() + w, std::min<std::size_t>(8, slots - w));
+    if (word)
+      for (std::size_t c = w; c < std::min(slots, w + 8); ++c)
+        if (dirty[c]) out.push_back(int(c));
+  }
+  return out;
+}
+
+/// Σ_P in slot order after an update: the last list with the facets of the changed slots
+/// replaced, the runs between them copied whole (a scan of every mask cost more than the rest
+/// of a late round).
+/// `out` is scratch: its memory, already paged in by an earlier round, takes the new list (a
+/// fresh allocation's page faults cost more than the copy).
+void replaceFacets(const std::vector<std::uint8_t>& mask, const SlotChanges& changes,
+                   std::vector<RestrictedFacet>& facets, std::vector<RestrictedFacet>& out) {
+  const std::vector<int> changed = changedSlots(changes, mask.size());
+  const std::size_t most = facets.size() + 4 * changed.size();
+  out.clear();
+  if (out.capacity() < most) out.reserve(most + most / 8);
+  auto k = facets.begin();
+  for (int c : changed) {
+    const auto run = std::lower_bound(k, facets.end(), c, [](const RestrictedFacet& f, int s) { return f.cell < s; });
+    out.insert(out.end(), k, run);
+    for (k = run; k != facets.end() && k->cell == c;) ++k;
+    pushFacets(mask, c, out);
+  }
+  out.insert(out.end(), k, facets.end());
+  facets.swap(out);
+}
+
+}  // namespace
+
 void SurfaceTracker::starTriangles(const Tetrahedralization& t, int p, std::vector<int>& star,
                                    std::vector<std::array<int, 3>>& out) const {
   star.assign(1, cellOf_[p]);
@@ -419,9 +489,9 @@ void SurfaceTracker::starTriangles(const Tetrahedralization& t, int p, std::vect
 ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& changes,
                                      const std::vector<int>& renamed, bool& meshBuilt) {
   const Tetrahedralization& t = rd.del;
-  mask_.resize(t.cells.size(), 0);
-  cellOf_.resize(t.points.size(), -1);
-  bad_.resize(t.points.size(), 0);
+  growTo(mask_, t.cells.size(), std::uint8_t(0));
+  growTo(cellOf_, t.points.size(), -1);
+  growTo(bad_, t.points.size(), std::uint8_t(0));
   auto restricted = [&](int c) {
     std::uint8_t m = 0;
     if (rd.inside[c])
@@ -431,38 +501,34 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
   for (int s : changes.freed) mask_[s] = 0;
   for (const auto& [s, i] : changes.rewired) mask_[s] = restricted(s);
   for (int p : renamed) bad_[p] = 0, cellOf_[p] = -1;
-  tbb::parallel_for(std::size_t(0), changes.created.size(), [&](std::size_t k) {
-    mask_[changes.created[k]] = restricted(changes.created[k]);
+  // Any live cell of a vertex starts its star walk (the walk's result does not depend on where
+  // it starts), so concurrent stores may race to set it.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changes.created.size(), 4096), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      const int c = changes.created[k];
+      mask_[c] = restricted(c);
+      for (int v : t.cells[c])
+        if (v >= 0) std::atomic_ref<int>(cellOf_[v]).store(c, std::memory_order_relaxed);
+    }
   });
   // Many changes (the first round): the whole surface's check is faster than star walks, whose
   // cells are scattered in memory.
   meshBuilt = double(changes.created.size()) > wholeSurfaceAbove_ * double(t.cells.size());
   std::vector<int> touched;  // the vertices of the changed cells: their stars changed
-  for (int s : changes.created)
-    for (int v : t.cells[s])
-      if (v >= 0) {
-        if (!meshBuilt) touched.push_back(v);
-        cellOf_[v] = s;
-      }
   if (!meshBuilt) {
+    for (int s : changes.created)
+      for (int v : t.cells[s])
+        if (v >= 0) touched.push_back(v);
     std::sort(touched.begin(), touched.end());
     touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
   }
-  // Σ_P in slot order, by blocks in parallel.
-  constexpr int kBlock = 1 << 16;
-  std::vector<std::vector<RestrictedFacet>> perBlock((t.cellCount() + kBlock - 1) / kBlock);
-  tbb::parallel_for(0, int(perBlock.size()), [&](int b) {
-    for (int c = b * kBlock; c < std::min(t.cellCount(), (b + 1) * kBlock); ++c)
-      if (mask_[c])
-        for (int i = 0; i < 4; ++i)
-          if (mask_[c] >> i & 1) perBlock[b].push_back({c, i});
-  });
-  rd.facets.clear();
-  for (const auto& f : perBlock) rd.facets.insert(rd.facets.end(), f.begin(), f.end());
+  if (meshBuilt) allFacets(mask_, rd.facets);
+  else replaceFacets(mask_, changes, rd.facets, spare_);
   if (meshBuilt) {
     buildSurfaceMesh(rd);
     ManifoldCheck check = checkManifold(rd);
     bad_ = check.badPoint;
+    findNearBadCells(t, check);
     return check;
   }
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, touched.size(), 512), [&](const auto& r) {
@@ -485,21 +551,57 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
     starTriangles(t, p, star, around);
     addBadVertex(check, p, around, [&](int u) { return bad_[u] != 0; }, [](int u) { return u; }, partners);
   }
+  findNearBadCells(t, check);
   return check;
 }
 
-void updateCenters(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc) {
-  cc.center.resize(t.cells.size());
-  cc.infinite.resize(t.cells.size(), 1);
-  cc.settled.resize(t.cells.size(), 0);
+void SurfaceTracker::findNearBadCells(const Tetrahedralization& t, ManifoldCheck& check) const {
+  check.nearBadCells.clear();
+  std::vector<int> star;
+  std::vector<std::array<int, 3>> around;
+  for (int p = 0; p < int(check.nearBad.size()); ++p)
+    if (check.nearBad[p] && cellOf_[p] >= 0) {
+      starTriangles(t, p, star, around);
+      check.nearBadCells.insert(check.nearBadCells.end(), star.begin(), star.end());
+    }
+  std::sort(check.nearBadCells.begin(), check.nearBadCells.end());
+  check.nearBadCells.erase(std::unique(check.nearBadCells.begin(), check.nearBadCells.end()), check.nearBadCells.end());
+  check.nearBadCellsKnown = true;
+}
+
+namespace {
+
+/// updateCenters, calling label(c) for each created cell once its circumcenter is set.
+template <class Label>
+void updateCentersThen(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc, Label&& label) {
+  growTo(cc.center, t.cells.size(), Vec3{});
+  growTo(cc.infinite, t.cells.size(), std::uint8_t(1));
+  growTo(cc.settled, t.cells.size(), std::uint8_t(0));
   for (int s : changes.freed) cc.infinite[s] = 1, cc.settled[s] = 0;
   for (const auto& [s, i] : changes.rewired) cc.settled[s] &= std::uint8_t(~(1u << i));
-  tbb::parallel_for(std::size_t(0), changes.created.size(), [&](std::size_t k) {
-    const int c = changes.created[k];
-    cc.infinite[c] = t.isInfinite(c);
-    cc.settled[c] = 0;
-    if (!cc.infinite[c]) cc.center[c] = circumcenter(t, c);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changes.created.size(), 4096), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      const int c = changes.created[k];
+      cc.infinite[c] = t.isInfinite(c);
+      cc.settled[c] = 0;
+      if (!cc.infinite[c]) cc.center[c] = circumcenter(t, c);
+      label(c);
+    }
   });
+}
+
+}  // namespace
+
+void updateCenters(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc) {
+  updateCentersThen(t, changes, cc, [](int) {});
+}
+
+void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc, const Volume& padded,
+                  double iso, std::vector<std::uint8_t>& inside) {
+  const Interpolant f(padded);
+  growTo(inside, t.cells.size(), std::uint8_t(0));
+  for (int s : changes.freed) inside[s] = 0;
+  updateCentersThen(t, changes, cc, [&](int c) { inside[c] = !cc.infinite[c] && f(cc.center[c]) >= iso ? 1 : 0; });
 }
 
 std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc, const Volume& padded,
@@ -515,20 +617,27 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
   // a slot per facet would be mostly empty).
   constexpr std::size_t kBlock = 4096;
   std::vector<std::vector<Vec3>> candidates((rd.facets.size() + kBlock - 1) / kBlock);
-  std::vector<std::uint8_t> settled(rd.facets.size(), 0);  // no size-criterion point in this call
+  // Facets that yield no size-criterion point in this call, per block (settled facets skipped
+  // already are).
+  std::vector<std::vector<RestrictedFacet>> settled(candidates.size());
+  const std::vector<int>& nearCells = check.nearBadCells;
   tbb::parallel_for(std::size_t(0), candidates.size(), [&](std::size_t block) {
-    for (std::size_t k = block * kBlock; k < std::min(rd.facets.size(), (block + 1) * kBlock); ++k) {
+    const std::size_t end = std::min(rd.facets.size(), (block + 1) * kBlock);
+    auto near = std::lower_bound(nearCells.begin(), nearCells.end(), rd.facets[block * kBlock].cell);
+    for (std::size_t k = block * kBlock; k < end; ++k) {
       const RestrictedFacet& rf = rd.facets[k];
+      const bool isSettled = cc.settled[rf.cell] >> rf.facet & 1;
+      if (check.nearBadCellsKnown && isSettled) {  // facets are in slot order, as nearBadCells
+        while (near != nearCells.end() && *near < rf.cell) ++near;
+        if (near == nearCells.end() || *near != rf.cell) continue;  // no vertex near trouble
+      }
       const auto& cv = t.cells[rf.cell];
       const Vec3 p0 = t.points[cv[kOutwardFacet[rf.facet][0]]], p1 = t.points[cv[kOutwardFacet[rf.facet][1]]],
                  p2 = t.points[cv[kOutwardFacet[rf.facet][2]]];
       const bool nonManifold = nearBad[cv[kOutwardFacet[rf.facet][0]]] || nearBad[cv[kOutwardFacet[rf.facet][1]]] ||
                                nearBad[cv[kOutwardFacet[rf.facet][2]]];
       // Settled before, with the same Voronoi edge and bound: the search would find the same.
-      if (!nonManifold && (cc.settled[rf.cell] >> rf.facet & 1)) {
-        settled[k] = 1;
-        continue;
-      }
+      if (!nonManifold && isSettled) continue;
       const Vec3 a = cc.center[rf.cell];
       const int n = t.neighbors[rf.cell][rf.facet];
       const bool infinite = cc.infinite[n];
@@ -536,8 +645,10 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
       // Balls centred on the Voronoi edge grow towards its ends, so when both end balls are
       // within the bound the surface Delaunay ball is too: skip the crossing search.
       const bool small = !infinite && std::max(distance(a, p0), distance(b, p0)) <= sizeBound;
-      settled[k] = small;
-      if (!nonManifold && small) continue;
+      if (!nonManifold && small) {
+        settled[block].push_back(rf);
+        continue;
+      }
       const auto [ca, cb] = clipToGrid(f, padded, a, b);
       // The surface Delaunay ball: centred where the dual Voronoi edge crosses Σ, the crossing
       // nearest the triangle (the edge's point closest to the triangle's circumcenter).
@@ -545,12 +656,12 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
       const double along = squaredNorm(cb - ca) > 0 ? dot(cf - ca, cb - ca) / squaredNorm(cb - ca) : 0.0;
       const std::optional<Vec3> crossing = crossingNear(f, iso, ca, cb, std::clamp(along, 0.0, 1.0), 0.25 * voxel);
       const bool tooBig = crossing && distance(*crossing, p0) > sizeBound;
-      settled[k] = !tooBig;
+      if (!tooBig) settled[block].push_back(rf);
       if (crossing && (tooBig || nonManifold)) candidates[block].push_back(*crossing);
     }
   });
-  for (std::size_t k = 0; k < rd.facets.size(); ++k)
-    if (settled[k]) cc.settled[rd.facets[k].cell] |= std::uint8_t(1u << rd.facets[k].facet);
+  for (const auto& block : settled)
+    for (const RestrictedFacet& rf : block) cc.settled[rf.cell] |= std::uint8_t(1u << rf.facet);
   // Several facets around one bad vertex propose nearly the same point: keep one per 0.1 voxel.
   PoissonFilter spread(0.1 * voxel);
   std::vector<Vec3> out;

@@ -60,31 +60,31 @@ void writeRow(const Delaunay& dt, const Cell& c, Tetrahedralization& t, int s) {
 void resizeSlots(const Delaunay& dt, Tetrahedralization& t, SlotChanges& changes) {
   const std::size_t n = dt.tds().cells().capacity();
   constexpr std::array<int, 4> kFree{-1, -1, -1, -1};
-  t.cells.resize(n, kFree);
-  t.neighbors.resize(n, kFree);
-  changes.alive.resize(n, 0);
+  growTo(t.cells, n, kFree);
+  growTo(t.neighbors, n, kFree);
+  growTo(changes.alive, n, std::uint8_t(0));
 }
 
 }  // namespace
 
 void buildSlots(Delaunay& dt, Tetrahedralization& t, SlotChanges& changes) {
-  std::vector<Delaunay::Cell_handle> cells;
-  cells.reserve(dt.tds().number_of_cells());
-  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) cells.push_back(c);
-  const SlotOf slotOf(dt.tds().cells());
+  Cells& cells = dt.tds().cells();
   changes = SlotChanges{};
-  changes.created.resize(cells.size());
-  tbb::parallel_for(std::size_t(0), cells.size(), [&](std::size_t k) {
-    changes.created[k] = cells[k]->info().index = slotOf(*cells[k]);
-  });
   t.cells.clear();
   t.neighbors.clear();
   resizeSlots(dt, t, changes);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 4096), [&](const auto& r) {
-    for (std::size_t k = r.begin(); k != r.end(); ++k) {
-      writeRow(dt, *cells[k], t, changes.created[k]);
-      changes.alive[changes.created[k]] = 1;
-    }
+  // A slot is its position in the container, so the infos are set by position in parallel (no
+  // serial walk of the cells, no address lookups) before the rows read them.
+  const std::size_t n = cells.capacity();
+  constexpr std::size_t kGrain = 1 << 14;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const auto& r) {
+    for (std::size_t s = r.begin(); s != r.end(); ++s)
+      if (cells.is_used(s)) cells[s].info().index = int(s), changes.alive[s] = 1;
+  });
+  for (std::size_t s = 0; s < n; ++s)
+    if (changes.alive[s]) changes.created.push_back(int(s));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changes.created.size(), 4096), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) writeRow(dt, cells[changes.created[k]], t, changes.created[k]);
   });
 }
 
@@ -113,8 +113,7 @@ void updateSlots(Delaunay& dt, const std::vector<InsertedVertex>& inserted, Tetr
   // rest of each destroyed region is reached through the old rows (a slot that is free now or
   // holds a new cell).
   auto gone = [&](int s) { return !cells.is_used(std::size_t(s)) || cells[s].info().index != s; };
-  std::vector<std::uint8_t> seen;
-  seen.resize(changes.alive.size(), 0);
+  std::vector<std::uint8_t> seen(changes.alive.size(), 0);
   std::vector<std::pair<Delaunay::Cell_handle, int>> faces;  // (survivor's new neighbour, facet)
   for (const auto& c : fresh)
     for (int i = 0; i < 4; ++i) {
@@ -156,17 +155,6 @@ std::vector<int> denseIndex(const SlotChanges& changes) {
   for (std::size_t s = 0; s < dense.size(); ++s)
     if (changes.alive[s]) dense[s] = n++;
   return dense;
-}
-
-void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, const Volume& padded, double iso,
-                  std::vector<std::uint8_t>& inside) {
-  const Interpolant f(padded);
-  inside.resize(t.cells.size(), 0);
-  for (int s : changes.freed) inside[s] = 0;
-  tbb::parallel_for(std::size_t(0), changes.created.size(), [&](std::size_t k) {
-    const int c = changes.created[k];
-    inside[c] = !t.isInfinite(c) && f(circumcenter(t, c)) >= iso ? 1 : 0;
-  });
 }
 
 void compactSlots(RestrictedDelaunay& rd, const SlotChanges& changes) {
