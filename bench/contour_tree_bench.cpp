@@ -83,7 +83,8 @@ void BM_ContourTree(benchmark::State& state, const std::string& name) {
   const int n = int(state.range(0));
   const Volume& v = input(name, n);
   double floorTotal = 0, ctTotal = 0, bytes = 0;
-  // Phase split from the stage's own progress marks: 0.2 sorted, 0.6 swept, 0.8 merged, 1.0 done.
+  // Phase split from the stage's own progress marks: 0.2 sorted, 0.6 swept, 0.7 merged, 0.8
+  // labelled (the PL-regular samples, when merged on C'), 1.0 done.
   std::map<double, double> phaseEnd;
   std::size_t nodes = 0;
   for (auto _ : state) {
@@ -107,7 +108,8 @@ void BM_ContourTree(benchmark::State& state, const std::string& name) {
   state.counters["nodes"] = double(nodes);
   state.counters["sort_s"] = phaseEnd[0.2] / it;
   state.counters["sweeps_s"] = (phaseEnd[0.6] - phaseEnd[0.2]) / it;
-  state.counters["merge_s"] = (phaseEnd[0.8] - phaseEnd[0.6]) / it;
+  state.counters["merge_s"] = (phaseEnd[0.7] - phaseEnd[0.6]) / it;
+  state.counters["label_s"] = (phaseEnd[0.8] - phaseEnd[0.7]) / it;
   state.counters["output_s"] = (phaseEnd[1.0] - phaseEnd[0.8]) / it;
   state.counters["bytes_per_voxel"] = bytes / double(v.size());
 }

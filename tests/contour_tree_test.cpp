@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <filesystem>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -227,19 +228,79 @@ TEST(ContourTree, TorusCarriesGenusOne) {
 }
 
 TEST(ContourTree, RandomFieldsMatchBruteForceAtRandomIsovalues) {
+  // Both merges against the oracle: on random fields C' is dense and Auto merges every sample.
+  for (const ContourTreeMerge merge : {ContourTreeMerge::AllSamples, ContourTreeMerge::CriticalSamples}) {
   std::mt19937 rng(11);
+  ContourTreeOptions opt;
+  opt.merge = merge;
   for (int trial = 0; trial < 4; ++trial) {
     const std::array<int, 3> dims{7 + trial, 8, 6 + 2 * trial};
     Volume v = makeVolume(dims, {1, 1, 1});
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
     for (float& x : v.values) x = u(rng);
-    const ContourTree t = computeContourTree(v);
+    const ContourTree t = computeContourTree(v, opt);
     expectWellFormed(t, v);
     const Volume padded = paddedLikeTree(v);
     std::uniform_real_distribution<double> iso(-1.0, 1.0);
     for (int q = 0; q < 60; ++q) expectMatchesOracle(t, padded, iso(rng));
     // Exactly at node values (the level includes the node).
     for (int q = 0; q < 10 && q < t.outside; ++q) expectMatchesOracle(t, padded, t.nodes[q].value);
+  }
+  }
+}
+
+// The merge on C' with the PL-regular samples labelled by search, and the merge over every
+// sample: two computations of the same tree, which must agree in every node, arc, count, Euler
+// characteristic and label. Fields: smooth bumps and a shell (sparse C'), integer noise with
+// heavy ties (simulation of simplicity everywhere), a torus, and a real cryo-EM map.
+void expectSameTree(const Volume& v, bool genusNodes) {
+  ContourTreeOptions all, critical;
+  all.merge = ContourTreeMerge::AllSamples;
+  critical.merge = ContourTreeMerge::CriticalSamples;
+  all.genusNodes = critical.genusNodes = genusNodes;
+  const ContourTree a = computeContourTree(v, all), c = computeContourTree(v, critical);
+  ASSERT_EQ(a.nodes.size(), c.nodes.size());
+  ASSERT_EQ(a.arcs.size(), c.arcs.size());
+  for (std::size_t q = 0; q < a.nodes.size(); ++q) {
+    EXPECT_EQ(a.nodes[q].vertex, c.nodes[q].vertex);
+    EXPECT_EQ(a.nodes[q].kind, c.nodes[q].kind);
+  }
+  std::size_t differentArcs = 0, differentLabels = 0;
+  for (std::size_t q = 0; q < a.arcs.size(); ++q) {
+    const ContourTreeArc &x = a.arcs[q], &y = c.arcs[q];
+    differentArcs += x.upper != y.upper || x.lower != y.lower || x.vertices != y.vertices || x.euler != y.euler ||
+                     x.enclosesUpper != y.enclosesUpper;
+  }
+  ASSERT_EQ(a.vertexLabel.size(), c.vertexLabel.size());
+  for (std::size_t q = 0; q < a.vertexLabel.size(); ++q) differentLabels += a.vertexLabel[q] != c.vertexLabel[q];
+  EXPECT_EQ(differentArcs, 0u);
+  EXPECT_EQ(differentLabels, 0u);
+  EXPECT_EQ(a.adjacency, c.adjacency);
+}
+
+TEST(ContourTree, MergeOnCriticalSamplesEqualsMergeOnAll) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(4.0, 28.0);
+  std::vector<Vec3> centres;
+  for (int q = 0; q < 10; ++q) centres.push_back({u(rng), u(rng), u(rng)});
+  const Volume bumps = sampled({33, 31, 32}, [&](Vec3 p) {
+    double f = 0;
+    for (std::size_t q = 0; q < centres.size(); ++q) f += (1 + 0.1 * q) * gauss(p, centres[q], 2.5);
+    return f + 1.2 * std::exp(-std::pow(norm(p - Vec3{16.3, 15.2, 16.1}) - 8.0, 2) / 2.0);
+  });
+  Volume noise = makeVolume({23, 19, 17}, {1, 1, 1});
+  std::uniform_int_distribution<int> d(0, 12);
+  for (float& x : noise.values) x = float(d(rng));
+  const Volume torus = sampled({40, 40, 24}, [](Vec3 p) {
+    const double q = std::hypot(p[0] - 19.5, p[1] - 19.7) - 11.0;
+    return -std::hypot(q, p[2] - 11.6);
+  });
+  for (const bool genusNodes : {true, false}) {
+    SCOPED_TRACE(genusNodes ? "with Genus nodes" : "without Genus nodes");
+    expectSameTree(bumps, genusNodes);
+    expectSameTree(noise, genusNodes);
+    expectSameTree(torus, genusNodes);
+    expectSameTree(readMap(std::filesystem::path(ISOCURATE_DATA_DIR) / "emd_1832.map"), genusNodes);
   }
 }
 

@@ -1,8 +1,11 @@
 // The contour tree (paper §2.1; Carr, Snoeyink & Axen 2003) on the Freudenthal triangulation of
 // the padded grid, reduced to its critical nodes, augmented with the Euler characteristic of the
-// contour each arc carries (Pascucci & Cole-McLaughlin 2003).
+// contour each arc carries (Pascucci & Cole-McLaughlin 2003). Two merges give the same tree: on
+// C' (the samples that are not PL-regular; the others labelled in critical_labels.cpp) when C' is
+// sparse, over every sample when it is dense.
 #include <malloc.h>
 #include <sys/mman.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
@@ -10,6 +13,7 @@
 #include <atomic>
 #include <bit>
 #include <cstring>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -145,7 +149,8 @@ void radixSortHighWord(std::uint64_t* a, std::size_t n) {
 // root, the obvious choice for a sweep, builds long chains on noisy maps (4x slower measured).
 inline std::uint32_t linkPriority(std::uint32_t x) { return x * 2654435761u; }
 
-inline std::uint32_t findRoot(SweepSlot* s, std::uint32_t x) {
+template <class Slot>
+inline std::uint32_t findRoot(Slot* s, std::uint32_t x) {
   for (;;) {
     const std::uint32_t p = s[x].uf;
     if (p & kRoot) return x;
@@ -154,6 +159,50 @@ inline std::uint32_t findRoot(SweepSlot* s, std::uint32_t x) {
     s[x].uf = pp;
     x = pp;
   }
+}
+
+// Calls fn(neighbour, slot) for the in-grid Freudenthal neighbours of padded vertex v. Data
+// vertices have all 14; only the padding layer needs bounds checks.
+template <class Fn>
+inline void forNeighbours(const PaddedGrid& g, std::uint32_t v, bool pad, Fn&& fn) {
+  if (!pad) {
+    for (int s = 0; s < 14; ++s) fn(std::uint32_t(std::int64_t(v) + g.offset[s]), s);
+    return;
+  }
+  const auto c = g.coords(v);
+  for (int s = 0; s < 14; ++s) {
+    const auto& d = kFreudenthalNeighbours[s];
+    const int i = c[0] + d[0], j = c[1] + d[1], k = c[2] + d[2];
+    if (i < 0 || j < 0 || k < 0 || i >= g.nx || j >= g.ny || k >= g.nz) continue;
+    fn(std::uint32_t(std::int64_t(v) + g.offset[s]), s);
+  }
+}
+
+// The neighbourhood of the vertex kAhead steps further in the order, prefetched: the sweeps are
+// bound by the latency of these scattered loads (prefetching measured 1.3-2x faster). `order` is
+// passed as a raw pointer: read through the Buffer, the sweep ran 1.7x slower (measured: the
+// element loads could no longer be hoisted past the slot stores).
+constexpr std::size_t kAhead = 12;
+
+template <bool kDescending, class Slot>
+inline void prefetchAhead(const PaddedGrid& g, const std::uint32_t* order, std::size_t numPad, const Slot* s,
+                          std::size_t step, std::size_t r) {
+  if (step + kAhead >= g.n) return;
+  const std::size_t ra = kDescending ? r - kAhead : r + kAhead;
+  if (ra < numPad) return;
+  const std::int64_t w = order[ra];
+  for (int q = 0; q < 14; ++q) __builtin_prefetch(&s[w + g.offset[q]]);
+}
+
+// Links the union-find roots ru and rv; returns the new root.
+template <class Slot>
+inline std::uint32_t linkRoots(Slot* s, std::uint32_t ru, std::uint32_t rv) {
+  if (linkPriority(ru) > linkPriority(rv)) {
+    s[rv].uf = ru;
+    return ru;
+  }
+  s[ru].uf = rv;
+  return rv;
 }
 
 // The sweep body shared by the join and split sweeps. Going through `order` (descending for the
@@ -198,23 +247,6 @@ void sweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, std::uint3
     });
     degree[v] = std::uint8_t(count);
     extra(v, r, count, mask);
-  }
-}
-
-// Calls fn(neighbour, slot) for the in-grid Freudenthal neighbours of padded vertex v. Data
-// vertices have all 14; only the padding layer needs bounds checks.
-template <class Fn>
-inline void forNeighbours(const PaddedGrid& g, std::uint32_t v, bool pad, Fn&& fn) {
-  if (!pad) {
-    for (int s = 0; s < 14; ++s) fn(std::uint32_t(std::int64_t(v) + g.offset[s]), s);
-    return;
-  }
-  const auto c = g.coords(v);
-  for (int s = 0; s < 14; ++s) {
-    const auto& d = kFreudenthalNeighbours[s];
-    const int i = c[0] + d[0], j = c[1] + d[1], k = c[2] + d[2];
-    if (i < 0 || j < 0 || k < 0 || i >= g.nx || j >= g.ny || k >= g.nz) continue;
-    fn(std::uint32_t(std::int64_t(v) + g.offset[s]), s);
   }
 }
 
@@ -266,6 +298,7 @@ void initSweepSlots(const VertexOrder& ord, std::size_t n, SweepSlot* slots) {
   });
 }
 
+
 void joinSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots,
                std::uint32_t* parent, std::uint8_t* upDegree, std::int8_t* linkEuler,
                CandidateList* candidates) {
@@ -289,31 +322,35 @@ void splitSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots,
                });
 }
 
+const std::array<bool, 1 << 14>& plRegularTable() {
+  static const std::array<bool, 1 << 14> table = [] {
+    auto components = [](unsigned mask) {
+      std::array<int, 14> root{};
+      for (int q = 0; q < 14; ++q) root[q] = q;
+      auto find = [&](int x) {
+        while (root[x] != x) x = root[x] = root[root[x]];
+        return x;
+      };
+      int count = std::popcount(mask);
+      for (const auto& e : kLink.edges)
+        if ((mask >> e[0] & 1) && (mask >> e[1] & 1)) {
+          const int x = find(e[0]), y = find(e[1]);
+          if (x != y) root[x] = y, --count;
+        }
+      return count;
+    };
+    const auto& chi = linkEulerTable();
+    std::array<bool, 1 << 14> t{};
+    for (unsigned mask = 0; mask < (1u << 14); ++mask) {
+      t[mask] = components(mask) == 1 && components(~mask & 0x3FFFu) == 1;
+      if (t[mask] && chi[mask] != 1) throw std::logic_error("contour tree: a PL-regular link with χ != 1");
+    }
+    return t;
+  }();
+  return table;
+}
+
 namespace {
-
-// Per-vertex state of the merge in one 16-byte record, so that every test and update on a vertex
-// touches one cache line (the merge is bound by the latency of scattered loads; four separate
-// arrays cost four misses per vertex). `id`: the node id of a node; for a regular vertex the arc
-// it continues, set when the arc reaches it and kept after its removal (its segmentation label).
-struct alignas(16) MergeVertex {
-  std::uint32_t jParent, sParent;  // augmented join / split tree parents (kNone at the roots)
-  std::uint32_t id;
-  std::uint8_t up, down;  // remaining join-tree children, split-tree children
-  std::uint8_t flags;
-  std::int8_t linkEuler;
-};
-static_assert(sizeof(MergeVertex) == 16);
-constexpr std::uint8_t kGone = 1, kNode = 2, kPad = 4;
-
-struct RawArc {
-  std::uint32_t start = kNone, end = kNone;  // padded vertices: where opened, where it ends
-  std::uint32_t vertices = 0;                // regular vertices (< 2^31)
-  int chi = 0;  // χ of the contour at the arc's frontier (it changes at regular vertices by δ)
-  int top = 0;  // χ just below the upper end: the arc's Euler characteristic
-  bool upward = false;          // opened at its lower end
-  bool outsideAtStart = false;  // the part of the tree peeled before the start holds Outside
-  bool dropped = false;         // joined into another arc at the last vertex
-};
 
 struct NodeSums {
   int top = 0, bottom = 0;  // Σ χ of the attached arcs below / above the node, at the node
@@ -464,6 +501,158 @@ std::vector<RawArc> mergeTrees(std::size_t n, MergeVertex* m, std::vector<NodeSu
   return arcs;
 }
 
+// ---------------------------------------------------------------------------------------------
+// The sweeps on C'. The Carr–Snoeyink–Axen merge needs the join and split trees augmented with
+// one common vertex set holding every critical vertex; the full vertex set costs a merge step per
+// sample (the merge was 1.2x the benchmark's floor by itself). C' = the padding plus the
+// data vertices that are not PL-regular (plRegularTable) is such a set, decided locally from the
+// neighbour mask each sweep computes anyway, so both sweeps agree on it without talking. A
+// PL-regular vertex merges exactly one component: it only records that component's extreme C'
+// vertex (its head) and is labelled after the merge (labelRegularSamples).
+//
+// Each sweep numbers the C' vertices in its own order: the join sweep from the top (index c =
+// position by decreasing rank, the order of the nodes), the split sweep from the bottom.
+struct JoinRecord {
+  std::uint32_t vertex, parent;  // parent: the C' vertex below in the join tree (kNone at the root)
+  std::uint8_t degree;           // superlevel components joined
+  std::int8_t linkEuler;         // χ of the upper link
+};
+struct SplitRecord {
+  std::uint32_t parent;  // the C' vertex above in the split tree, in split order
+  std::uint8_t degree;
+};
+// One sweep over every vertex (descending = the join sweep), building the tree on C'. Both
+// sweeps see keys that fall with the step: the join sweep's slots hold the ranks, the split
+// sweep's n - 1 - rank, so "already swept" is key > the current key in both. A swept vertex's
+// key is replaced by its head (kSwept | ...), which is larger than every key and so still reads
+// as swept: the heads cost no memory of their own. Union-find roots carry kRoot | (the extreme
+// C' index of the component: the last one swept). head = v's own C' index, or, for a PL-regular
+// v, kHead | the extreme C' index of the one component it joins (found with a single find). Records are written in index
+// order into a buffer of n entries whose untouched pages never become resident.
+template <bool kDescending, class Record, class Fill>
+std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, Record* rec, Fill&& fill) {
+  const auto& regular = plRegularTable();
+  const std::size_t n = g.n, numPad = ord.numPad;
+  const std::uint32_t* order = ord.order.get();
+  std::uint32_t numCritical = 0;
+  for (std::size_t step = 0; step < n; ++step) {
+    const std::size_t r = kDescending ? n - 1 - step : step;
+    const std::uint32_t key = std::uint32_t(n - 1 - step);
+    prefetchAhead<kDescending>(g, order, numPad, s, step, r);
+    const std::uint32_t v = order[r];
+    const bool pad = r < numPad;
+    unsigned mask = 0;  // the neighbours already swept
+    forNeighbours(g, v, pad, [&](std::uint32_t u, int q) {
+      if (s[u].rank > key) mask |= 1u << q;
+    });
+    if (!pad && regular[mask]) {
+      // Its swept neighbours are one component already (they are joined through its connected
+      // upper link), so one find suffices; v hangs below that root, whose extreme stays.
+      const std::uint32_t ru = findRoot(s, std::uint32_t(std::int64_t(v) + g.offset[std::countr_zero(mask)]));
+      s[v].uf = ru;
+      s[v].rank = kSwept | kHead | (s[ru].uf & ~kRoot);
+      continue;
+    }
+    const std::uint32_t c = numCritical++;
+    rec[c].parent = kNone;
+    std::uint32_t rv = v;
+    unsigned merged = 0;
+    s[v].uf = kRoot | c;
+    for (unsigned bits = mask; bits != 0; bits &= bits - 1) {
+      const std::uint32_t ru = findRoot(s, std::uint32_t(std::int64_t(v) + g.offset[std::countr_zero(bits)]));
+      if (ru == rv) continue;
+      rec[s[ru].uf & ~kRoot].parent = c;
+      ++merged;
+      rv = linkRoots(s, ru, rv);
+      s[rv].uf = kRoot | c;
+    }
+    fill(rec[c], v, mask, merged);
+    s[v].rank = kSwept | c;
+  }
+  return numCritical;
+}
+
+// What the sweeps leave for the merge and the labelling.
+struct CriticalSweeps {
+  std::uint32_t numCritical = 0;  // |C'|
+  std::size_t numPad = 0;         // the padding: the last numPad C' indices
+  Buffer<JoinRecord> join;
+  Buffer<SplitRecord> split;
+  Buffer<SweepSlot> joinSlots, splitSlots;  // per vertex, in the rank field: the heads
+};
+
+// Sorts the vertices and runs the join and split sweeps, one per core. Peak memory is the
+// sweeps' state: order and two sweep slots (20 bytes/sample) and the records of C' (20 bytes per
+// C' vertex).
+CriticalSweeps sweepCritical(const PaddedGrid& g, const ProgressFn& progress) {
+  const std::size_t n = g.n;
+  VertexOrder ord = sortVertices(g);
+  CriticalSweeps out;
+  out.joinSlots = makeBuffer<SweepSlot>(n);
+  out.splitSlots = makeBuffer<SweepSlot>(n);
+  const std::uint32_t* rank = ord.rank.get();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
+    for (std::size_t v = range.begin(); v != range.end(); ++v) {
+      out.joinSlots[v].rank = rank[v];
+      out.splitSlots[v].rank = std::uint32_t(n - 1 - rank[v]);
+    }
+  });
+  ord.rank.reset();
+  report(progress, "contour tree", 0.2);
+
+  out.numPad = ord.numPad;
+  out.join = makeBuffer<JoinRecord>(n);
+  out.split = makeBuffer<SplitRecord>(n);
+  const auto& chi = linkEulerTable();
+  std::uint32_t numJoin = 0, numSplit = 0;
+  tbb::parallel_invoke(
+      [&] {
+        numJoin = criticalSweep<true>(g, ord, out.joinSlots.get(), out.join.get(),
+                                      [&](JoinRecord& rec, std::uint32_t v, unsigned mask, unsigned merged) {
+                                        rec.vertex = v;
+                                        rec.degree = std::uint8_t(merged);
+                                        rec.linkEuler = chi[mask];
+                                      });
+      },
+      [&] {
+        numSplit = criticalSweep<false>(g, ord, out.splitSlots.get(), out.split.get(),
+                                        [&](SplitRecord& rec, std::uint32_t, unsigned, unsigned merged) {
+                                          rec.degree = std::uint8_t(merged);
+                                        });
+      });
+  if (numJoin != numSplit) throw std::logic_error("contour tree: the sweeps disagree on C'");
+  out.numCritical = numJoin;
+  return out;
+}
+
+// The merge records of C' (indexed by join order), with the nodes (by decreasing rank) flagged
+// and numbered; nodeVertices receives their vertices.
+Buffer<MergeVertex> mergeRecords(const CriticalSweeps& sw, bool genusNodes, std::vector<std::uint32_t>& nodeVertices) {
+  const std::size_t nc = sw.numCritical, firstPad = nc - sw.numPad;
+  auto merge = makeBuffer<MergeVertex>(nc);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nc), [&](const auto& range) {
+    for (std::size_t c = range.begin(); c != range.end(); ++c) {
+      const JoinRecord& j = sw.join[c];
+      const SplitRecord& s = sw.split[nc - 1 - c];
+      const bool pad = c >= firstPad;
+      merge[c] = {j.parent, s.parent == kNone ? kNone : std::uint32_t(nc - 1 - s.parent), kNone, j.degree,
+                  s.degree, std::uint8_t(pad ? kPad : 0), j.linkEuler};
+    }
+  });
+  for (std::size_t c = 0; c < firstPad; ++c) {
+    MergeVertex& m = merge[c];
+    if (m.up != 1 || m.down != 1 || (genusNodes && m.linkEuler != 1)) {
+      m.flags |= kNode;
+      m.id = std::uint32_t(nodeVertices.size());
+      nodeVertices.push_back(sw.join[c].vertex);
+    }
+  }
+  return merge;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The merge over every sample (used when C' is dense: noisy maps).
+
 // Nodes, by decreasing rank: the vertices critical in the join or split tree (contour-tree
 // up-degree = join-tree up-degree, down-degree = split-tree down-degree) and, optionally,
 // regular vertices where the contour's genus changes (δ ≠ 0). Both lists are sorted by rank
@@ -495,7 +684,7 @@ std::vector<std::uint32_t> nodeList(const VertexOrder& ord, CandidateList& join,
 // Sorts the vertices, runs the join and split sweeps (one per core) and returns the merge
 // records, with the node vertices (by decreasing rank) flagged and numbered. Peak memory is the
 // sweeps' state (~31 bytes/sample plus the candidate lists).
-Buffer<MergeVertex> sweepJoinAndSplit(const PaddedGrid& g, bool genusNodes, const ProgressFn& progress,
+Buffer<MergeVertex> sweepAllSamples(const PaddedGrid& g, bool genusNodes, const ProgressFn& progress,
                                       std::vector<std::uint32_t>& nodeVertices) {
   const std::size_t n = g.n;
   VertexOrder ord = sortVertices(g);
@@ -542,10 +731,54 @@ Buffer<MergeVertex> sweepJoinAndSplit(const PaddedGrid& g, bool genusNodes, cons
   return merge;
 }
 
-/// When the merge's last vertex is regular, the two arcs that met there are one.
-struct LastJoin {
-  std::uint32_t dropped = kNone, kept = kNone;
-};
+// Per sample: kNodeLabel | node id, or the raw id of the arc holding it.
+std::vector<std::uint32_t> rawLabels(const PaddedGrid& g, const MergeVertex* m, const LastJoin& joined) {
+  const Volume& volume = *g.volume;
+  std::vector<std::uint32_t> label(volume.size());
+  tbb::parallel_for(0, volume.dims[2], [&](int k) {
+    for (int j = 0; j < volume.dims[1]; ++j) {
+      const std::size_t base = volume.index(0, j, k), p0 = g.fromVolume(0, j, k);
+      for (int i = 0; i < volume.dims[0]; ++i) {
+        const MergeVertex& mv = m[p0 + i];
+        label[base + i] = (mv.flags & kNode) ? (ContourTree::kNodeLabel | mv.id)
+                          : mv.id == joined.dropped ? joined.kept
+                                                    : mv.id;
+      }
+    }
+  });
+  return label;
+}
+
+// Up to this fraction of the samples in C', the merge runs on C' (see computeContourTree).
+constexpr double kCriticalMergeMaxFraction = 0.20;
+
+// The fraction of the data samples in C' (not PL-regular), estimated from every 61st sample by
+// comparing (value, index) keys with its 14 neighbours directly (no sort needed).
+double estimateCriticalFraction(const PaddedGrid& g) {
+  const Volume& vol = *g.volume;
+  const auto& regular = plRegularTable();
+  const std::size_t n = vol.size(), stride = 61;
+  std::atomic<std::size_t> irregular = 0;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, (n + stride - 1) / stride), [&](const auto& range) {
+    std::size_t count = 0;
+    for (std::size_t t = range.begin(); t != range.end(); ++t) {
+      const std::size_t q = t * stride;
+      const int i = int(q % vol.dims[0]), j = int(q / vol.dims[0] % vol.dims[1]), k = int(q / (std::size_t(vol.dims[0]) * vol.dims[1]));
+      const std::uint64_t key = std::uint64_t(orderedKey(vol.values[q])) << 32 | g.fromVolume(i, j, k);
+      unsigned mask = 0;
+      for (int s = 0; s < 14; ++s) {
+        const auto& d = kFreudenthalNeighbours[s];
+        const int a = i + d[0], b = j + d[1], c = k + d[2];
+        if (a < 0 || b < 0 || c < 0 || a >= vol.dims[0] || b >= vol.dims[1] || c >= vol.dims[2]) continue;  // padding: below
+        const std::uint64_t other = std::uint64_t(orderedKey(vol.values[vol.index(a, b, c)])) << 32 | g.fromVolume(a, b, c);
+        if (other > key) mask |= 1u << s;
+      }
+      count += !regular[mask];
+    }
+    irregular += count;
+  });
+  return double(irregular.load()) * stride / double(n);
+}
 
 // Checks the equation left over at the last vertex (Σ of every δ), and if the last vertex is
 // regular, joins the two arcs that met there.
@@ -589,24 +822,6 @@ void resolveArcEnds(const MergeVertex* m, std::uint32_t outside, std::vector<Raw
       r.end = std::max(s0, s1);
     }
   });
-}
-
-// Per sample: kNodeLabel | node id, or the raw id of the arc holding it.
-std::vector<std::uint32_t> rawLabels(const PaddedGrid& g, const MergeVertex* m, const LastJoin& joined) {
-  const Volume& volume = *g.volume;
-  std::vector<std::uint32_t> label(volume.size());
-  tbb::parallel_for(0, volume.dims[2], [&](int k) {
-    for (int j = 0; j < volume.dims[1]; ++j) {
-      const std::size_t base = volume.index(0, j, k), p0 = g.fromVolume(0, j, k);
-      for (int i = 0; i < volume.dims[0]; ++i) {
-        const MergeVertex& mv = m[p0 + i];
-        label[base + i] = (mv.flags & kNode) ? (ContourTree::kNodeLabel | mv.id)
-                          : mv.id == joined.dropped ? joined.kept
-                                                    : mv.id;
-      }
-    }
-  });
-  return label;
 }
 
 // The arcs in (upper, lower) order (counting sort by upper node, then each node's few
@@ -724,16 +939,34 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
 
   const PaddedGrid g(volume, defaultPadValue(stats.min, stats.max));
   report(opt.progress, "contour tree", 0.0);
+  // Merge on C' when it is sparse enough: smooth maps (~2% of the samples of GroEL and betaGal
+  // at 256³) and real maps at their native sampling (betaGal 18%, emd_1832 15%: 20-40% faster
+  // than the merge over every sample, +10 bytes/voxel); over every sample when it is dense
+  // (GroEL with 3% noise: 45%, where C' costs as much time and twice the memory).
+  const bool onCritical = g.n <= kHeadIndex && (opt.merge == ContourTreeMerge::CriticalSamples ||
+                                                (opt.merge == ContourTreeMerge::Auto &&
+                                                 estimateCriticalFraction(g) <= kCriticalMergeMaxFraction));
   std::vector<std::uint32_t> nodeVertices;
-  Buffer<MergeVertex> merge = sweepJoinAndSplit(g, opt.genusNodes, opt.progress, nodeVertices);
+  CriticalSweeps sweeps;
+  Buffer<MergeVertex> merge;
+  std::size_t merged = g.n;
+  if (onCritical) {
+    sweeps = sweepCritical(g, opt.progress);
+    merge = mergeRecords(sweeps, opt.genusNodes, nodeVertices);
+    sweeps.join.reset();
+    sweeps.split.reset();
+    merged = sweeps.numCritical;
+  } else {
+    merge = sweepAllSamples(g, opt.genusNodes, opt.progress, nodeVertices);
+  }
   report(opt.progress, "contour tree", 0.6);
 
   std::vector<NodeSums> sums(nodeVertices.size());
   std::uint32_t last = kNone;
-  std::vector<RawArc> raw = mergeTrees(g.n, merge.get(), sums, last);
+  std::vector<RawArc> raw = mergeTrees(merged, merge.get(), sums, last);
   const LastJoin joined = closeLastVertex(merge.get(), last, sums, raw);
   std::vector<NodeSums>().swap(sums);
-  report(opt.progress, "contour tree", 0.8);
+  report(opt.progress, "contour tree", 0.7);
 
   ContourTree t;
   t.dims = volume.dims;
@@ -744,10 +977,20 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   t.outside = int(nodeVertices.size());
   // From here on an arc's ends are node ids, upper (smaller id) first: looked up once, not in
   // every comparison of the sort. The labels take the raw arc ids while the merge records are
-  // alive and are renumbered once the arcs are sorted: the records go first (16 bytes/sample).
+  // alive and are renumbered once the arcs are sorted.
   resolveArcEnds(merge.get(), std::uint32_t(t.outside), raw);
-  if (opt.labelVertices) t.vertexLabel = rawLabels(g, merge.get(), joined);
+  if (onCritical) {
+    // Also when labels are not asked for: the PL-regular samples' arc counts come from them.
+    t.vertexLabel.resize(volume.size());
+    labelRegularSamples(g, {sweeps.joinSlots.get(), sweeps.splitSlots.get(), sweeps.numCritical, merge.get()},
+                        nodeVertices, joined, std::uint32_t(t.outside), raw, t.vertexLabel.data());
+    sweeps = {};
+    if (!opt.labelVertices) std::vector<std::uint32_t>().swap(t.vertexLabel);
+  } else if (opt.labelVertices) {
+    t.vertexLabel = rawLabels(g, merge.get(), joined);
+  }
   merge.reset();
+  report(opt.progress, "contour tree", 0.8);
   const std::vector<std::uint32_t> newId = sortArcs(raw, nodeVertices.size() + 1, t.arcs);
   std::vector<RawArc>().swap(raw);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, t.vertexLabel.size()), [&](const auto& range) {

@@ -2,6 +2,7 @@
 // Internal to the topology stage (and its benchmark): the building blocks of the contour tree.
 #include <cstdint>
 #include <algorithm>
+#include <array>
 #include <deque>
 #include <memory>
 #include <type_traits>
@@ -77,5 +78,68 @@ void joinSweep(const PaddedGrid& grid, const VertexOrder& order, SweepSlot* slot
 void splitSweep(const PaddedGrid& grid, const VertexOrder& order, SweepSlot* slots,
                 std::uint32_t* parent, std::uint8_t* downDegree,
                 CandidateList* candidates = nullptr);
+
+
+/// PL-regular vertices: the 14-bit mask of a data vertex's upper neighbours leaves both its upper
+/// and its lower link connected. They are regular in the join, split and contour trees alike, and
+/// their upper link has χ = 1 (Alexander duality on the link sphere), so the contour's genus does
+/// not change there either. C' = the padding plus the other vertices: a vertex set on which the
+/// join and split trees can be merged (every contour-tree node is in it).
+const std::array<bool, 1 << 14>& plRegularTable();
+
+// ---- Shared by the merge (contour_tree.cpp) and the labelling on C' (critical_labels.cpp) ----
+
+/// Per-vertex state of the merge in one 16-byte record, so that every test and update on a vertex
+/// touches one cache line (the merge is bound by the latency of scattered loads; four separate
+/// arrays cost four misses per vertex). `id`: the node id of a node; for a regular vertex the arc
+/// it continues, set when the arc reaches it and kept after its removal (its segmentation label).
+struct alignas(16) MergeVertex {
+  std::uint32_t jParent, sParent;  // augmented join / split tree parents (kNone at the roots)
+  std::uint32_t id;
+  std::uint8_t up, down;  // remaining join-tree children, split-tree children
+  std::uint8_t flags;
+  std::int8_t linkEuler;
+};
+static_assert(sizeof(MergeVertex) == 16);
+inline constexpr std::uint8_t kGone = 1, kNode = 2, kPad = 4;
+
+/// An arc of the minimal tree as the merge builds it; after resolveArcEnds, start/end are the
+/// node ids of its upper/lower ends.
+struct RawArc {
+  std::uint32_t start = kNone, end = kNone;  // padded vertices: where opened, where it ends
+  std::uint32_t vertices = 0;                // regular vertices (< 2^31)
+  int chi = 0;  // χ of the contour at the arc's frontier (it changes at regular vertices by δ)
+  int top = 0;  // χ just below the upper end: the arc's Euler characteristic
+  bool upward = false;          // opened at its lower end
+  bool outsideAtStart = false;  // the part of the tree peeled before the start holds Outside
+  bool dropped = false;         // joined into another arc at the last vertex
+};
+
+/// When the merge's last vertex is regular, the two arcs that met there are one.
+struct LastJoin {
+  std::uint32_t dropped = kNone, kept = kNone;
+};
+
+/// The sweeps on C' leave each vertex's head in its slot's rank field: kSwept | its own C' index
+/// (in that sweep's numbering), or kSwept | kHead | the extreme C' vertex of the one component a
+/// PL-regular vertex joins. C' indices must fit in kHeadIndex (the merge on C' needs n < 2^30).
+inline constexpr std::uint32_t kSwept = 0x80000000u, kHead = 0x40000000u, kHeadIndex = 0x3FFFFFFFu;
+
+/// What the labelling of the PL-regular samples reads: the heads of both sweeps (the join sweep
+/// numbers C' from the top, the split sweep from the bottom) and the merge records of C' (in
+/// join numbering) with the minimal tree's nodes flagged and the C' vertices' arcs set.
+struct CriticalHeads {
+  const SweepSlot* join = nullptr;
+  const SweepSlot* split = nullptr;
+  std::uint32_t numCritical = 0;
+  const MergeVertex* merge = nullptr;
+};
+
+/// Labels every sample (kNodeLabel | node id, or the raw arc holding it) and adds the PL-regular
+/// samples to their arcs' vertex counts. `raw`: arc ends resolved to node ids; `nodeVertices`:
+/// the nodes' padded vertices; `outside`: the Outside node's id.
+void labelRegularSamples(const PaddedGrid& grid, const CriticalHeads& heads,
+                         const std::vector<std::uint32_t>& nodeVertices, const LastJoin& joined,
+                         std::uint32_t outside, std::vector<RawArc>& raw, std::uint32_t* label);
 
 }  // namespace isocurate::detail

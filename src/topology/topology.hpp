@@ -114,6 +114,15 @@ struct LevelSetTopology {
 };
 LevelSetTopology levelSetTopology(const ContourTree& tree, double iso);
 
+/// Which vertex set the join and split trees are merged on (the results are identical).
+enum class ContourTreeMerge {
+  Auto,             ///< CriticalSamples when C' holds at most 20% of the samples (estimated)
+  AllSamples,       ///< every sample (Carr–Snoeyink–Axen on the augmented trees)
+  CriticalSamples,  ///< C': the padding and the samples that are not PL-regular; the others are
+                    ///< labelled afterwards by a search in the minimal tree (grids below 2^30
+                    ///< padded samples; larger ones merge every sample)
+};
+
 struct ContourTreeOptions {
   /// Fill ContourTree::vertexLabel (4 bytes per sample). Needed by the spectrum, the selection's
   /// arc seeds and `surface --arc`.
@@ -121,13 +130,17 @@ struct ContourTreeOptions {
   /// Make every regular vertex at which the contour's genus changes a Genus node, so that each
   /// arc carries a contour of one genus (Pascucci & Cole-McLaughlin's augmentation).
   bool genusNodes = true;
+  ContourTreeMerge merge = ContourTreeMerge::Auto;
   ProgressFn progress;
 };
 
 /// The contour tree of the PL interpolant of `volume` (padded internally; the volume itself is
 /// not copied): join and split trees by sorting and union-find sweeps over the Freudenthal
 /// 14-neighbourhood, run concurrently, merged by Carr–Snoeyink–Axen, reduced to the critical
-/// nodes (plus Genus nodes), the padding collapsed into the Outside root. Deterministic.
+/// nodes (plus Genus nodes), the padding collapsed into the Outside root. The merge runs on C'
+/// (the samples that are not PL-regular) when C' is sparse, the other samples then placed on
+/// their arcs by a search in the tree; else over every sample (ContourTreeMerge). Deterministic;
+/// both merges give the same tree and labels.
 /// Peak memory 32-39 bytes per sample (contour_tree_bench). Throws std::invalid_argument for an
 /// empty volume, a non-finite sample, or more than 2^31 - 2 padded samples.
 ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& opt = {});
