@@ -63,8 +63,9 @@ const Volume& input(const std::string& name, int n) {
 double seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 
-// The floor: sort + one sweep, with the contour tree's own code.
-double floorSeconds(const Volume& v) {
+// The floor: sort + one sweep, with the contour tree's own code. `lean`: the sweep with one find
+// per PL-regular vertex, as the contour tree's own sweeps do (a stricter floor for them).
+double floorSeconds(const Volume& v, bool lean = false) {
   const ValueStats s = computeStats(v);
   const auto t0 = std::chrono::steady_clock::now();
   const detail::PaddedGrid g(v, detail::defaultPadValue(s.min, s.max));
@@ -74,7 +75,7 @@ double floorSeconds(const Volume& v) {
   ord.rank.reset();
   auto parent = detail::makeBuffer<std::uint32_t>(g.n);
   auto degree = detail::makeBuffer<std::uint8_t>(g.n);
-  detail::joinSweep(g, ord, slots.get(), parent.get(), degree.get(), nullptr);
+  detail::joinSweep(g, ord, slots.get(), parent.get(), degree.get(), nullptr, nullptr, lean);
   benchmark::DoNotOptimize(parent[g.n / 2]);
   return seconds(std::chrono::steady_clock::now() - t0);
 }
@@ -82,13 +83,16 @@ double floorSeconds(const Volume& v) {
 void BM_ContourTree(benchmark::State& state, const std::string& name) {
   const int n = int(state.range(0));
   const Volume& v = input(name, n);
-  double floorTotal = 0, ctTotal = 0, bytes = 0;
+  double floorTotal = 0, ctTotal = 0, floorMin = 1e300, leanMin = 1e300, ctMin = 1e300, bytes = 0;
   // Phase split from the stage's own progress marks: 0.2 sorted, 0.6 swept, 0.7 merged, 0.8
   // labelled (the PL-regular samples, when merged on C'), 1.0 done.
   std::map<double, double> phaseEnd;
   std::size_t nodes = 0;
   for (auto _ : state) {
-    floorTotal += floorSeconds(v);
+    const double floor = floorSeconds(v);
+    floorTotal += floor;
+    floorMin = std::min(floorMin, floor);
+    leanMin = std::min(leanMin, floorSeconds(v, true));
     const bench::PeakMemory peak;  // this call's peak, freed memory returned first
     const auto t0 = std::chrono::steady_clock::now();
     ContourTreeOptions opt;
@@ -96,15 +100,22 @@ void BM_ContourTree(benchmark::State& state, const std::string& name) {
       phaseEnd[f] += seconds(std::chrono::steady_clock::now() - t0);
     };
     ContourTree t = computeContourTree(v, opt);
-    ctTotal += seconds(std::chrono::steady_clock::now() - t0);
+    const double ct = seconds(std::chrono::steady_clock::now() - t0);
+    ctTotal += ct;
+    ctMin = std::min(ctMin, ct);
     bytes = std::max(bytes, peak.bytes());
     nodes = t.nodes.size();
     benchmark::DoNotOptimize(t.arcs.data());
   }
   const double it = double(state.iterations());
-  state.counters["floor_s"] = floorTotal / it;
-  state.counters["ct_s"] = ctTotal / it;
-  state.counters["ratio"] = ctTotal / floorTotal;
+  // Minima over the iterations (floor and contour tree alternate): single runs of these
+  // memory-latency-bound sweeps swing by 30% on this VM; the ratio of the means is kept beside.
+  state.counters["floor_s"] = floorMin;
+  state.counters["ct_s"] = ctMin;
+  state.counters["ratio"] = ctMin / floorMin;
+  state.counters["ratio_mean"] = ctTotal / floorTotal;
+  state.counters["lean_floor_s"] = leanMin;
+  state.counters["ratio_lean"] = ctMin / leanMin;
   state.counters["nodes"] = double(nodes);
   state.counters["sort_s"] = phaseEnd[0.2] / it;
   state.counters["sweeps_s"] = (phaseEnd[0.6] - phaseEnd[0.2]) / it;
@@ -116,8 +127,8 @@ void BM_ContourTree(benchmark::State& state, const std::string& name) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_ContourTree, groel, std::string("groel"))->Arg(128)->Arg(256)->Unit(benchmark::kSecond)->Iterations(2);
-BENCHMARK_CAPTURE(BM_ContourTree, groel_noisy, std::string("groel_noisy"))->Arg(128)->Arg(256)->Unit(benchmark::kSecond)->Iterations(2);
-BENCHMARK_CAPTURE(BM_ContourTree, betaGal, std::string("betaGal"))->Arg(128)->Arg(256)->Unit(benchmark::kSecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_ContourTree, groel, std::string("groel"))->Arg(128)->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_ContourTree, groel_noisy, std::string("groel_noisy"))->Arg(128)->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_ContourTree, betaGal, std::string("betaGal"))->Arg(128)->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
 
 BENCHMARK_MAIN();

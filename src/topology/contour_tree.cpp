@@ -210,9 +210,15 @@ inline std::uint32_t linkRoots(Slot* s, std::uint32_t ru, std::uint32_t rv) {
 // component's extreme vertex (lowest so far for the join sweep) gets v as tree parent.
 // The neighbourhoods a few steps ahead in the order are prefetched: the sweep is bound by the
 // latency of these scattered loads (prefetching measured 1.3-2x faster).
-template <bool kDescending, class Extra>
+//
+// kLean: a PL-regular vertex (plRegularTable, from the mask of its swept neighbours) takes one
+// find, as its swept neighbours are one component already (joined through its connected link);
+// the others merge neighbour by neighbour. Same trees, fewer finds (the benchmark's floor is the
+// plain sweep).
+template <bool kDescending, bool kLean, class Extra>
 void sweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, std::uint32_t* parent,
            std::uint8_t* degree, Extra&& extra) {
+  const bool* regular = kLean ? plRegularTable().data() : nullptr;
   constexpr std::size_t kAhead = 12;
   const std::uint32_t* order = ord.order.get();
   const std::size_t n = g.n;
@@ -230,7 +236,22 @@ void sweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, std::uint3
     parent[v] = kNone;
     std::uint32_t rv = v;  // root of v's component
     unsigned count = 0, mask = 0;
-    forNeighbours(g, v, r < ord.numPad, [&](std::uint32_t u, int q) {
+    const bool pad = r < ord.numPad;
+    if constexpr (kLean) {
+      forNeighbours(g, v, pad, [&](std::uint32_t u, int q) {
+        if (kDescending ? s[u].rank > r : s[u].rank < r) mask |= 1u << q;
+      });
+      if (!pad && regular[mask]) {
+        const std::uint32_t ru = findRoot(s, std::uint32_t(std::int64_t(v) + g.offset[std::countr_zero(mask)]));
+        parent[s[ru].uf & ~kRoot] = v;
+        s[v].uf = ru;
+        s[ru].uf = kRoot | v;
+        degree[v] = 1;
+        extra(v, r, 1u, mask);
+        continue;
+      }
+    }
+    forNeighbours(g, v, pad, [&](std::uint32_t u, int q) {
       if (kDescending ? s[u].rank <= r : s[u].rank >= r) return;
       mask |= 1u << q;
       const std::uint32_t ru = findRoot(s, u);
@@ -301,25 +322,27 @@ void initSweepSlots(const VertexOrder& ord, std::size_t n, SweepSlot* slots) {
 
 void joinSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots,
                std::uint32_t* parent, std::uint8_t* upDegree, std::int8_t* linkEuler,
-               CandidateList* candidates) {
+               CandidateList* candidates, bool lean) {
   const auto& table = linkEulerTable();
-  sweep<true>(g, ord, slots, parent, upDegree,
-              [&](std::uint32_t v, std::size_t r, unsigned count, unsigned mask) {
-                if (!linkEuler) return;
-                const std::int8_t chi = table[mask];
-                linkEuler[v] = chi;
-                if (candidates && r >= ord.numPad && (count != 1 || chi != 1))
-                  candidates->push_back(std::uint32_t(r) | (count != 1 ? kJoinCritical : 0));
-              });
+  auto extra = [&](std::uint32_t v, std::size_t r, unsigned count, unsigned mask) {
+    if (!linkEuler) return;
+    const std::int8_t chi = table[mask];
+    linkEuler[v] = chi;
+    if (candidates && r >= ord.numPad && (count != 1 || chi != 1))
+      candidates->push_back(std::uint32_t(r) | (count != 1 ? kJoinCritical : 0));
+  };
+  if (lean) sweep<true, true>(g, ord, slots, parent, upDegree, extra);
+  else sweep<true, false>(g, ord, slots, parent, upDegree, extra);
 }
 
 void splitSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots,
                 std::uint32_t* parent, std::uint8_t* downDegree,
-                CandidateList* candidates) {
-  sweep<false>(g, ord, slots, parent, downDegree,
-               [&](std::uint32_t, std::size_t r, unsigned count, unsigned) {
-                 if (candidates && r >= ord.numPad && count != 1) candidates->push_back(std::uint32_t(r));
-               });
+                CandidateList* candidates, bool lean) {
+  auto extra = [&](std::uint32_t, std::size_t r, unsigned count, unsigned) {
+    if (candidates && r >= ord.numPad && count != 1) candidates->push_back(std::uint32_t(r));
+  };
+  if (lean) sweep<false, true>(g, ord, slots, parent, downDegree, extra);
+  else sweep<false, false>(g, ord, slots, parent, downDegree, extra);
 }
 
 const std::array<bool, 1 << 14>& plRegularTable() {
@@ -704,8 +727,8 @@ Buffer<MergeVertex> sweepAllSamples(const PaddedGrid& g, bool genusNodes, const 
   // that may be nodes, in its sweep order.
   CandidateList joinCritical, splitCritical;
   tbb::parallel_invoke(
-      [&] { joinSweep(g, ord, slotsJ.get(), jParent.get(), upDeg.get(), linkEuler.get(), &joinCritical); },
-      [&] { splitSweep(g, ord, slotsS.get(), sParent.get(), downDeg.get(), &splitCritical); });
+      [&] { joinSweep(g, ord, slotsJ.get(), jParent.get(), upDeg.get(), linkEuler.get(), &joinCritical, true); },
+      [&] { splitSweep(g, ord, slotsS.get(), sParent.get(), downDeg.get(), &splitCritical, true); });
   slotsJ.reset();  // the ranks the node list needs are in the candidate lists
   slotsS.reset();
   nodeVertices = nodeList(ord, joinCritical, splitCritical, genusNodes);
