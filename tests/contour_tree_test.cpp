@@ -28,6 +28,27 @@ Volume sampled(std::array<int, 3> dims, const std::function<double(Vec3)>& f, do
 
 double gauss(Vec3 p, Vec3 c, double s) { return std::exp(-squaredNorm(p - c) / (2 * s * s)); }
 
+// Gaussian bumps of growing weight at random centres in [lo, hi)³ plus a spherical shell: a
+// field with joins, splits and a cavity.
+struct BumpsAndShell {
+  unsigned seed;
+  int bumps;
+  double lo, hi, sigma;
+  Vec3 shellCentre;
+  double shellRadius, shellWeight;
+};
+Volume sampled(std::array<int, 3> dims, const BumpsAndShell& f) {
+  std::mt19937 rng(f.seed);
+  std::uniform_real_distribution<double> u(f.lo, f.hi);
+  std::vector<Vec3> centres;
+  for (int q = 0; q < f.bumps; ++q) centres.push_back({u(rng), u(rng), u(rng)});
+  return sampled(dims, [&](Vec3 p) {
+    double v = 0;
+    for (std::size_t q = 0; q < centres.size(); ++q) v += (1 + 0.1 * q) * gauss(p, centres[q], f.sigma);
+    return v + f.shellWeight * std::exp(-std::pow(norm(p - f.shellCentre) - f.shellRadius, 2) / 2.0);
+  });
+}
+
 Volume paddedLikeTree(const Volume& v) {
   const ValueStats s = computeStats(v);
   return padVolume(v, detail::defaultPadValue(s.min, s.max));
@@ -279,15 +300,8 @@ void expectSameTree(const Volume& v, bool genusNodes) {
 }
 
 TEST(ContourTree, MergeOnCriticalSamplesEqualsMergeOnAll) {
+  const Volume bumps = sampled({33, 31, 32}, BumpsAndShell{5, 10, 4.0, 28.0, 2.5, {16.3, 15.2, 16.1}, 8.0, 1.2});
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(4.0, 28.0);
-  std::vector<Vec3> centres;
-  for (int q = 0; q < 10; ++q) centres.push_back({u(rng), u(rng), u(rng)});
-  const Volume bumps = sampled({33, 31, 32}, [&](Vec3 p) {
-    double f = 0;
-    for (std::size_t q = 0; q < centres.size(); ++q) f += (1 + 0.1 * q) * gauss(p, centres[q], 2.5);
-    return f + 1.2 * std::exp(-std::pow(norm(p - Vec3{16.3, 15.2, 16.1}) - 8.0, 2) / 2.0);
-  });
   Volume noise = makeVolume({23, 19, 17}, {1, 1, 1});
   std::uniform_int_distribution<int> d(0, 12);
   for (float& x : noise.values) x = float(d(rng));
@@ -306,16 +320,7 @@ TEST(ContourTree, MergeOnCriticalSamplesEqualsMergeOnAll) {
 
 TEST(ContourTree, LargerFieldWithBumpsAndShells) {
   // Big enough that the merge reaches nodes from the padding side too.
-  std::mt19937 rng(21);
-  std::uniform_real_distribution<double> u(4.0, 32.0);
-  std::vector<Vec3> centres;
-  for (int q = 0; q < 12; ++q) centres.push_back({u(rng), u(rng), u(rng)});
-  const Volume v = sampled({37, 35, 36}, [&](Vec3 p) {
-    double f = 0;
-    for (std::size_t q = 0; q < centres.size(); ++q) f += (1 + 0.1 * q) * gauss(p, centres[q], 2.0);
-    const double r = norm(p - Vec3{18.2, 17.1, 17.9});
-    return f + 1.5 * std::exp(-std::pow(r - 9.0, 2) / 2.0);
-  });
+  const Volume v = sampled({37, 35, 36}, BumpsAndShell{21, 12, 4.0, 32.0, 2.0, {18.2, 17.1, 17.9}, 9.0, 1.5});
   const ContourTree t = computeContourTree(v);
   expectWellFormed(t, v);
   const Volume padded = paddedLikeTree(v);
