@@ -18,11 +18,18 @@ namespace {
 using detail::toPoint;
 
 /// Bit i set: the circumcenter of the cell lies strictly beyond the facet opposite vertex i.
+/// Infinite cells have kInfiniteCell instead, so a neighbour's byte answers both questions
+/// with one load (the cells' rows of random neighbours are the cache misses here).
+constexpr std::uint8_t kInfiniteCell = 1u << 4;
+
 std::vector<std::uint8_t> beyondFacets(const Tetrahedralization& t) {
   std::vector<std::uint8_t> beyond(t.cells.size(), 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 4096), [&](const tbb::blocked_range<int>& r) {
     for (int c = r.begin(); c != r.end(); ++c) {
-      if (t.isInfinite(c)) continue;
+      if (t.isInfinite(c)) {
+        beyond[c] = kInfiniteCell;
+        continue;
+      }
       const auto& v = t.cells[c];
       std::uint8_t bits = 0;
       for (int i = 0; i < 4; ++i) {
@@ -148,13 +155,14 @@ std::vector<IndexTwoSaddle> findIndexTwoSaddles(const RestrictedDelaunay& rd,
   std::vector<std::vector<IndexTwoSaddle>> perBlock((t.cellCount() + 4095) / 4096);
   tbb::parallel_for(0, int(perBlock.size()), [&](int b) {
     for (int c = b * 4096; c < std::min(t.cellCount(), (b + 1) * 4096); ++c) {
-      if (t.isInfinite(c)) continue;
+      if (beyond[c] & kInfiniteCell) continue;
       for (int i = 0; i < 4; ++i) {
-        const int n = t.neighbors[c][i];
-        if (!t.isInfinite(n) && n < c) continue;  // each triangle once, from its lower finite cell
         if (beyond[c] >> i & 1) continue;
-        const int j = t.mirrorIndex(c, i);
-        if (!t.isInfinite(n) && (beyond[n] >> j & 1)) continue;
+        const int n = t.neighbors[c][i];
+        const unsigned bn = beyond[n];
+        const bool nInfinite = bn & kInfiniteCell;
+        if (!nInfinite && n < c) continue;  // each triangle once, from its lower finite cell
+        if (!nInfinite && (bn & 15u) && (bn >> t.mirrorIndex(c, i) & 1)) continue;
         IndexTwoSaddle s;
         s.cell = c;
         s.facet = i;
@@ -253,7 +261,7 @@ FlowComplex computeFlow(const RestrictedDelaunay& rd, const FlowOptions& opt) {
     m.position = circumcenter(t, c);
     m.h = std::sqrt(r2[c]);
     m.location = rd.inside[c] ? Location::Interior : Location::Exterior;
-    m.cut = beyond[c] != 0;
+    m.cut = beyond[c] != 0;  // finite: no kInfiniteCell bit
     maxOfCell[c] = int(fc.maxima.size());
     fc.maxima.push_back(m);
   }
