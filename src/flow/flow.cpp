@@ -152,9 +152,19 @@ Location locationOf(bool insideA, bool insideB) {
 std::vector<IndexTwoSaddle> findIndexTwoSaddles(const RestrictedDelaunay& rd,
                                                 const std::vector<std::uint8_t>& beyond) {
   const Tetrahedralization& t = rd.del;
+  constexpr int kAhead = 8;
   std::vector<std::vector<IndexTwoSaddle>> perBlock((t.cellCount() + 4095) / 4096);
   tbb::parallel_for(0, int(perBlock.size()), [&](int b) {
-    for (int c = b * 4096; c < std::min(t.cellCount(), (b + 1) * 4096); ++c) {
+    const int end = std::min(t.cellCount(), (b + 1) * 4096);
+    for (int c = b * 4096; c < end; ++c) {
+      // The neighbours' bytes and rows are random reads behind a long loop body: fetch those of
+      // a cell kAhead cells on while this one is tested.
+      if (c + kAhead < end)
+        for (int i = 0; i < 4; ++i) {
+          const int n = t.neighbors[c + kAhead][i];
+          __builtin_prefetch(&beyond[n]);
+          __builtin_prefetch(&t.neighbors[n]);
+        }
       if (beyond[c] & kInfiniteCell) continue;
       for (int i = 0; i < 4; ++i) {
         if (beyond[c] >> i & 1) continue;
