@@ -251,7 +251,7 @@ TEST(FlowComplex, BasinsPartitionTheCellsAndSaddlesJoinTheirBasins) {
     EXPECT_EQ(s.maxima[0], fc.basin[s.cell]);
     EXPECT_EQ(s.maxima[1], fc.basin[t.neighbors[s.cell][s.facet]]);
     ASSERT_GE(s.patch, 0);
-    EXPECT_FALSE(fc.patches[s.patch].triangles.empty());
+    EXPECT_FALSE(fc.patches.triangles(s.patch).empty());
   }
   EXPECT_EQ(fc.graph.red.size() + fc.graph.green.size() > 0, !fc.saddles.empty());
 }

@@ -11,6 +11,7 @@
 // evaluated in exactly one place (the pair cell/facet, or triangle/edge), so it is decided once.
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -46,7 +47,7 @@ struct IndexTwoSaddle {
   /// Its unstable manifold: the maxima reached by flowing from its two cells. Index into
   /// FlowComplex::maxima (0 is m∞). Equal when both sides reach the same maximum.
   std::array<int, 2> maxima{-1, -1};
-  int patch = -1;   // index into FlowComplex::patches
+  int patch = -1;   // index into FlowComplex::patches (the saddle's own index once computed)
 };
 
 /// An index-1 saddle: a Gabriel Delaunay edge (its diametral ball holds no sample).
@@ -56,13 +57,30 @@ struct IndexOneSaddle {
   Location location = Location::Exterior;
 };
 
-/// The stable-manifold patch of an index-2 saddle, approximated (DESIGN.md §6) by the interface
-/// triangles between its two basins that are connected to it through shared edges, split between
-/// the saddles on the same interface by breadth-first growth from each saddle.
-struct StableManifoldPatch {
-  int saddle = -1;
-  std::vector<std::array<int, 2>> triangles;  // (cell, facet) pairs
-  std::vector<int> vertices;                  // samples of those triangles, sorted
+struct FlowComplex;
+
+/// The stable-manifold patches of the index-2 saddles, patch s for saddle s, approximated
+/// (DESIGN.md §6) by the interface triangles between its two basins that are connected to it
+/// through shared edges, split between the saddles on the same interface by breadth-first growth
+/// from each saddle. Compressed rows (millions of patches on large inputs: two arrays, not two
+/// vectors per patch).
+class StableManifoldPatches {
+ public:
+  int size() const { return int(triangleStart_.size()) - 1; }
+  /// The (cell, facet) pairs of patch p.
+  std::span<const std::array<int, 2>> triangles(int p) const {
+    return {triangles_.data() + triangleStart_[p], triangles_.data() + triangleStart_[p + 1]};
+  }
+  /// The samples of patch p's triangles, sorted.
+  std::span<const int> vertices(int p) const {
+    return {vertices_.data() + vertexStart_[p], vertices_.data() + vertexStart_[p + 1]};
+  }
+
+ private:
+  friend void computePatches(const RestrictedDelaunay&, FlowComplex&);
+  std::vector<int> triangleStart_{0}, vertexStart_{0};
+  std::vector<std::array<int, 2>> triangles_;
+  std::vector<int> vertices_;
 };
 
 /// Incidence graph over C2 ∪ C3 (paper §3.2): red edges saddle–interior maximum, green edges
@@ -93,7 +111,7 @@ struct FlowComplex {
   std::vector<int> basin;
   std::vector<Maximum> maxima;
   std::vector<IndexTwoSaddle> saddles;
-  std::vector<StableManifoldPatch> patches;
+  StableManifoldPatches patches;
   IncidenceGraph graph;
   std::vector<IndexOneSaddle> indexOneSaddles;
   int minima = 0;  // the samples

@@ -161,11 +161,11 @@ InterfaceAdjacency interfaceAdjacency(const Tetrahedralization& t, const std::ve
 void addBlueEdges(FlowComplex& fc, int samples) {
   // The saddles per sample, sorted; then per saddle p the saddles q > p met at its vertices,
   // each once (a per-thread stamp), sorted: the pairs come out sorted and unique.
-  const int patches = int(fc.patches.size());
+  const int patches = fc.patches.size();  // patch s is saddle s's
   const Rows<int> at = buildRows<int>(
       std::size_t(samples), patches,
       [&](int s, auto&& put) {
-        for (int v : fc.patches[s].vertices) put(v, fc.patches[s].saddle);
+        for (int v : fc.patches.vertices(s)) put(v, s);
       });
   // Per block of patches in parallel, concatenated in order.
   constexpr int kBlock = 1024;
@@ -175,9 +175,9 @@ void addBlueEdges(FlowComplex& fc, int samples) {
     std::vector<int>& stamp = stamps.local();
     std::vector<int> partners;
     for (int s = blk * kBlock; s < std::min(patches, (blk + 1) * kBlock); ++s) {
-      const int p = fc.patches[s].saddle;
+      const int p = s;
       partners.clear();
-      for (int v : fc.patches[s].vertices)
+      for (int v : fc.patches.vertices(s))
         for (int k = at.start[v + 1] - 1; k >= at.start[v] && at.entries[k] > p; --k)
           if (const int q = at.entries[k]; stamp[q] != p) stamp[q] = p, partners.push_back(q);
       std::sort(partners.begin(), partners.end());
@@ -359,30 +359,40 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
   const std::vector<int>& rowStart = owned.start;
   const std::vector<int>& rows = owned.entries;
   // A saddle that owns no triangle (both sides in one basin, or its triangle reached first from
-  // another saddle) has its own triangle as patch.
-  fc.patches.assign(fc.saddles.size(), {});
-  tbb::enumerable_thread_specific<std::vector<int>> scratch;
-  tbb::parallel_for(tbb::blocked_range<int>(0, saddles, 512), [&](const tbb::blocked_range<int>& range) {
-    std::vector<int>& vs = scratch.local();
-    for (int s = range.begin(); s != range.end(); ++s) {
-      StableManifoldPatch& p = fc.patches[s];
-      fc.saddles[s].patch = p.saddle = s;
+  // another saddle) has its own triangle as patch. Triangle rows are sized up front; vertex rows
+  // per block of saddles, concatenated in saddle order.
+  StableManifoldPatches& out = fc.patches;
+  out.triangleStart_.assign(std::size_t(saddles) + 1, 0);
+  for (int s = 0; s < saddles; ++s)
+    out.triangleStart_[s + 1] = out.triangleStart_[s] + std::max(1, rowStart[s + 1] - rowStart[s]);
+  out.triangles_.resize(std::size_t(out.triangleStart_.back()));
+  out.vertexStart_.assign(std::size_t(saddles) + 1, 0);
+  constexpr int kBlock = 512;
+  std::vector<std::vector<int>> perBlock((saddles + kBlock - 1) / kBlock);
+  tbb::parallel_for(0, int(perBlock.size()), [&](int blk) {
+    std::vector<int> vs;
+    for (int s = blk * kBlock; s < std::min(saddles, (blk + 1) * kBlock); ++s) {
+      fc.saddles[s].patch = s;
+      std::array<int, 2>* tri = out.triangles_.data() + out.triangleStart_[s];
       vs.clear();
       if (rowStart[s] == rowStart[s + 1]) {
         const int c = int(keyOf[s].first / 4), f = int(keyOf[s].first % 4);
-        p.triangles.push_back({c, f});
+        *tri++ = {c, f};
         for (int j = 0; j < 3; ++j) vs.push_back(t.cells[c][kOutwardFacet[f][j]]);
       }
-      p.triangles.reserve(rowStart[s + 1] - rowStart[s]);
       for (int r = rowStart[s]; r < rowStart[s + 1]; ++r) {
-        const InterfaceTriangle& tri = tris[rows[r]];
-        p.triangles.push_back({tri.cell, tri.facet});
-        vs.insert(vs.end(), tri.v.begin(), tri.v.end());
+        const InterfaceTriangle& it = tris[rows[r]];
+        *tri++ = {it.cell, it.facet};
+        vs.insert(vs.end(), it.v.begin(), it.v.end());
       }
       std::sort(vs.begin(), vs.end());
-      p.vertices.assign(vs.begin(), std::unique(vs.begin(), vs.end()));
+      const auto last = std::unique(vs.begin(), vs.end());
+      out.vertexStart_[s + 1] = int(last - vs.begin());  // a count until the prefix sum below
+      perBlock[blk].insert(perBlock[blk].end(), vs.begin(), last);
     }
   });
+  for (int s = 0; s < saddles; ++s) out.vertexStart_[s + 1] += out.vertexStart_[s];
+  out.vertices_ = concatenate(perBlock);
   addBlueEdges(fc, int(t.points.size()));
 }
 
