@@ -96,8 +96,8 @@ int cutTarget(const Tetrahedralization& t, const std::vector<std::uint8_t>& insi
 /// Follows flowTo to the maxima; returns per cell the index of its maximum cell (or -2 for
 /// m∞). Cycles (impossible when the circumradius grows strictly) are broken at their first
 /// cell, which becomes a maximum, and counted.
-std::vector<int> followFlow(const Tetrahedralization& t, std::vector<int>& flowTo, int& brokenCycles) {
-  const int n = t.cellCount();
+std::vector<int> followFlow(const std::vector<std::uint8_t>& beyond, std::vector<int>& flowTo, int& brokenCycles) {
+  const int n = int(flowTo.size());
   constexpr int kUnknown = -3, kOnPath = -4, kInfinity = -2;
   std::vector<int> end(n, kUnknown);
   std::vector<int> path;
@@ -117,7 +117,7 @@ std::vector<int> followFlow(const Tetrahedralization& t, std::vector<int>& flowT
         result = c;
         break;
       }
-      if (t.isInfinite(c)) {
+      if (beyond[c] & kInfiniteCell) {  // not t.isInfinite(c): a byte, not the cell's row
         result = kInfinity;
         end[c] = kInfinity;
         break;
@@ -260,7 +260,7 @@ FlowComplex computeFlow(const RestrictedDelaunay& rd, const FlowOptions& opt) {
   fc.flowTo.assign(n, -1);
   flowDirections(rd, beyond, r2, opt, fc);
 
-  const std::vector<int> end = followFlow(t, fc.flowTo, fc.stats.brokenCycles);
+  const std::vector<int> end = followFlow(beyond, fc.flowTo, fc.stats.brokenCycles);
   // Maxima: m∞ first, then finite maxima in cell order (deterministic numbering).
   fc.maxima.push_back(Maximum{-1, {}, std::numeric_limits<double>::infinity(), Location::Exterior, true, false});
   std::vector<int> maxOfCell(n, -1);
@@ -276,12 +276,18 @@ FlowComplex computeFlow(const RestrictedDelaunay& rd, const FlowOptions& opt) {
     fc.maxima.push_back(m);
   }
   fc.basin.resize(n);
-  for (int c = 0; c < n; ++c) fc.basin[c] = end[c] < 0 ? FlowComplex::kInfinityMaximum : maxOfCell[end[c]];
+  tbb::parallel_for(0, n, [&](int c) {
+    fc.basin[c] = end[c] < 0 ? FlowComplex::kInfinityMaximum : maxOfCell[end[c]];
+  });
 
   fc.saddles = findIndexTwoSaddles(rd, beyond);
-  for (int s = 0; s < int(fc.saddles.size()); ++s) {
+  // The basins on both sides (random reads) in parallel, the graph's edges in saddle order.
+  tbb::parallel_for(0, int(fc.saddles.size()), [&](int s) {
     IndexTwoSaddle& sd = fc.saddles[s];
     sd.maxima = {fc.basin[sd.cell], fc.basin[t.neighbors[sd.cell][sd.facet]]};
+  });
+  for (int s = 0; s < int(fc.saddles.size()); ++s) {
+    const IndexTwoSaddle& sd = fc.saddles[s];
     for (int k = 0; k < (sd.maxima[0] == sd.maxima[1] ? 1 : 2); ++k) {
       const int m = sd.maxima[k];
       const bool red = fc.maxima[m].location == Location::Interior;
