@@ -20,10 +20,22 @@
 
 namespace isocurate::detail {
 
+/// Four doubles evaluated lane by lane (GCC vector extension): the same IEEE operations, in the
+/// same order, as the scalar formulas, so each lane's value and error bound are the scalar ones.
+/// (Faster here than two-lane vectors, even where it compiles to pairs of SSE2 operations.)
+/// -Wpsabi (for the rest of the including file: GCC reports template instances at its end):
+/// these functions are inline and never cross an ABI boundary.
+#pragma GCC diagnostic ignored "-Wpsabi"
+using Double4 = double __attribute__((vector_size(32)));
+
 /// The constant 2 of the formulas: exact, degree 0 (no error, no scaling).
 template <class FT>
 FT exactTwo() {
   return FT(2);
+}
+template <>
+inline Double4 exactTwo<Double4>() {
+  return Double4{2, 2, 2, 2};
 }
 template <>
 inline CGAL::internal::Static_filter_error exactTwo<CGAL::internal::Static_filter_error>() {
@@ -128,6 +140,38 @@ inline bool insideDiametralSphere(const Vec3& p, const Vec3& q, const Vec3& s, c
   }
   return Kernel().side_of_bounded_sphere_3_object()(toPoint(p), toPoint(q), toPoint(s), toPoint(t)) ==
          CGAL::ON_BOUNDED_SIDE;
+}
+
+/// insideDiametralSphere(p[k], q[k], s[k], t[k]) for k = 0..3 as bits, the four filtered
+/// values in one vector evaluation (exact fallback per lane as there).
+inline unsigned insideDiametralSpheres4(const Vec3* const p[4], const Vec3* const q[4], const Vec3* const s[4],
+                                        const Vec3* const t[4]) {
+  Double4 d[9] = {};  // ps, qs, ts (x, y, z) per lane
+  double m[4];
+  for (int k = 0; k < 4; ++k) {
+    const double in[9] = {p[k]->x - s[k]->x, p[k]->y - s[k]->y, p[k]->z - s[k]->z,
+                          q[k]->x - s[k]->x, q[k]->y - s[k]->y, q[k]->z - s[k]->z,
+                          t[k]->x - s[k]->x, t[k]->y - s[k]->y, t[k]->z - s[k]->z};
+    m[k] = 0;
+    for (int j = 0; j < 9; ++j) d[j][k] = in[j], m[k] = std::max(m[k], std::abs(in[j]));
+  }
+  const Double4 v = diametralSphereValue(d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7], d[8]);
+  unsigned bits = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (filterScaleOk(m[k])) {
+      const double sc = powerOfTwoAbove(m[k]), s2 = sc * sc, s5 = s2 * s2 * sc;
+      const double bound = DiametralEpsilon::get().sphere * (s5 * s5);
+      if (v[k] > bound) {
+        bits |= 1u << k;
+        continue;
+      }
+      if (v[k] < -bound) continue;
+    }
+    if (Kernel().side_of_bounded_sphere_3_object()(toPoint(*p[k]), toPoint(*q[k]), toPoint(*s[k]), toPoint(*t[k])) ==
+        CGAL::ON_BOUNDED_SIDE)
+      bits |= 1u << k;
+  }
+  return bits;
 }
 
 }  // namespace isocurate::detail

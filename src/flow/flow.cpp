@@ -31,13 +31,12 @@ std::vector<std::uint8_t> beyondFacets(const Tetrahedralization& t) {
         continue;
       }
       const auto& v = t.cells[c];
-      std::uint8_t bits = 0;
+      const Vec3 *p[4], *q[4], *s[4], *o[4];  // facet i's vertices and the vertex opposite it
       for (int i = 0; i < 4; ++i) {
         const auto& f = kOutwardFacet[i];
-        if (detail::insideDiametralSphere(t.points[v[f[0]]], t.points[v[f[1]]], t.points[v[f[2]]], t.points[v[i]]))
-          bits |= std::uint8_t(1u << i);
+        p[i] = &t.points[v[f[0]]], q[i] = &t.points[v[f[1]]], s[i] = &t.points[v[f[2]]], o[i] = &t.points[v[i]];
       }
-      beyond[c] = bits;
+      beyond[c] = std::uint8_t(detail::insideDiametralSpheres4(p, q, s, o));
     }
   });
   return beyond;
