@@ -5,6 +5,7 @@
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -92,13 +93,54 @@ int cutTarget(const Tetrahedralization& t, const std::vector<std::uint8_t>& insi
   return best;
 }
 
+constexpr int kUnknown = -3, kOnPath = -4, kInfinity = -2, kDeferred = -5;
+
+/// The parallel part of followFlow: each chain that reaches a maximum or m∞ within kMaxSteps
+/// gets its end, memoized in `end` (one answer per cell, so racing walks write equal values). A
+/// longer chain, or one that runs into a cycle, marks its cells kDeferred (walks reaching them
+/// stop) and is left to the sequential pass.
+void followFlowParallel(const std::vector<std::uint8_t>& beyond, const std::vector<int>& flowTo,
+                        std::vector<int>& end) {
+  constexpr int kMaxSteps = 4096;
+  auto load = [&](int c) { return std::atomic_ref<int>(end[c]).load(std::memory_order_relaxed); };
+  auto store = [&](int c, int v) { std::atomic_ref<int>(end[c]).store(v, std::memory_order_relaxed); };
+  tbb::parallel_for(tbb::blocked_range<int>(0, int(flowTo.size()), 4096), [&](const tbb::blocked_range<int>& r) {
+    std::vector<int> path;
+    for (int c0 = r.begin(); c0 != r.end(); ++c0) {
+      if (load(c0) != kUnknown) continue;
+      path.clear();
+      int c = c0, result = kDeferred;
+      for (int steps = 0; steps < kMaxSteps; ++steps) {
+        if (const int e = load(c); e != kUnknown) {
+          result = e;
+          break;
+        }
+        path.push_back(c);
+        if (beyond[c] & kInfiniteCell) {
+          result = kInfinity;
+          break;
+        }
+        if (flowTo[c] < 0) {
+          result = c;
+          break;
+        }
+        c = flowTo[c];
+      }
+      for (int p : path) store(p, result);
+    }
+  });
+}
+
 /// Follows flowTo to the maxima; returns per cell the index of its maximum cell (or -2 for
 /// m∞). Cycles (impossible when the circumradius grows strictly) are broken at their first
-/// cell, which becomes a maximum, and counted.
+/// cell, which becomes a maximum, and counted. The chains that end are followed in parallel
+/// first (their ends do not depend on the order); the rest, which meet only each other,
+/// sequentially in cell order, as if alone.
 std::vector<int> followFlow(const std::vector<std::uint8_t>& beyond, std::vector<int>& flowTo, int& brokenCycles) {
   const int n = int(flowTo.size());
-  constexpr int kUnknown = -3, kOnPath = -4, kInfinity = -2;
   std::vector<int> end(n, kUnknown);
+  followFlowParallel(beyond, flowTo, end);
+  std::replace(end.begin(), end.end(), kDeferred, kUnknown);
   std::vector<int> path;
   for (int c0 = 0; c0 < n; ++c0) {
     if (end[c0] != kUnknown) continue;
