@@ -289,9 +289,11 @@ FlowComplex computeFlow(const RestrictedDelaunay& rd, const FlowOptions& opt) {
   // duplicate of a sample) is one vertex, so count the points the cells use, not t.points.
   {
     std::vector<std::uint8_t> used(t.points.size(), 0);
-    for (const auto& cell : t.cells)
-      for (int v : cell)
-        if (v >= 0) used[std::size_t(v)] = 1;
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 4096), [&](const tbb::blocked_range<int>& r) {
+      for (int c = r.begin(); c != r.end(); ++c)
+        for (int v : t.cells[c])
+          if (v >= 0) std::atomic_ref<std::uint8_t>(used[std::size_t(v)]).store(1, std::memory_order_relaxed);
+    });
     fc.minima = int(std::count(used.begin(), used.end(), std::uint8_t(1)));
   }
   const std::vector<std::uint8_t> beyond = beyondFacets(t);
@@ -306,7 +308,7 @@ FlowComplex computeFlow(const RestrictedDelaunay& rd, const FlowOptions& opt) {
   fc.maxima.push_back(Maximum{-1, {}, std::numeric_limits<double>::infinity(), Location::Exterior, true, false});
   std::vector<int> maxOfCell(n, -1);
   for (int c = 0; c < n; ++c) {
-    if (t.isInfinite(c) || fc.flowTo[c] >= 0) continue;
+    if ((beyond[c] & kInfiniteCell) || fc.flowTo[c] >= 0) continue;
     Maximum m;
     m.cell = c;
     m.position = circumcenter(t, c);
