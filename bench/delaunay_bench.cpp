@@ -124,6 +124,27 @@
 // cache misses of the rows' neighbour lookups overlap: the first round's export+labels 2x
 // slower), Σ_P's vertex numbering and vertex-triangle rows in parallel (slower with the cores
 // shared), four crossing bisections in lockstep.
+// Flow core and patches (branch flowperf2): the index-2 saddle scan reads a neighbour's beyond
+// byte (infinite cells flagged there) instead of its vertex row and prefetches a few cells ahead
+// (that row's miss was a third of the scan), the four diametral-sphere filters of a cell in one
+// four-lane vector evaluation (same operations and bounds per lane: beyondFacets 1.5-1.9x fewer
+// perf samples; two-lane vectors were slower), flow chains that end followed in parallel (memoized; long or cyclic ones
+// sequentially as before), basins/saddle maxima/minima in parallel, patches in compressed rows
+// (StableManifoldPatches: no per-patch vectors). Output identical (features/critical JSON, a
+// hash of flowTo, basins, maxima, saddles, graph, patches, index-1 saddles). f3b69c7's build and
+// flowperf2's in the same session, alternating (3 pairs, load ~1; ms for 1GRM, s otherwise):
+//   input      flow_s                  core                    flow ratio          after
+//   1GRM 1 Å   31.5 28.9 28.5 ->       13.5 12.8 13.8 ->       0.70 0.74 0.64 ->   1.17 1.24 1.09 ->
+//              27.0 27.4 24.3          12.1 10.5 12.0          0.58 0.75 0.57      1.05 1.30 1.03
+//   1EVE 1 Å   0.351 0.299 0.349 ->    0.144 0.128 0.167 ->    0.89 0.78 0.83 ->   1.63 1.41 1.51 ->
+//              0.279 0.296 0.293       0.107 0.103 0.118       0.76 0.79 0.71      1.48 1.47 1.36
+//   GroEL 256  two pairs, one run each: base first (load 2.2-2.4 then 1.6-2.2) flow 17.8 (core
+//              6.7) -> 10.0 (4.2), ratio 1.37 -> 0.82, after 2.47 -> 1.64; new first (load
+//              0.9-1.3) 12.5 (4.5) vs base 12.4 (5.5), ratio 1.00 vs 0.96, after 1.97 vs 1.83.
+//              The core gains (0.43-0.52 -> 0.34-0.36 of cgal_s); the extra (patches + index-1
+//              saddles, 5.9-11.1 s) swings with the load more than with the change.
+// The index-1 ring walks are not serialized: on 1EVE (load ~1) they take 0.19 s of CPU in
+// 0.095 s (both cores); 16 walks in flight instead of 8: no gain.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
