@@ -142,7 +142,10 @@
 //              6.7) -> 10.0 (4.2), ratio 1.37 -> 0.82, after 2.47 -> 1.64; new first (load
 //              0.9-1.3) 12.5 (4.5) vs base 12.4 (5.5), ratio 1.00 vs 0.96, after 1.97 vs 1.83.
 //              The core gains (0.43-0.52 -> 0.34-0.36 of cgal_s); the extra (patches + index-1
-//              saddles, 5.9-11.1 s) swings with the load more than with the change.
+//              saddles, 5.9-11.1 s) swings with the load more than with the change. Timed alone
+//              (computePatches / findIndexOneSaddles after the same Del(P), min of 2, load 0.5-1):
+//              patches 3.95 -> 3.80 s (CPU 5.9 -> 5.7: the rows save little), index-1 3.29 ->
+//              3.34 s (CPU 6.5 -> 6.6, unchanged code), counts identical.
 // The index-1 ring walks are not serialized: on 1EVE (load ~1) they take 0.19 s of CPU in
 // 0.095 s (both cores); 16 walks in flight instead of 8: no gain.
 #include <CGAL/Delaunay_triangulation_3.h>
