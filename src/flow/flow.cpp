@@ -5,6 +5,7 @@
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -18,19 +19,25 @@ namespace {
 using detail::toPoint;
 
 /// Bit i set: the circumcenter of the cell lies strictly beyond the facet opposite vertex i.
+/// Infinite cells have kInfiniteCell instead, so a neighbour's byte answers both questions
+/// with one load (the cells' rows of random neighbours are the cache misses here).
+constexpr std::uint8_t kInfiniteCell = 1u << 4;
+
 std::vector<std::uint8_t> beyondFacets(const Tetrahedralization& t) {
   std::vector<std::uint8_t> beyond(t.cells.size(), 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 4096), [&](const tbb::blocked_range<int>& r) {
     for (int c = r.begin(); c != r.end(); ++c) {
-      if (t.isInfinite(c)) continue;
+      if (t.isInfinite(c)) {
+        beyond[c] = kInfiniteCell;
+        continue;
+      }
       const auto& v = t.cells[c];
-      std::uint8_t bits = 0;
+      const Vec3 *p[4], *q[4], *s[4], *o[4];  // facet i's vertices and the vertex opposite it
       for (int i = 0; i < 4; ++i) {
         const auto& f = kOutwardFacet[i];
-        if (detail::insideDiametralSphere(t.points[v[f[0]]], t.points[v[f[1]]], t.points[v[f[2]]], t.points[v[i]]))
-          bits |= std::uint8_t(1u << i);
+        p[i] = &t.points[v[f[0]]], q[i] = &t.points[v[f[1]]], s[i] = &t.points[v[f[2]]], o[i] = &t.points[v[i]];
       }
-      beyond[c] = bits;
+      beyond[c] = std::uint8_t(detail::insideDiametralSpheres4(p, q, s, o));
     }
   });
   return beyond;
@@ -86,13 +93,54 @@ int cutTarget(const Tetrahedralization& t, const std::vector<std::uint8_t>& insi
   return best;
 }
 
+constexpr int kUnknown = -3, kOnPath = -4, kInfinity = -2, kDeferred = -5;
+
+/// The parallel part of followFlow: each chain that reaches a maximum or m∞ within kMaxSteps
+/// gets its end, memoized in `end` (one answer per cell, so racing walks write equal values). A
+/// longer chain, or one that runs into a cycle, marks its cells kDeferred (walks reaching them
+/// stop) and is left to the sequential pass.
+void followFlowParallel(const std::vector<std::uint8_t>& beyond, const std::vector<int>& flowTo,
+                        std::vector<int>& end) {
+  constexpr int kMaxSteps = 4096;
+  auto load = [&](int c) { return std::atomic_ref<int>(end[c]).load(std::memory_order_relaxed); };
+  auto store = [&](int c, int v) { std::atomic_ref<int>(end[c]).store(v, std::memory_order_relaxed); };
+  tbb::parallel_for(tbb::blocked_range<int>(0, int(flowTo.size()), 4096), [&](const tbb::blocked_range<int>& r) {
+    std::vector<int> path;
+    for (int c0 = r.begin(); c0 != r.end(); ++c0) {
+      if (load(c0) != kUnknown) continue;
+      path.clear();
+      int c = c0, result = kDeferred;
+      for (int steps = 0; steps < kMaxSteps; ++steps) {
+        if (const int e = load(c); e != kUnknown) {
+          result = e;
+          break;
+        }
+        path.push_back(c);
+        if (beyond[c] & kInfiniteCell) {
+          result = kInfinity;
+          break;
+        }
+        if (flowTo[c] < 0) {
+          result = c;
+          break;
+        }
+        c = flowTo[c];
+      }
+      for (int p : path) store(p, result);
+    }
+  });
+}
+
 /// Follows flowTo to the maxima; returns per cell the index of its maximum cell (or -2 for
 /// m∞). Cycles (impossible when the circumradius grows strictly) are broken at their first
-/// cell, which becomes a maximum, and counted.
-std::vector<int> followFlow(const Tetrahedralization& t, std::vector<int>& flowTo, int& brokenCycles) {
-  const int n = t.cellCount();
-  constexpr int kUnknown = -3, kOnPath = -4, kInfinity = -2;
+/// cell, which becomes a maximum, and counted. The chains that end are followed in parallel
+/// first (their ends do not depend on the order); the rest, which meet only each other,
+/// sequentially in cell order, as if alone.
+std::vector<int> followFlow(const std::vector<std::uint8_t>& beyond, std::vector<int>& flowTo, int& brokenCycles) {
+  const int n = int(flowTo.size());
   std::vector<int> end(n, kUnknown);
+  followFlowParallel(beyond, flowTo, end);
+  std::replace(end.begin(), end.end(), kDeferred, kUnknown);
   std::vector<int> path;
   for (int c0 = 0; c0 < n; ++c0) {
     if (end[c0] != kUnknown) continue;
@@ -110,7 +158,7 @@ std::vector<int> followFlow(const Tetrahedralization& t, std::vector<int>& flowT
         result = c;
         break;
       }
-      if (t.isInfinite(c)) {
+      if (beyond[c] & kInfiniteCell) {  // not t.isInfinite(c): a byte, not the cell's row
         result = kInfinity;
         end[c] = kInfinity;
         break;
@@ -145,16 +193,27 @@ Location locationOf(bool insideA, bool insideB) {
 std::vector<IndexTwoSaddle> findIndexTwoSaddles(const RestrictedDelaunay& rd,
                                                 const std::vector<std::uint8_t>& beyond) {
   const Tetrahedralization& t = rd.del;
+  constexpr int kAhead = 8;
   std::vector<std::vector<IndexTwoSaddle>> perBlock((t.cellCount() + 4095) / 4096);
   tbb::parallel_for(0, int(perBlock.size()), [&](int b) {
-    for (int c = b * 4096; c < std::min(t.cellCount(), (b + 1) * 4096); ++c) {
-      if (t.isInfinite(c)) continue;
+    const int end = std::min(t.cellCount(), (b + 1) * 4096);
+    for (int c = b * 4096; c < end; ++c) {
+      // The neighbours' bytes and rows are random reads behind a long loop body: fetch those of
+      // a cell kAhead cells on while this one is tested.
+      if (c + kAhead < end)
+        for (int i = 0; i < 4; ++i) {
+          const int n = t.neighbors[c + kAhead][i];
+          __builtin_prefetch(&beyond[n]);
+          __builtin_prefetch(&t.neighbors[n]);
+        }
+      if (beyond[c] & kInfiniteCell) continue;
       for (int i = 0; i < 4; ++i) {
-        const int n = t.neighbors[c][i];
-        if (!t.isInfinite(n) && n < c) continue;  // each triangle once, from its lower finite cell
         if (beyond[c] >> i & 1) continue;
-        const int j = t.mirrorIndex(c, i);
-        if (!t.isInfinite(n) && (beyond[n] >> j & 1)) continue;
+        const int n = t.neighbors[c][i];
+        const unsigned bn = beyond[n];
+        const bool nInfinite = bn & kInfiniteCell;
+        if (!nInfinite && n < c) continue;  // each triangle once, from its lower finite cell
+        if (!nInfinite && (bn & 15u) && (bn >> t.mirrorIndex(c, i) & 1)) continue;
         IndexTwoSaddle s;
         s.cell = c;
         s.facet = i;
@@ -230,9 +289,11 @@ FlowComplex computeFlow(const RestrictedDelaunay& rd, const FlowOptions& opt) {
   // duplicate of a sample) is one vertex, so count the points the cells use, not t.points.
   {
     std::vector<std::uint8_t> used(t.points.size(), 0);
-    for (const auto& cell : t.cells)
-      for (int v : cell)
-        if (v >= 0) used[std::size_t(v)] = 1;
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 4096), [&](const tbb::blocked_range<int>& r) {
+      for (int c = r.begin(); c != r.end(); ++c)
+        for (int v : t.cells[c])
+          if (v >= 0) std::atomic_ref<std::uint8_t>(used[std::size_t(v)]).store(1, std::memory_order_relaxed);
+    });
     fc.minima = int(std::count(used.begin(), used.end(), std::uint8_t(1)));
   }
   const std::vector<std::uint8_t> beyond = beyondFacets(t);
@@ -242,28 +303,34 @@ FlowComplex computeFlow(const RestrictedDelaunay& rd, const FlowOptions& opt) {
   fc.flowTo.assign(n, -1);
   flowDirections(rd, beyond, r2, opt, fc);
 
-  const std::vector<int> end = followFlow(t, fc.flowTo, fc.stats.brokenCycles);
+  const std::vector<int> end = followFlow(beyond, fc.flowTo, fc.stats.brokenCycles);
   // Maxima: m∞ first, then finite maxima in cell order (deterministic numbering).
   fc.maxima.push_back(Maximum{-1, {}, std::numeric_limits<double>::infinity(), Location::Exterior, true, false});
   std::vector<int> maxOfCell(n, -1);
   for (int c = 0; c < n; ++c) {
-    if (t.isInfinite(c) || fc.flowTo[c] >= 0) continue;
+    if ((beyond[c] & kInfiniteCell) || fc.flowTo[c] >= 0) continue;
     Maximum m;
     m.cell = c;
     m.position = circumcenter(t, c);
     m.h = std::sqrt(r2[c]);
     m.location = rd.inside[c] ? Location::Interior : Location::Exterior;
-    m.cut = beyond[c] != 0;
+    m.cut = beyond[c] != 0;  // finite: no kInfiniteCell bit
     maxOfCell[c] = int(fc.maxima.size());
     fc.maxima.push_back(m);
   }
   fc.basin.resize(n);
-  for (int c = 0; c < n; ++c) fc.basin[c] = end[c] < 0 ? FlowComplex::kInfinityMaximum : maxOfCell[end[c]];
+  tbb::parallel_for(0, n, [&](int c) {
+    fc.basin[c] = end[c] < 0 ? FlowComplex::kInfinityMaximum : maxOfCell[end[c]];
+  });
 
   fc.saddles = findIndexTwoSaddles(rd, beyond);
-  for (int s = 0; s < int(fc.saddles.size()); ++s) {
+  // The basins on both sides (random reads) in parallel, the graph's edges in saddle order.
+  tbb::parallel_for(0, int(fc.saddles.size()), [&](int s) {
     IndexTwoSaddle& sd = fc.saddles[s];
     sd.maxima = {fc.basin[sd.cell], fc.basin[t.neighbors[sd.cell][sd.facet]]};
+  });
+  for (int s = 0; s < int(fc.saddles.size()); ++s) {
+    const IndexTwoSaddle& sd = fc.saddles[s];
     for (int k = 0; k < (sd.maxima[0] == sd.maxima[1] ? 1 : 2); ++k) {
       const int m = sd.maxima[k];
       const bool red = fc.maxima[m].location == Location::Interior;
