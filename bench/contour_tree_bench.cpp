@@ -12,22 +12,24 @@
 // the PL interpolant.
 //
 // Measured (idle; seconds; before = the merge over every sample, mean of 2; after = the merge on
-// C' where C' is sparse, min of 3 alternating with the floor, which itself varies 1.16-1.40 s
-// between runs at 256³):
-//   input           before ct [ratio]   after ct [ratio]   sort/sweeps/labels (after)   B/voxel
-//   GroEL 128³      0.267 [2.27]        0.146 [1.02]       0.049/0.070/0.031            32.6 -> 29.5
-//   GroEL 256³      2.86  [2.46]        1.27  [0.91]       0.41/0.72/0.24               31.8 -> 24.6
-//   betaGal 128³    0.329 [1.85]        0.231 [1.15]       0.057/0.108/0.070            32.8 -> 34.4
-//   betaGal 256³    3.69  [2.05]        1.87  [0.94]       0.46/1.14/0.44               31.8 -> 24.6
-//   noisy GroEL 128³ 0.551 [2.70]       0.601 [2.57]       (C' 45%: merged over every sample)  38.9
-//   noisy GroEL 256³ 6.09 [2.42]        6.25  [2.31]       merge 1.97, output 0.82 s    38.5
-// C' is ~2% of the samples of the clean maps: the merge on it takes 0.01 s instead of 1.3 s; the
-// sweeps take one find per PL-regular sample, which the plain floor does not (ratio_lean is the
-// ratio to a floor whose sweep does the same: 1.0-1.2 on the clean maps). Under load (another
-// job on the 2 cores) the ratios rise to 1.4-1.7: the floor's sweep is serial, the contour
-// tree's sort, two sweeps and labelling want both cores. The noisy map stays over the 1.5x
-// target: its two concurrent sweeps cost 1.1x the floor's one and the merge over every sample
-// 0.7x.
+// C' where C' is sparse, min of 3 alternating with the floor; two idle runs of the after build,
+// ratio [run 1 / run 2]; the floor itself varies 1.18-1.40 s between runs at 256³):
+//   input             before ct [ratio]  after ct (s)   ratio       ratio_lean  B/voxel before->after
+//   GroEL 128³        0.267 [2.27]       0.146 / 0.138  1.02 / 1.14  - / 1.44   32.6 -> 29.5
+//   GroEL 256³        2.86  [2.46]       1.27  / 1.32   0.91 / 1.11  - / 1.30   31.8 -> 24.6
+//   betaGal 128³      0.329 [1.85]       0.231 / 0.231  1.15 / 1.29  - / 1.74   32.8 -> 34.4
+//   betaGal 256³      3.69  [2.05]       1.87  / 2.16   0.94 / 1.00  - / 1.28   31.8 -> 24.6
+//   noisy GroEL 128³  0.551 [2.70]       0.601 / 0.631  2.57 / 2.63  - / 2.83   38.9
+//   noisy GroEL 256³  6.09  [2.42]       6.25  / 6.22   2.31 / 2.06  - / 2.24   38.5
+// Phases of GroEL 256³ after: sort 0.41-0.45, sweeps 0.72-0.75, merge on C' 0.01, labels 0.24,
+// output 0.01 s. C' is ~2% of the samples of the clean maps (the merge on it takes 0.01 s
+// instead of 1.3 s); the noisy map (45%) is merged over every sample: merge 1.97 s, output 0.82.
+// The sweeps take one find per PL-regular sample, which the plain floor does not: ratio_lean is
+// the ratio to a floor whose sweep does the same (lean_floor_s, 8-25% below floor_s). Under load
+// (another job on the 2 cores) the ratios rise to 1.4-1.9 on the clean maps: the floor's sweep is
+// serial, the contour tree's sort, two sweeps and labelling want both cores. The noisy map stays
+// over the 1.5x target: its two concurrent sweeps cost ~1.1x the floor's one and the merge over
+// every sample ~0.7x.
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 #include <tbb/parallel_for.h>

@@ -148,6 +148,14 @@
 //              3.34 s (CPU 6.5 -> 6.6, unchanged code), counts identical.
 // The index-1 ring walks are not serialized: on 1EVE (load ~1) they take 0.19 s of CPU in
 // 0.095 s (both cores); 16 walks in flight instead of 8: no gain.
+// All merged (main after flowperf, sampling, flowperf2; idle; 1GRM and 1EVE 4 runs, GroEL one;
+// ratios to cgal_s of the same run; the small inputs swing with cgal_s, 0.036-0.049 s on 1GRM):
+//   input      cgal_s       refine      flow        features    after       bytes/sample
+//   1GRM 1 Å   0.036-0.044  0.23-0.28   0.58-0.80   0.25-0.35   1.05-1.43   1327
+//   1EVE 1 Å   0.34-0.40    0.41-0.53   0.71-0.82   0.24-0.28   1.39-1.59   1393
+//   GroEL 256  12.5         0.45        0.85 (core 4.6 s)  0.41  1.70       1334
+// (last stop: 1.40 / 2.08 / 2.25). Still over the target: the flow's patches and index-1 saddles
+// (GroEL ~7 s of the 10.6 s flow), the first refinement round, the features on GroEL (5.1 s).
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
