@@ -141,7 +141,7 @@ struct ContourTreeOptions {
 /// (the samples that are not PL-regular) when C' is sparse, the other samples then placed on
 /// their arcs by a search in the tree; else over every sample (ContourTreeMerge). Deterministic;
 /// both merges give the same tree and labels.
-/// Peak memory 32-39 bytes per sample (contour_tree_bench). Throws std::invalid_argument for an
+/// Peak memory 25-39 bytes per sample (contour_tree_bench). Throws std::invalid_argument for an
 /// empty volume, a non-finite sample, or more than 2^31 - 2 padded samples.
 ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& opt = {});
 
