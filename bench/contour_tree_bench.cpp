@@ -24,8 +24,10 @@
 // Phases of GroEL 256³ after: sort 0.41-0.45, sweeps 0.72-0.75, merge on C' 0.01, labels 0.24,
 // output 0.01 s. C' is ~2% of the samples of the clean maps (the merge on it takes 0.01 s
 // instead of 1.3 s); the noisy map (45%) is merged over every sample: merge 1.97 s, output 0.82.
-// The sweeps take one find per PL-regular sample, which the plain floor does not: ratio_lean is
-// the ratio to a floor whose sweep does the same (lean_floor_s, 8-25% below floor_s). Under load
+// The C' sweeps take one find per PL-regular sample, which the plain floor does not: ratio_lean
+// (run 2 only) was the ratio to a floor whose sweep did the same, 8-25% below floor_s. That lean
+// sweep is gone again (it shared the plain sweep's template and made the floor itself ~10% slower,
+// which flatters the ratio; run 2's floor had it, run 1's did not). Under load
 // (another job on the 2 cores) the ratios rise to 1.4-1.9 on the clean maps: the floor's sweep is
 // serial, the contour tree's sort, two sweeps and labelling want both cores. The noisy map stays
 // over the 1.5x target: its two concurrent sweeps cost ~1.1x the floor's one and the merge over
@@ -83,9 +85,8 @@ const Volume& input(const std::string& name, int n) {
 double seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 
-// The floor: sort + one sweep, with the contour tree's own code. `lean`: the sweep with one find
-// per PL-regular vertex, as the contour tree's own sweeps do (a stricter floor for them).
-double floorSeconds(const Volume& v, bool lean = false) {
+// The floor: sort + one sweep, with the contour tree's own code.
+double floorSeconds(const Volume& v) {
   const ValueStats s = computeStats(v);
   const auto t0 = std::chrono::steady_clock::now();
   const detail::PaddedGrid g(v, detail::defaultPadValue(s.min, s.max));
@@ -95,7 +96,7 @@ double floorSeconds(const Volume& v, bool lean = false) {
   ord.rank.reset();
   auto parent = detail::makeBuffer<std::uint32_t>(g.n);
   auto degree = detail::makeBuffer<std::uint8_t>(g.n);
-  detail::joinSweep(g, ord, slots.get(), parent.get(), degree.get(), nullptr, nullptr, lean);
+  detail::joinSweep(g, ord, slots.get(), parent.get(), degree.get(), nullptr);
   benchmark::DoNotOptimize(parent[g.n / 2]);
   return seconds(std::chrono::steady_clock::now() - t0);
 }
@@ -103,7 +104,7 @@ double floorSeconds(const Volume& v, bool lean = false) {
 void BM_ContourTree(benchmark::State& state, const std::string& name) {
   const int n = int(state.range(0));
   const Volume& v = input(name, n);
-  double floorTotal = 0, ctTotal = 0, floorMin = 1e300, leanMin = 1e300, ctMin = 1e300, bytes = 0;
+  double floorTotal = 0, ctTotal = 0, floorMin = 1e300, ctMin = 1e300, bytes = 0;
   // Phase split from the stage's own progress marks: 0.2 sorted, 0.6 swept, 0.7 merged, 0.8
   // labelled (the PL-regular samples, when merged on C'), 1.0 done.
   std::map<double, double> phaseEnd;
@@ -112,7 +113,6 @@ void BM_ContourTree(benchmark::State& state, const std::string& name) {
     const double floor = floorSeconds(v);
     floorTotal += floor;
     floorMin = std::min(floorMin, floor);
-    leanMin = std::min(leanMin, floorSeconds(v, true));
     const bench::PeakMemory peak;  // this call's peak, freed memory returned first
     const auto t0 = std::chrono::steady_clock::now();
     ContourTreeOptions opt;
@@ -134,8 +134,6 @@ void BM_ContourTree(benchmark::State& state, const std::string& name) {
   state.counters["ct_s"] = ctMin;
   state.counters["ratio"] = ctMin / floorMin;
   state.counters["ratio_mean"] = ctTotal / floorTotal;
-  state.counters["lean_floor_s"] = leanMin;
-  state.counters["ratio_lean"] = ctMin / leanMin;
   state.counters["nodes"] = double(nodes);
   state.counters["sort_s"] = phaseEnd[0.2] / it;
   state.counters["sweeps_s"] = (phaseEnd[0.6] - phaseEnd[0.2]) / it;

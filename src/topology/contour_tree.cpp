@@ -5,7 +5,6 @@
 // sparse, over every sample when it is dense.
 #include <malloc.h>
 #include <sys/mman.h>
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
@@ -13,7 +12,6 @@
 #include <atomic>
 #include <bit>
 #include <cstring>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -149,8 +147,7 @@ void radixSortHighWord(std::uint64_t* a, std::size_t n) {
 // root, the obvious choice for a sweep, builds long chains on noisy maps (4x slower measured).
 inline std::uint32_t linkPriority(std::uint32_t x) { return x * 2654435761u; }
 
-template <class Slot>
-inline std::uint32_t findRoot(Slot* s, std::uint32_t x) {
+inline std::uint32_t findRoot(SweepSlot* s, std::uint32_t x) {
   for (;;) {
     const std::uint32_t p = s[x].uf;
     if (p & kRoot) return x;
@@ -180,12 +177,13 @@ inline void forNeighbours(const PaddedGrid& g, std::uint32_t v, bool pad, Fn&& f
 
 // The neighbourhood of the vertex kAhead steps further in the order, prefetched: the sweeps are
 // bound by the latency of these scattered loads (prefetching measured 1.3-2x faster). `order` is
-// passed as a raw pointer: read through the Buffer, the sweep ran 1.7x slower (measured: the
-// element loads could no longer be hoisted past the slot stores).
+// passed as a raw pointer: read through the Buffer, the C' sweeps ran 1.7x slower. The plain
+// sweep keeps its own inline copy of this and of linkRoots, exactly as before the C' sweeps
+// existed: it is the benchmark's floor, and calling these from it measured 1.45-1.7x slower.
 constexpr std::size_t kAhead = 12;
 
-template <bool kDescending, class Slot>
-inline void prefetchAhead(const PaddedGrid& g, const std::uint32_t* order, std::size_t numPad, const Slot* s,
+template <bool kDescending>
+inline void prefetchAhead(const PaddedGrid& g, const std::uint32_t* order, std::size_t numPad, const SweepSlot* s,
                           std::size_t step, std::size_t r) {
   if (step + kAhead >= g.n) return;
   const std::size_t ra = kDescending ? r - kAhead : r + kAhead;
@@ -195,8 +193,7 @@ inline void prefetchAhead(const PaddedGrid& g, const std::uint32_t* order, std::
 }
 
 // Links the union-find roots ru and rv; returns the new root.
-template <class Slot>
-inline std::uint32_t linkRoots(Slot* s, std::uint32_t ru, std::uint32_t rv) {
+inline std::uint32_t linkRoots(SweepSlot* s, std::uint32_t ru, std::uint32_t rv) {
   if (linkPriority(ru) > linkPriority(rv)) {
     s[rv].uf = ru;
     return ru;
@@ -210,15 +207,9 @@ inline std::uint32_t linkRoots(Slot* s, std::uint32_t ru, std::uint32_t rv) {
 // component's extreme vertex (lowest so far for the join sweep) gets v as tree parent.
 // The neighbourhoods a few steps ahead in the order are prefetched: the sweep is bound by the
 // latency of these scattered loads (prefetching measured 1.3-2x faster).
-//
-// kLean: a PL-regular vertex (plRegularTable, from the mask of its swept neighbours) takes one
-// find, as its swept neighbours are one component already (joined through its connected link);
-// the others merge neighbour by neighbour. Same trees, fewer finds (the benchmark's floor is the
-// plain sweep).
-template <bool kDescending, bool kLean, class Extra>
+template <bool kDescending, class Extra>
 void sweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, std::uint32_t* parent,
            std::uint8_t* degree, Extra&& extra) {
-  const bool* regular = kLean ? plRegularTable().data() : nullptr;
   constexpr std::size_t kAhead = 12;
   const std::uint32_t* order = ord.order.get();
   const std::size_t n = g.n;
@@ -236,22 +227,7 @@ void sweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, std::uint3
     parent[v] = kNone;
     std::uint32_t rv = v;  // root of v's component
     unsigned count = 0, mask = 0;
-    const bool pad = r < ord.numPad;
-    if constexpr (kLean) {
-      forNeighbours(g, v, pad, [&](std::uint32_t u, int q) {
-        if (kDescending ? s[u].rank > r : s[u].rank < r) mask |= 1u << q;
-      });
-      if (!pad && regular[mask]) {
-        const std::uint32_t ru = findRoot(s, std::uint32_t(std::int64_t(v) + g.offset[std::countr_zero(mask)]));
-        parent[s[ru].uf & ~kRoot] = v;
-        s[v].uf = ru;
-        s[ru].uf = kRoot | v;
-        degree[v] = 1;
-        extra(v, r, 1u, mask);
-        continue;
-      }
-    }
-    forNeighbours(g, v, pad, [&](std::uint32_t u, int q) {
+    forNeighbours(g, v, r < ord.numPad, [&](std::uint32_t u, int q) {
       if (kDescending ? s[u].rank <= r : s[u].rank >= r) return;
       mask |= 1u << q;
       const std::uint32_t ru = findRoot(s, u);
@@ -298,7 +274,7 @@ VertexOrder sortVertices(const PaddedGrid& g) {
         const std::size_t base = vol.index(0, j, k);
         const std::uint64_t p0 = g.fromVolume(0, j, k);
         for (int i = 0; i < dx; ++i)
-          keys[base + i] = (std::uint64_t(orderedKey(vol.values[base + i])) << 32) | (p0 + i);
+          keys[base + i] = simulationKey(vol.values[base + i], p0 + i);
       }
     });
     radixSortHighWord(keys.get(), vol.size());
@@ -319,30 +295,27 @@ void initSweepSlots(const VertexOrder& ord, std::size_t n, SweepSlot* slots) {
   });
 }
 
-
 void joinSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots,
                std::uint32_t* parent, std::uint8_t* upDegree, std::int8_t* linkEuler,
-               CandidateList* candidates, bool lean) {
+               CandidateList* candidates) {
   const auto& table = linkEulerTable();
-  auto extra = [&](std::uint32_t v, std::size_t r, unsigned count, unsigned mask) {
-    if (!linkEuler) return;
-    const std::int8_t chi = table[mask];
-    linkEuler[v] = chi;
-    if (candidates && r >= ord.numPad && (count != 1 || chi != 1))
-      candidates->push_back(std::uint32_t(r) | (count != 1 ? kJoinCritical : 0));
-  };
-  if (lean) sweep<true, true>(g, ord, slots, parent, upDegree, extra);
-  else sweep<true, false>(g, ord, slots, parent, upDegree, extra);
+  sweep<true>(g, ord, slots, parent, upDegree,
+              [&](std::uint32_t v, std::size_t r, unsigned count, unsigned mask) {
+                if (!linkEuler) return;
+                const std::int8_t chi = table[mask];
+                linkEuler[v] = chi;
+                if (candidates && r >= ord.numPad && (count != 1 || chi != 1))
+                  candidates->push_back(std::uint32_t(r) | (count != 1 ? kJoinCritical : 0));
+              });
 }
 
 void splitSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots,
                 std::uint32_t* parent, std::uint8_t* downDegree,
-                CandidateList* candidates, bool lean) {
-  auto extra = [&](std::uint32_t, std::size_t r, unsigned count, unsigned) {
-    if (candidates && r >= ord.numPad && count != 1) candidates->push_back(std::uint32_t(r));
-  };
-  if (lean) sweep<false, true>(g, ord, slots, parent, downDegree, extra);
-  else sweep<false, false>(g, ord, slots, parent, downDegree, extra);
+                CandidateList* candidates) {
+  sweep<false>(g, ord, slots, parent, downDegree,
+               [&](std::uint32_t, std::size_t r, unsigned count, unsigned) {
+                 if (candidates && r >= ord.numPad && count != 1) candidates->push_back(std::uint32_t(r));
+               });
 }
 
 const std::array<bool, 1 << 14>& plRegularTable() {
@@ -544,14 +517,16 @@ struct SplitRecord {
   std::uint32_t parent;  // the C' vertex above in the split tree, in split order
   std::uint8_t degree;
 };
+
 // One sweep over every vertex (descending = the join sweep), building the tree on C'. Both
 // sweeps see keys that fall with the step: the join sweep's slots hold the ranks, the split
 // sweep's n - 1 - rank, so "already swept" is key > the current key in both. A swept vertex's
 // key is replaced by its head (kSwept | ...), which is larger than every key and so still reads
 // as swept: the heads cost no memory of their own. Union-find roots carry kRoot | (the extreme
 // C' index of the component: the last one swept). head = v's own C' index, or, for a PL-regular
-// v, kHead | the extreme C' index of the one component it joins (found with a single find). Records are written in index
-// order into a buffer of n entries whose untouched pages never become resident.
+// v, kHead | the extreme C' index of the one component it joins (found with a single find).
+// Records are written in index order into a buffer of n entries whose untouched pages never
+// become resident.
 template <bool kDescending, class Record, class Fill>
 std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, Record* rec, Fill&& fill) {
   const auto& regular = plRegularTable();
@@ -727,8 +702,8 @@ Buffer<MergeVertex> sweepAllSamples(const PaddedGrid& g, bool genusNodes, const 
   // that may be nodes, in its sweep order.
   CandidateList joinCritical, splitCritical;
   tbb::parallel_invoke(
-      [&] { joinSweep(g, ord, slotsJ.get(), jParent.get(), upDeg.get(), linkEuler.get(), &joinCritical, true); },
-      [&] { splitSweep(g, ord, slotsS.get(), sParent.get(), downDeg.get(), &splitCritical, true); });
+      [&] { joinSweep(g, ord, slotsJ.get(), jParent.get(), upDeg.get(), linkEuler.get(), &joinCritical); },
+      [&] { splitSweep(g, ord, slotsS.get(), sParent.get(), downDeg.get(), &splitCritical); });
   slotsJ.reset();  // the ranks the node list needs are in the candidate lists
   slotsS.reset();
   nodeVertices = nodeList(ord, joinCritical, splitCritical, genusNodes);
@@ -787,14 +762,13 @@ double estimateCriticalFraction(const PaddedGrid& g) {
     for (std::size_t t = range.begin(); t != range.end(); ++t) {
       const std::size_t q = t * stride;
       const int i = int(q % vol.dims[0]), j = int(q / vol.dims[0] % vol.dims[1]), k = int(q / (std::size_t(vol.dims[0]) * vol.dims[1]));
-      const std::uint64_t key = std::uint64_t(orderedKey(vol.values[q])) << 32 | g.fromVolume(i, j, k);
+      const std::uint64_t key = simulationKey(vol.values[q], g.fromVolume(i, j, k));
       unsigned mask = 0;
       for (int s = 0; s < 14; ++s) {
         const auto& d = kFreudenthalNeighbours[s];
         const int a = i + d[0], b = j + d[1], c = k + d[2];
         if (a < 0 || b < 0 || c < 0 || a >= vol.dims[0] || b >= vol.dims[1] || c >= vol.dims[2]) continue;  // padding: below
-        const std::uint64_t other = std::uint64_t(orderedKey(vol.values[vol.index(a, b, c)])) << 32 | g.fromVolume(a, b, c);
-        if (other > key) mask |= 1u << s;
+        if (simulationKey(vol.values[vol.index(a, b, c)], g.fromVolume(a, b, c)) > key) mask |= 1u << s;
       }
       count += !regular[mask];
     }

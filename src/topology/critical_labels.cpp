@@ -71,7 +71,7 @@ RootedTree rootTree(const PaddedGrid& g, const std::vector<std::uint32_t>& nodeV
   t.node.resize(nn + 1);
   for (std::size_t q = 0; q < nodeVertices.size(); ++q) {
     const auto p = g.coords(nodeVertices[q]);
-    t.node[q].key = std::uint64_t(orderedKey(g.value(p[0], p[1], p[2]))) << 32 | nodeVertices[q];
+    t.node[q].key = simulationKey(g.value(p[0], p[1], p[2]), nodeVertices[q]);
   }
   for (auto& nd : t.node) nd.parent = nd.jump = outside;
   std::vector<std::uint32_t> first(nn + 1, 0);
@@ -177,6 +177,8 @@ std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, 
   throw std::logic_error("contour tree: no arc for a regular vertex");
 }
 
+}  // namespace
+
 // Per sample: kNodeLabel | node id, or the raw id of the arc holding it; the PL-regular samples
 // are added to their arcs' vertex counts (the merge counted the regular C' vertices).
 //
@@ -191,8 +193,6 @@ std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, 
 // 256³: 16.6M regular samples, 1.3M searches with 2^20 entries, 8.2M with 2^14), whose entries
 // also count their samples: one increment in the line just read instead of a scattered one per
 // sample. The table slot of the sample eight ahead in the row is prefetched.
-}  // namespace
-
 void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std::vector<std::uint32_t>& nodeVertices,
                          const LastJoin& joined, std::uint32_t outside, std::vector<RawArc>& raw, std::uint32_t* label) {
   const Volume& volume = *g.volume;
@@ -248,7 +248,7 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
             PairEntry& e = table[slot(pair)];
             if (e.pair != pair) {
               if (e.count != 0) local.count[e.label] += e.count;
-              const std::uint64_t vKey = std::uint64_t(orderedKey(volume.values[q])) << 32 | p;
+              const std::uint64_t vKey = simulationKey(volume.values[q], p);
               e = {pair, arcOfRegularVertex(tree, place(std::uint32_t(pair >> 32)), place(std::uint32_t(pair)), vKey), 0};
             }
             last = &e;

@@ -67,10 +67,9 @@ void initSweepSlots(const VertexOrder& order, std::size_t n, SweepSlot* slots);
 /// `candidates` (optional, needs linkEuler) receives, in sweep order, the RANKS of the data
 /// vertices with up-degree != 1 (flagged kJoinCritical) or upper-link χ != 1: those that may be
 /// contour-tree nodes. Ranks, not vertices: two rank-sorted lists merge without lookups.
-/// `lean`: PL-regular vertices take one find (same trees; the plain sweep is the benchmark's floor).
 void joinSweep(const PaddedGrid& grid, const VertexOrder& order, SweepSlot* slots,
                std::uint32_t* parent, std::uint8_t* upDegree, std::int8_t* linkEuler,
-               CandidateList* candidates = nullptr, bool lean = false);
+               CandidateList* candidates = nullptr);
 
 /// Split tree by the mirror sweep from the bottom: parent[v] = the vertex above v in the
 /// augmented split tree (kNone for the global maximum), downDegree[v] = components merged.
@@ -78,8 +77,7 @@ void joinSweep(const PaddedGrid& grid, const VertexOrder& order, SweepSlot* slot
 /// sweep order (ascending).
 void splitSweep(const PaddedGrid& grid, const VertexOrder& order, SweepSlot* slots,
                 std::uint32_t* parent, std::uint8_t* downDegree,
-                CandidateList* candidates = nullptr, bool lean = false);
-
+                CandidateList* candidates = nullptr);
 
 /// PL-regular vertices: the 14-bit mask of a data vertex's upper neighbours leaves both its upper
 /// and its lower link connected. They are regular in the join, split and contour trees alike, and

@@ -80,6 +80,11 @@ inline std::uint32_t orderedKey(float f) {
   return (u & 0x80000000u) ? ~u : (u | 0x80000000u);
 }
 
+/// The simulation-of-simplicity order of a padded vertex: (value, padded index) in one word.
+inline std::uint64_t simulationKey(float value, std::size_t paddedIndex) {
+  return std::uint64_t(orderedKey(value)) << 32 | paddedIndex;
+}
+
 // ---------------------------------------------------------------------------------------------
 // The link of a vertex: the 14 neighbours, the 36 edges and 24 triangles opposite the vertex in
 // its 24 Freudenthal tetrahedra. It triangulates a 2-sphere.
