@@ -118,8 +118,8 @@ void printAnalysisHeader(std::FILE* out, const Analysis& a, const AnalysisOption
   std::fprintf(out, "  surface    %zu components, genus %d, area %.1f A^2, volume %.1f A^3\n", t.components.size(),
                t.totalGenus(), t.area, t.volume);
   const SamplingReport& s = r.restricted.report;
-  std::fprintf(out, "  sampling   %zu samples (%d isosurface vertices, %d inserted in %d rounds%s): %s\n",
-               std::size_t(s.vertices), s.isosurfaceVertices, s.insertedPoints, s.rounds,
+  std::fprintf(out, "  sampling   %d samples (%d isosurface vertices, %d inserted in %d rounds%s): %s\n",
+               s.vertices, s.isosurfaceVertices, s.insertedPoints, s.rounds,
                r.regularized > 0 ? ", regularized" : "", s.ok() ? "closed 2-manifold, topology verified" : s.failure.c_str());
 }
 

@@ -208,9 +208,11 @@ GramicidinCase gramicidin(double spacing) {
 }
 
 /// Runs refinement rounds by hand (fixed bounds), comparing each with from-scratch evaluation;
-/// `healed`: whether a round repaired a vertex where Σ_P was not a disk.
+/// `healed`: whether a round repaired a vertex where Σ_P was not a disk. `wholeSurfaceAbove`:
+/// the tracker's threshold; 1.0 makes every round after the first use the star walks, the
+/// default is production's (the whole surface in the first round, then the hand-off to the walks).
 void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, double decimation, int minRounds,
-                                       bool& healed) {
+                                       bool& healed, double wholeSurfaceAbove) {
   const Mesh mt = extractIsosurface(v, iso);
   SamplingOptions opt;
   opt.decimation = decimation;
@@ -221,7 +223,7 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
   detail::SlotChanges changes;
   detail::CellCenters centers;
   std::vector<detail::InsertedVertex> inserted;
-  detail::SurfaceTracker surface(1.0);  // star walks after the first round, whatever changed
+  detail::SurfaceTracker surface(wholeSurfaceAbove);
   std::vector<std::uint8_t> lastBad;
   healed = false;
   int rounds = 0;
@@ -235,7 +237,8 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
       if (!iv.isNew) renamed.push_back(iv.previous);
     bool meshBuilt = false;
     const detail::ManifoldCheck tracked = surface.update(rd, changes, renamed, meshBuilt);
-    if (rounds > 0) EXPECT_FALSE(meshBuilt);  // the star walks are what is tested
+    if (wholeSurfaceAbove >= 1.0 && rounds > 0) EXPECT_FALSE(meshBuilt);  // the star walks are what is tested
+    if (wholeSurfaceAbove < 1.0 && rounds == 0) EXPECT_TRUE(meshBuilt);   // production's first round
     const std::vector<RestrictedFacet> trackedFacets = rd.facets;
     extractRestrictedSurface(rd);
     const detail::ManifoldCheck check = detail::checkManifold(rd);
@@ -321,11 +324,15 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
 TEST(RestrictedDelaunay, IncrementalRoundsMatchFromScratch) {
   const double h = 0.6;
   const Volume torus = sampleField([](Vec3 p) { return 2.5 - std::hypot(std::hypot(p.x, p.y) - 6.0, p.z); }, 10, h);
-  bool healed = false;
-  incrementalRoundsMatchFromScratch(torus, 0.0, h, 3, 4, healed);
   const GramicidinCase g = gramicidin(1.0);
-  incrementalRoundsMatchFromScratch(g.padded, effectiveIsovalue(g.padded, g.iso()), 1.0, 0, 2, healed);
-  EXPECT_TRUE(healed);
+  for (const double wholeSurfaceAbove : {1.0, detail::SurfaceTracker::kDefaultWholeSurfaceAbove}) {
+    SCOPED_TRACE("whole surface above " + std::to_string(wholeSurfaceAbove));
+    bool healed = false;
+    incrementalRoundsMatchFromScratch(torus, 0.0, h, 3, 4, healed, wholeSurfaceAbove);
+    incrementalRoundsMatchFromScratch(g.padded, effectiveIsovalue(g.padded, g.iso()), 1.0, 0, 2, healed,
+                                      wholeSurfaceAbove);
+    EXPECT_TRUE(healed);
+  }
 }
 
 // The report counts the vertices of Del(P), not its points: at 1 Å refinement proposes a few

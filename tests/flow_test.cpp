@@ -4,6 +4,7 @@
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -254,6 +255,68 @@ TEST(FlowComplex, BasinsPartitionTheCellsAndSaddlesJoinTheirBasins) {
     EXPECT_FALSE(fc.patches.triangles(s.patch).empty());
   }
   EXPECT_EQ(fc.graph.red.size() + fc.graph.green.size() > 0, !fc.saddles.empty());
+}
+
+// The stable-manifold patches against their definition (DESIGN.md §6), checked from scratch: each
+// patch holds its saddle's triangle and only triangles between the saddle's two basins, connected
+// through shared edges; no triangle is in two patches; a patch's vertices are its triangles'
+// samples; and the blue edges are exactly the pairs of patches that share a sample.
+TEST(FlowComplex, PatchesAndBlueEdgesMatchTheirDefinition) {
+  const RestrictedDelaunay rd = triangulateRandom(300, 11);
+  const FlowComplex fc = computeFlow(rd);
+  const Tetrahedralization& t = rd.del;
+  auto corners = [&](std::array<int, 2> tri) {
+    std::array<int, 3> v{};
+    for (int j = 0, k = 0; j < 4; ++j)
+      if (j != tri[1]) v[k++] = t.cells[tri[0]][j];
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  ASSERT_EQ(fc.patches.size(), int(fc.saddles.size()));
+  std::set<std::array<int, 3>> used;
+  std::size_t patchTriangles = 0;
+  for (int p = 0; p < fc.patches.size(); ++p) {
+    const IndexTwoSaddle& s = fc.saddles[p];
+    const std::set<int> sides{s.maxima[0], s.maxima[1]};
+    std::vector<std::array<int, 3>> tris;
+    std::set<int> vertices;
+    for (const auto& tri : fc.patches.triangles(p)) {
+      EXPECT_EQ((std::set<int>{fc.basin[tri[0]], fc.basin[t.neighbors[tri[0]][tri[1]]]}), sides);
+      tris.push_back(corners(tri));
+      vertices.insert(tris.back().begin(), tris.back().end());
+    }
+    patchTriangles += tris.size();
+    used.insert(tris.begin(), tris.end());
+    EXPECT_NE(std::find(tris.begin(), tris.end(), corners({s.cell, s.facet})), tris.end());
+    EXPECT_EQ(std::vector<int>(vertices.begin(), vertices.end()),
+              std::vector<int>(fc.patches.vertices(p).begin(), fc.patches.vertices(p).end()));
+    // Connected through shared edges: grow from the first triangle.
+    std::vector<bool> reached(tris.size(), false);
+    std::vector<int> stack{0};
+    reached[0] = true;
+    while (!stack.empty()) {
+      const auto a = tris[stack.back()];
+      stack.pop_back();
+      for (std::size_t b = 0; b < tris.size(); ++b) {
+        int shared = 0;
+        for (int x : a) shared += std::count(tris[b].begin(), tris[b].end(), x);
+        if (!reached[b] && shared == 2) reached[b] = true, stack.push_back(int(b));
+      }
+    }
+    EXPECT_EQ(std::count(reached.begin(), reached.end(), true), std::ptrdiff_t(tris.size())) << "patch " << p;
+  }
+  EXPECT_EQ(used.size(), patchTriangles);  // no triangle in two patches
+  EXPECT_GT(patchTriangles, fc.saddles.size());  // not only the saddles' own triangles
+  std::vector<std::array<int, 2>> blue;
+  for (int p = 0; p < fc.patches.size(); ++p)
+    for (int q = p + 1; q < fc.patches.size(); ++q) {
+      const auto a = fc.patches.vertices(p), b = fc.patches.vertices(q);
+      bool touch = false;
+      for (int v : a) touch = touch || std::binary_search(b.begin(), b.end(), v);
+      if (touch) blue.push_back({p, q});
+    }
+  EXPECT_FALSE(blue.empty());
+  EXPECT_EQ(fc.graph.blue, blue);
 }
 
 namespace {

@@ -66,9 +66,9 @@ void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, CellC
 /// their order, so Σ_P is unchanged).
 void compactSlots(RestrictedDelaunay& rd, const SlotChanges& changes);
 
-/// resize(n, fill), but a growth past the capacity reserves 1/8 more: refinement adds a few
-/// percent of cells and points per round, and a reallocation copies every per-slot array (the
-/// second round's cost on 1EVE) and holds old and new at once.
+/// resize(n, fill) with the headroom of a growth past the capacity capped at 1/8 (resize alone
+/// may double it): refinement adds a few percent of cells and points per round, so one
+/// reallocation still covers several rounds while every per-slot array holds at most 1/8 spare.
 template <class T>
 void growTo(std::vector<T>& v, std::size_t n, const T& fill) {
   if (n > v.capacity()) v.reserve(n + n / 8);

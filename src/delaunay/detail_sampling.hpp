@@ -45,7 +45,8 @@ ManifoldCheck checkManifold(const RestrictedDelaunay& rd);
 class SurfaceTracker {
  public:
   /// When an update creates more than this fraction of the cells, the whole surface is checked.
-  explicit SurfaceTracker(double wholeSurfaceAbove = 0.125) : wholeSurfaceAbove_(wholeSurfaceAbove) {}
+  static constexpr double kDefaultWholeSurfaceAbove = 0.125;
+  explicit SurfaceTracker(double wholeSurfaceAbove = kDefaultWholeSurfaceAbove) : wholeSurfaceAbove_(wholeSurfaceAbove) {}
   /// After updateSlots/buildSlots and relabelSlots; `renamed`: indices that stopped being
   /// vertices (a duplicate's vertex took the new index). `meshBuilt`: whether rd.surface was
   /// rebuilt too (it is when most of Σ_P changed, as the whole-surface check is faster then).

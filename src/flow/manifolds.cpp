@@ -118,7 +118,6 @@ struct InterfaceAdjacency {
 InterfaceAdjacency interfaceAdjacency(const Tetrahedralization& t, const std::vector<int>& basin,
                                       const std::vector<InterfaceTriangle>& tris) {
   const Rows<EdgeUse> rows = edgeRows(t, basin, tris);
-  using Use = EdgeUse;
   // Visits, per use p, the uses q != p of the same edge and basin pair (groups of equal b in a
   // row), rows in parallel.
   auto forGroups = [&](auto&& visit) {
@@ -139,9 +138,9 @@ InterfaceAdjacency interfaceAdjacency(const Tetrahedralization& t, const std::ve
   };
   // Neighbours per (triangle, edge rank), then rows per triangle; each use writes its own slot.
   std::vector<int> count(3 * tris.size(), 0);
-  forGroups([&](const Use& p, auto&& partners) {
+  forGroups([&](const EdgeUse& p, auto&& partners) {
     int n = 0;
-    partners([&](const Use&) { ++n; });
+    partners([&](const EdgeUse&) { ++n; });
     count[3 * std::size_t(p.tri()) + p.rank()] = n;
   });
   InterfaceAdjacency adj;
@@ -149,11 +148,11 @@ InterfaceAdjacency interfaceAdjacency(const Tetrahedralization& t, const std::ve
   for (std::size_t k = 0; k < tris.size(); ++k)
     adj.start[k + 1] = adj.start[k] + count[3 * k] + count[3 * k + 1] + count[3 * k + 2];
   adj.list.resize(adj.start.back());
-  forGroups([&](const Use& p, auto&& partners) {
+  forGroups([&](const EdgeUse& p, auto&& partners) {
     const std::size_t k = std::size_t(p.tri());
     int at = adj.start[k];
     for (int r = 0; r < p.rank(); ++r) at += count[3 * k + r];
-    partners([&](const Use& q) { adj.list[at++] = q.tri(); });
+    partners([&](const EdgeUse& q) { adj.list[at++] = q.tri(); });
   });
   return adj;
 }
@@ -175,13 +174,12 @@ void addBlueEdges(FlowComplex& fc, int samples) {
     std::vector<int>& stamp = stamps.local();
     std::vector<int> partners;
     for (int s = blk * kBlock; s < std::min(patches, (blk + 1) * kBlock); ++s) {
-      const int p = s;
       partners.clear();
       for (int v : fc.patches.vertices(s))
-        for (int k = at.start[v + 1] - 1; k >= at.start[v] && at.entries[k] > p; --k)
-          if (const int q = at.entries[k]; stamp[q] != p) stamp[q] = p, partners.push_back(q);
+        for (int k = at.start[v + 1] - 1; k >= at.start[v] && at.entries[k] > s; --k)
+          if (const int q = at.entries[k]; stamp[q] != s) stamp[q] = s, partners.push_back(q);
       std::sort(partners.begin(), partners.end());
-      for (int q : partners) perBlock[blk].push_back({p, q});
+      for (int q : partners) perBlock[blk].push_back({s, q});
     }
   });
   fc.graph.blue = concatenate(perBlock);
@@ -227,8 +225,8 @@ std::uint8_t gabrielBits(const Tetrahedralization& t, int c) {
 }
 
 /// Ring walks around the edges of a range of cells (see findIndexOneSaddles), kLanes at a time.
-/// A walk that goes round sets, in its lowest ring cell, the bit of that cell's edge in `in`
-/// or `out` (bits 0-5, 8-13 of found) by the labels of the ring cells.
+/// A walk that goes round sets, in `found` of its lowest ring cell, bit e of that cell's edge e if
+/// the ring holds an inside cell and bit 8 + e if it holds an outside one.
 class RingWalks {
  public:
   RingWalks(const Tetrahedralization& t, std::vector<std::uint16_t>& state, std::vector<std::uint16_t>& found)
