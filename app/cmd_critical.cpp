@@ -51,6 +51,7 @@ void run(CriticalArgs& args) {
 void addCriticalCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("critical", "Restricted Delaunay surface and critical points of the distance function");
   auto args = std::make_shared<CriticalArgs>();
+  args->analysis.pipeline.flow.computePatches = true;  // the blue edges of --points need them
   addAnalysisOptions(*cmd, args->analysis);
   cmd->add_option("-o,--points", args->points, "Write every critical point (JSON)");
   cmd->add_option("--markers", args->markers, "Write the critical points as PDB pseudo-atoms (h as B-factor)");

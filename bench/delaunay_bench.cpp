@@ -9,11 +9,13 @@
 //   labels_s     circumcenters and inside/outside labels of the cells (part of refine_s), as are
 //   export_s     the triangulation copied to arrays, surface_s Σ_P with its manifold and
 //                topology checks, crossings_s the refinement points
-//   flow_s       computeFlow: critical points, their classes, flow, basins, patches, graph,
-//                index-1 saddles; flow_core_s the same without patches and index-1 saddles
+//   flow_s       computeFlow as the pipeline runs it: critical points, their classes, flow, basins,
+//                red/green edges, index-1 saddles (no stable-manifold patches: the features never
+//                read them); flow_core_s without the index-1 saddles; flow_full_s with the patches
+//                and blue edges (what `isocurate critical` computes)
 //   features_s   detectFeatures
 //   after_ratio  (everything after the triangulation: refine_s + flow_s + features_s) / cgal_s
-//                (target <= 1)
+//                (target <= 1); after_full_ratio the same with flow_full_s
 // and samples, MT vertices, rounds, and peak memory: the resident-set high-water mark above the
 // level before the stage (bytes per final sample) for the whole analysis and for the bare CGAL
 // triangulation alone.
@@ -174,6 +176,7 @@
 #include "features/features.hpp"
 #include "flow/flow.hpp"
 #include "isosurface/isosurface.hpp"
+#include "pipeline/pipeline.hpp"
 #include "volume/volume.hpp"
 #include "bench_support.hpp"
 
@@ -263,7 +266,7 @@ void BM_Delaunay(benchmark::State& state, const std::string& name, double decima
     const RestrictedDelaunay rd = buildRestrictedDelaunay(in.padded, in.iso, mt, so);
     if (!rd.report.ok()) state.SkipWithError(rd.report.failure.c_str());
     t0 = std::chrono::steady_clock::now();
-    const FlowComplex fc = computeFlow(rd);
+    const FlowComplex fc = computeFlow(rd, PipelineOptions{}.flow);
     c["flow_s"] += seconds(t0);
     FeatureOptions fo;
     fo.gridSpacing = in.spacing;
@@ -276,6 +279,9 @@ void BM_Delaunay(benchmark::State& state, const std::string& name, double decima
     t0 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(computeFlow(rd, core).maxima.size());
     c["flow_core_s"] += seconds(t0);
+    t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(computeFlow(rd).patches.size());  // what `isocurate critical` computes
+    c["flow_full_s"] += seconds(t0);
     double cgalPeak = 0;
     c["cgal_s"] += bareCgalSeconds(rd.del.points, cgalPeak);
     c["cgal_peak_bytes_per_sample"] = std::max(c["cgal_peak_bytes_per_sample"], cgalPeak / rd.del.points.size());
@@ -297,7 +303,7 @@ void BM_Delaunay(benchmark::State& state, const std::string& name, double decima
     benchmark::DoNotOptimize(fs.features.data());
   }
   const double it = double(state.iterations());
-  for (const char* k : {"isosurface_s", "flow_s", "features_s", "flow_core_s", "cgal_s", "sampling_s", "del_s",
+  for (const char* k : {"isosurface_s", "flow_s", "features_s", "flow_core_s", "flow_full_s", "cgal_s", "sampling_s", "del_s",
                         "labels_s", "export_s", "surface_s", "crossings_s", "refine_s"})
     c[k] /= it;
   const double cgal = c["cgal_s"];
@@ -306,6 +312,7 @@ void BM_Delaunay(benchmark::State& state, const std::string& name, double decima
   c["flow_ratio"] = c["flow_s"] / cgal;
   c["features_ratio"] = c["features_s"] / cgal;
   c["after_ratio"] = (c["refine_s"] + c["flow_s"] + c["features_s"]) / cgal;
+  c["after_full_ratio"] = (c["refine_s"] + c["flow_full_s"] + c["features_s"]) / cgal;
   for (const auto& [k, v] : c) state.counters[k] = v;
 }
 

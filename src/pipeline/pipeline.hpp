@@ -24,7 +24,10 @@ struct PipelineOptions {
   double regularize = -1;
   static constexpr double kAutoRegularize = 0.2;
   SamplingOptions sampling;
-  FlowOptions flow;
+  /// The features read the flow, basins, saddles and the index-1 saddles' counts, never the
+  /// stable-manifold patches or blue edges (only `isocurate critical` reports those): off here,
+  /// where they were a third of computeFlow on large inputs (GroEL 256: ~3.8 of 10.4 s).
+  FlowOptions flow{.computePatches = false};
   FeatureOptions features;
   ProgressFn progress;
 };
