@@ -7,7 +7,15 @@ namespace isocurate {
 /// Fills fc.patches, saddles' patch indices and fc.graph.blue (DESIGN.md §6).
 void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc);
 
-/// Gabriel edges of Del(P), classified by the labels of the cells around them.
-std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd);
+/// What the saddle searches need from cell c's own geometry, computed in computeFlow's pass over
+/// the cells: bits 0-5 the Gabriel bit of each edge (kEdges order in manifolds.cpp: both vertices
+/// of the cell off the edge lie outside its diametral ball), bit kInsideBit the cell's label,
+/// bits kFacetCentreShift + i (finite cells) facet i contains its circumcenter (no obtuse angle).
+constexpr int kInsideBit = 6, kFacetCentreShift = 8;
+std::uint16_t cellSaddleBits(const Tetrahedralization& t, int c, bool inside);
+
+/// Gabriel edges of Del(P), classified by the labels of the cells around them; `state` holds
+/// cellSaddleBits of every cell.
+std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd, std::vector<std::uint16_t> state);
 
 }  // namespace isocurate

@@ -20,8 +20,9 @@
 
 namespace isocurate::detail {
 
-/// Four doubles evaluated lane by lane (GCC vector extension): the same IEEE operations, in the
-/// same order, as the scalar formulas, so each lane's value and error bound are the scalar ones.
+/// Four doubles evaluated lane by lane (GCC vector extension): each lane's value is the
+/// polynomial's double evaluation, with its error bound. Every test here runs four lanes (a
+/// scalar test is a one-lane call), so the test of the scalar ones covers the vector code.
 /// (Faster here than two-lane vectors, even where it compiles to pairs of SSE2 operations.)
 /// -Wpsabi (for the rest of the including file: GCC reports template instances at its end):
 /// these functions are inline and never cross an ABI boundary.
@@ -99,79 +100,79 @@ inline double powerOfTwoAbove(double m) {
 /// intermediate far from underflow and overflow, so the static bound holds.
 inline bool filterScaleOk(double m) { return m >= 0x1p-40 && m < 0x1p40; }
 
-/// Largest absolute coordinate of a vector (the filters' scale).
-inline double maxAbs(const Vec3& d) { return std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}); }
-
-/// insideDiametralBall given the translated pt = p - t, qt = q - t and m = max(maxAbs(pt),
-/// maxAbs(qt)), for callers that share the translations between tests.
-inline bool insideDiametralBall(const Vec3& pt, const Vec3& qt, double m, const Vec3& p, const Vec3& q,
-                                const Vec3& t) {
-  if (filterScaleOk(m)) {
-    const double s = powerOfTwoAbove(m);
-    const double bound = DiametralEpsilon::get().ball * (s * s);
-    const double v = diametralBallValue(pt.x, pt.y, pt.z, qt.x, qt.y, qt.z);
-    if (v > bound) return true;
-    if (v < -bound) return false;
-  }
-  return Kernel().side_of_bounded_sphere_3_object()(toPoint(p), toPoint(q), toPoint(t)) == CGAL::ON_BOUNDED_SIDE;
-}
-
-/// t strictly inside the ball with diameter pq (side_of_bounded_sphere(p, q, t) ==
-/// ON_BOUNDED_SIDE), exactly.
-inline bool insideDiametralBall(const Vec3& p, const Vec3& q, const Vec3& t) {
-  const Vec3 pt{p.x - t.x, p.y - t.y, p.z - t.z}, qt{q.x - t.x, q.y - t.y, q.z - t.z};
-  return insideDiametralBall(pt, qt, std::max(maxAbs(pt), maxAbs(qt)), p, q, t);
-}
-
-/// t strictly inside the sphere whose equator is the circumcircle of p, q, s
-/// (side_of_bounded_sphere(p, q, s, t) == ON_BOUNDED_SIDE), exactly.
-inline bool insideDiametralSphere(const Vec3& p, const Vec3& q, const Vec3& s, const Vec3& t) {
-  const double psx = p.x - s.x, psy = p.y - s.y, psz = p.z - s.z;
-  const double qsx = q.x - s.x, qsy = q.y - s.y, qsz = q.z - s.z;
-  const double tsx = t.x - s.x, tsy = t.y - s.y, tsz = t.z - s.z;
-  const double m = std::max({std::abs(psx), std::abs(psy), std::abs(psz), std::abs(qsx), std::abs(qsy),
-                             std::abs(qsz), std::abs(tsx), std::abs(tsy), std::abs(tsz)});
-  if (filterScaleOk(m)) {
-    const double sc = powerOfTwoAbove(m), s2 = sc * sc, s5 = s2 * s2 * sc;
-    const double bound = DiametralEpsilon::get().sphere * (s5 * s5);
-    const double v = diametralSphereValue(psx, psy, psz, qsx, qsy, qsz, tsx, tsy, tsz);
-    if (v > bound) return true;
-    if (v < -bound) return false;
-  }
-  return Kernel().side_of_bounded_sphere_3_object()(toPoint(p), toPoint(q), toPoint(s), toPoint(t)) ==
-         CGAL::ON_BOUNDED_SIDE;
-}
-
-/// insideDiametralSphere(p[k], q[k], s[k], t[k]) for k = 0..3 as bits, the four filtered
-/// values in one vector evaluation (exact fallback per lane as there).
-inline unsigned insideDiametralSpheres4(const Vec3* const p[4], const Vec3* const q[4], const Vec3* const s[4],
-                                        const Vec3* const t[4]) {
-  Double4 d[9] = {};  // ps, qs, ts (x, y, z) per lane
-  double m[4];
-  for (int k = 0; k < 4; ++k) {
-    const double in[9] = {p[k]->x - s[k]->x, p[k]->y - s[k]->y, p[k]->z - s[k]->z,
-                          q[k]->x - s[k]->x, q[k]->y - s[k]->y, q[k]->z - s[k]->z,
-                          t[k]->x - s[k]->x, t[k]->y - s[k]->y, t[k]->z - s[k]->z};
-    m[k] = 0;
-    for (int j = 0; j < 9; ++j) d[j][k] = in[j], m[k] = std::max(m[k], std::abs(in[j]));
-  }
-  const Double4 v = diametralSphereValue(d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7], d[8]);
+/// Bit k of the first `lanes` values v[k] (of a polynomial of degree `Degree`, error bound eps
+/// for inputs scaled into [-1, 1], m[k] the lane's largest absolute translated coordinate) set
+/// iff the value is positive: by the filter where it is certain, by exact(k) elsewhere. The one
+/// decision of the diametral tests here (the scalar ones are one-lane calls).
+template <int Degree, class Exact>
+unsigned filteredPositiveLanes(const Double4& v, const double (&m)[4], double eps, int lanes, const Exact& exact) {
   unsigned bits = 0;
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < lanes; ++k) {
     if (filterScaleOk(m[k])) {
-      const double sc = powerOfTwoAbove(m[k]), s2 = sc * sc, s5 = s2 * s2 * sc;
-      const double bound = DiametralEpsilon::get().sphere * (s5 * s5);
+      const double sc = powerOfTwoAbove(m[k]);
+      double scaleDegree = sc;  // sc^Degree, exactly (a power of two)
+      for (int d = 1; d < Degree; ++d) scaleDegree *= sc;
+      const double bound = eps * scaleDegree;
       if (v[k] > bound) {
         bits |= 1u << k;
         continue;
       }
       if (v[k] < -bound) continue;
     }
-    if (Kernel().side_of_bounded_sphere_3_object()(toPoint(*p[k]), toPoint(*q[k]), toPoint(*s[k]), toPoint(*t[k])) ==
-        CGAL::ON_BOUNDED_SIDE)
-      bits |= 1u << k;
+    if (exact(k)) bits |= 1u << k;
   }
   return bits;
+}
+
+/// insideDiametralBall(p[k], q[k], t[k]) for the first `lanes` k as bits, the filtered values
+/// in one vector evaluation.
+inline unsigned insideDiametralBalls(const Vec3* const p[4], const Vec3* const q[4], const Vec3* const t[4],
+                                     int lanes = 4) {
+  Double4 d[6] = {};  // pt, qt (x, y, z) per lane
+  double m[4] = {};
+  for (int k = 0; k < lanes; ++k) {
+    const double in[6] = {p[k]->x - t[k]->x, p[k]->y - t[k]->y, p[k]->z - t[k]->z,
+                          q[k]->x - t[k]->x, q[k]->y - t[k]->y, q[k]->z - t[k]->z};
+    for (int j = 0; j < 6; ++j) d[j][k] = in[j], m[k] = std::max(m[k], std::abs(in[j]));
+  }
+  const Double4 v = diametralBallValue(d[0], d[1], d[2], d[3], d[4], d[5]);
+  return filteredPositiveLanes<2>(v, m, DiametralEpsilon::get().ball, lanes, [&](int k) {
+    return Kernel().side_of_bounded_sphere_3_object()(toPoint(*p[k]), toPoint(*q[k]), toPoint(*t[k])) ==
+           CGAL::ON_BOUNDED_SIDE;
+  });
+}
+
+/// t strictly inside the ball with diameter pq (side_of_bounded_sphere(p, q, t) ==
+/// ON_BOUNDED_SIDE), exactly.
+inline bool insideDiametralBall(const Vec3& p, const Vec3& q, const Vec3& t) {
+  const Vec3* const pp[4] = {&p}, *const qq[4] = {&q}, *const tt[4] = {&t};
+  return insideDiametralBalls(pp, qq, tt, 1) & 1;
+}
+
+/// insideDiametralSphere(p[k], q[k], s[k], t[k]) for the first `lanes` k as bits, the filtered
+/// values in one vector evaluation.
+inline unsigned insideDiametralSpheres(const Vec3* const p[4], const Vec3* const q[4], const Vec3* const s[4],
+                                       const Vec3* const t[4], int lanes = 4) {
+  Double4 d[9] = {};  // ps, qs, ts (x, y, z) per lane
+  double m[4] = {};
+  for (int k = 0; k < lanes; ++k) {
+    const double in[9] = {p[k]->x - s[k]->x, p[k]->y - s[k]->y, p[k]->z - s[k]->z,
+                          q[k]->x - s[k]->x, q[k]->y - s[k]->y, q[k]->z - s[k]->z,
+                          t[k]->x - s[k]->x, t[k]->y - s[k]->y, t[k]->z - s[k]->z};
+    for (int j = 0; j < 9; ++j) d[j][k] = in[j], m[k] = std::max(m[k], std::abs(in[j]));
+  }
+  const Double4 v = diametralSphereValue(d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7], d[8]);
+  return filteredPositiveLanes<10>(v, m, DiametralEpsilon::get().sphere, lanes, [&](int k) {
+    return Kernel().side_of_bounded_sphere_3_object()(toPoint(*p[k]), toPoint(*q[k]), toPoint(*s[k]),
+                                                      toPoint(*t[k])) == CGAL::ON_BOUNDED_SIDE;
+  });
+}
+
+/// t strictly inside the sphere whose equator is the circumcircle of p, q, s
+/// (side_of_bounded_sphere(p, q, s, t) == ON_BOUNDED_SIDE), exactly.
+inline bool insideDiametralSphere(const Vec3& p, const Vec3& q, const Vec3& s, const Vec3& t) {
+  const Vec3* const pp[4] = {&p}, *const qq[4] = {&q}, *const ss[4] = {&s}, *const tt[4] = {&t};
+  return insideDiametralSpheres(pp, qq, ss, tt, 1) & 1;
 }
 
 }  // namespace isocurate::detail

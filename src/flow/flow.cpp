@@ -23,29 +23,15 @@ using detail::toPoint;
 /// with one load (the cells' rows of random neighbours are the cache misses here).
 constexpr std::uint8_t kInfiniteCell = 1u << 4;
 
-std::vector<std::uint8_t> beyondFacets(const Tetrahedralization& t) {
-  std::vector<std::uint8_t> beyond(t.cells.size(), 0);
-  tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 4096), [&](const tbb::blocked_range<int>& r) {
-    for (int c = r.begin(); c != r.end(); ++c) {
-      if (t.isInfinite(c)) {
-        beyond[c] = kInfiniteCell;
-        continue;
-      }
-      const auto& v = t.cells[c];
-      const Vec3 *p[4], *q[4], *s[4], *o[4];  // facet i's vertices and the vertex opposite it
-      for (int i = 0; i < 4; ++i) {
-        const auto& f = kOutwardFacet[i];
-        p[i] = &t.points[v[f[0]]], q[i] = &t.points[v[f[1]]], s[i] = &t.points[v[f[2]]], o[i] = &t.points[v[i]];
-      }
-      beyond[c] = std::uint8_t(detail::insideDiametralSpheres4(p, q, s, o));
-    }
-  });
-  return beyond;
-}
-
-double squaredCircumradius(const Tetrahedralization& t, int c) {
-  if (t.isInfinite(c)) return std::numeric_limits<double>::infinity();
-  return squaredNorm(circumcenter(t, c) - t.points[t.cells[c][0]]);
+/// The beyond bits of finite cell c.
+std::uint8_t beyondBits(const Tetrahedralization& t, int c) {
+  const auto& v = t.cells[c];
+  const Vec3 *p[4], *q[4], *s[4], *o[4];  // facet i's vertices and the vertex opposite it
+  for (int i = 0; i < 4; ++i) {
+    const auto& f = kOutwardFacet[i];
+    p[i] = &t.points[v[f[0]]], q[i] = &t.points[v[f[1]]], s[i] = &t.points[v[f[2]]], o[i] = &t.points[v[i]];
+  }
+  return std::uint8_t(detail::insideDiametralSpheres(p, q, s, o));
 }
 
 /// Signed distance of x beyond the plane of facet i of cell c (positive: outside the cell), and
@@ -63,12 +49,12 @@ std::pair<double, bool> beyondFacet(const Tetrahedralization& t, int c, int i, V
 }
 
 /// The facet a cell flows across, given its beyond bits (see computeFlow for the rule).
-int chooseFlowFacet(const Tetrahedralization& t, int c, std::uint8_t bits) {
+/// x is the cell's circumcenter.
+int chooseFlowFacet(const Tetrahedralization& t, int c, std::uint8_t bits, Vec3 x) {
   int count = 0, only = -1;
   for (int i = 0; i < 4; ++i)
     if (bits >> i & 1) ++count, only = i;
   if (count <= 1) return only;
-  const Vec3 x = circumcenter(t, c);
   int best = -1, driverFacet = -1, drivers = 0;
   double bestDist = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < 4; ++i) {
@@ -78,6 +64,42 @@ int chooseFlowFacet(const Tetrahedralization& t, int c, std::uint8_t bits) {
     if (dist > bestDist) bestDist = dist, best = i;
   }
   return drivers == 1 ? driverFacet : best;
+}
+
+/// What computeFlow learns from each cell's own geometry, in one parallel pass (its points are
+/// loaded and its circumcenter constructed once).
+struct CellPass {
+  std::vector<std::uint8_t> beyond;
+  std::vector<double> r2;  // squared circumradius, infinite for infinite cells
+  std::vector<std::uint16_t> saddleBits;  // cellSaddleBits
+};
+
+/// Also sets flowTo to the neighbour across the facet each cell flows over before any cut (-1: a
+/// maximum or an infinite cell).
+CellPass cellPass(const RestrictedDelaunay& rd, std::vector<int>& flowTo) {
+  const Tetrahedralization& t = rd.del;
+  CellPass out{std::vector<std::uint8_t>(t.cells.size()), std::vector<double>(t.cells.size()),
+               std::vector<std::uint16_t>(t.cells.size())};
+  flowTo.assign(t.cells.size(), -1);
+  tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 4096), [&](const tbb::blocked_range<int>& r) {
+    for (int c = r.begin(); c != r.end(); ++c) {
+      // The points are the random reads here: fetch those of a cell kAhead cells on.
+      if (constexpr int kAhead = 8; c + kAhead < r.end())
+        for (int v : t.cells[c + kAhead])
+          if (v >= 0) __builtin_prefetch(&t.points[v]);
+      out.saddleBits[c] = cellSaddleBits(t, c, rd.inside[c]);
+      if (t.isInfinite(c)) {
+        out.beyond[c] = kInfiniteCell;
+        out.r2[c] = std::numeric_limits<double>::infinity();
+        continue;
+      }
+      out.beyond[c] = beyondBits(t, c);
+      const Vec3 x = circumcenter(t, c);
+      out.r2[c] = squaredNorm(x - t.points[t.cells[c][0]]);
+      if (const int f = chooseFlowFacet(t, c, out.beyond[c], x); f >= 0) flowTo[c] = t.neighbors[c][f];
+    }
+  });
+  return out;
 }
 
 /// Redirects flows that cross Σ (see computeFlow). Returns the new target, -1 for a cut maximum.
@@ -177,21 +199,14 @@ std::vector<int> followFlow(const std::vector<std::uint8_t>& beyond, std::vector
   return end;
 }
 
-bool triangleContainsCircumcenter(const Tetrahedralization& t, const std::array<int, 3>& v) {
-  for (int j = 0; j < 3; ++j)
-    if (detail::insideDiametralBall(t.points[v[(j + 1) % 3]], t.points[v[(j + 2) % 3]], t.points[v[j]]))
-      return false;
-  return true;
-}
-
 Location locationOf(bool insideA, bool insideB) {
   if (insideA && insideB) return Location::Interior;
   if (!insideA && !insideB) return Location::Exterior;
   return Location::Straddling;
 }
 
-std::vector<IndexTwoSaddle> findIndexTwoSaddles(const RestrictedDelaunay& rd,
-                                                const std::vector<std::uint8_t>& beyond) {
+std::vector<IndexTwoSaddle> findIndexTwoSaddles(const RestrictedDelaunay& rd, const std::vector<std::uint8_t>& beyond,
+                                                const std::vector<std::uint16_t>& saddleBits) {
   const Tetrahedralization& t = rd.del;
   constexpr int kAhead = 8;
   std::vector<std::vector<IndexTwoSaddle>> perBlock((t.cellCount() + 4095) / 4096);
@@ -208,7 +223,7 @@ std::vector<IndexTwoSaddle> findIndexTwoSaddles(const RestrictedDelaunay& rd,
         }
       if (beyond[c] & kInfiniteCell) continue;
       for (int i = 0; i < 4; ++i) {
-        if (beyond[c] >> i & 1) continue;
+        if ((beyond[c] >> i & 1) || !(saddleBits[c] >> (kFacetCentreShift + i) & 1)) continue;
         const int n = t.neighbors[c][i];
         const unsigned bn = beyond[n];
         const bool nInfinite = bn & kInfiniteCell;
@@ -218,7 +233,6 @@ std::vector<IndexTwoSaddle> findIndexTwoSaddles(const RestrictedDelaunay& rd,
         s.cell = c;
         s.facet = i;
         for (int k = 0; k < 3; ++k) s.vertices[k] = t.cells[c][kOutwardFacet[i][k]];
-        if (!triangleContainsCircumcenter(t, s.vertices)) continue;
         const auto& p = s.vertices;
         s.position = detail::toVec(CGAL::circumcenter(toPoint(t.points[p[0]]), toPoint(t.points[p[1]]),
                                                       toPoint(t.points[p[2]])));
@@ -233,8 +247,9 @@ std::vector<IndexTwoSaddle> findIndexTwoSaddles(const RestrictedDelaunay& rd,
   return all;
 }
 
-/// fc.flowTo of every finite cell and the counts of fc.stats that go with it, per block of
-/// cells in parallel (each cell's step reads only its own and its neighbours' data).
+/// fc.flowTo of every finite cell, from the uncut step cellPass left there, and the counts of
+/// fc.stats that go with it, per block of cells in parallel (each cell's step reads only its own
+/// and its neighbours' data).
 void flowDirections(const RestrictedDelaunay& rd, const std::vector<std::uint8_t>& beyond,
                     const std::vector<double>& r2, const FlowOptions& opt, FlowComplex& fc) {
   const Tetrahedralization& t = rd.del;
@@ -247,9 +262,8 @@ void flowDirections(const RestrictedDelaunay& rd, const std::vector<std::uint8_t
       const int bits = std::popcount(unsigned(beyond[c]));
       if (bits == 2) ++st.twoFacetCells;
       if (bits == 3) ++st.threeFacetCells;
-      const int f = chooseFlowFacet(t, c, beyond[c]);
-      if (f < 0) continue;
-      int target = t.neighbors[c][f];
+      int target = fc.flowTo[c];
+      if (target < 0) continue;
       if (opt.cutAtSurface && rd.inside[target] != rd.inside[c]) {
         (rd.inside[c] ? st.cutInsideToOutside : st.cutOutsideToInside)++;
         target = cutTarget(t, rd.inside, c, r2);
@@ -296,11 +310,9 @@ FlowComplex computeFlow(const RestrictedDelaunay& rd, const FlowOptions& opt) {
     });
     fc.minima = int(std::count(used.begin(), used.end(), std::uint8_t(1)));
   }
-  const std::vector<std::uint8_t> beyond = beyondFacets(t);
-  std::vector<double> r2(n);
-  tbb::parallel_for(0, n, [&](int c) { r2[c] = squaredCircumradius(t, c); });
-
-  fc.flowTo.assign(n, -1);
+  CellPass cells = cellPass(rd, fc.flowTo);
+  const std::vector<std::uint8_t>& beyond = cells.beyond;
+  const std::vector<double>& r2 = cells.r2;
   flowDirections(rd, beyond, r2, opt, fc);
 
   const std::vector<int> end = followFlow(beyond, fc.flowTo, fc.stats.brokenCycles);
@@ -323,7 +335,7 @@ FlowComplex computeFlow(const RestrictedDelaunay& rd, const FlowOptions& opt) {
     fc.basin[c] = end[c] < 0 ? FlowComplex::kInfinityMaximum : maxOfCell[end[c]];
   });
 
-  fc.saddles = findIndexTwoSaddles(rd, beyond);
+  fc.saddles = findIndexTwoSaddles(rd, beyond, cells.saddleBits);
   // The basins on both sides (random reads) in parallel, the graph's edges in saddle order.
   tbb::parallel_for(0, int(fc.saddles.size()), [&](int s) {
     IndexTwoSaddle& sd = fc.saddles[s];
@@ -338,7 +350,7 @@ FlowComplex computeFlow(const RestrictedDelaunay& rd, const FlowOptions& opt) {
     }
   }
   if (opt.computePatches) computePatches(rd, fc);
-  if (opt.computeIndexOneSaddles) fc.indexOneSaddles = findIndexOneSaddles(rd);
+  if (opt.computeIndexOneSaddles) fc.indexOneSaddles = findIndexOneSaddles(rd, std::move(cells.saddleBits));
   return fc;
 }
 

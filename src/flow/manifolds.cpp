@@ -189,40 +189,9 @@ constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 constexpr int kOffEdge[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};  // the other two
 constexpr int kEdgeOf[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
 
-/// Per cell, what the index-1 saddle search knows: bits 0-5 the Gabriel bit of each edge (see
-/// findIndexOneSaddles), bit 6 the cell's label (inside), bits 8-13 the edges already walked.
-constexpr int kInsideBit = 6, kWalkedShift = 8;
-
-/// Bit e: both vertices of cell c off its edge e lie outside the edge's diametral ball. The
-/// translations to each vertex u are shared by the three tests with u off the edge (the same
-/// filtered test and bound as detail::insideDiametralBall, exact fallback).
-std::uint8_t gabrielBits(const Tetrahedralization& t, int c) {
-  const auto& cv = t.cells[c];
-  unsigned inBall = 0;  // bit e: a vertex off edge e inside its ball
-  if (t.isInfinite(c)) {
-    for (int e = 0; e < 6; ++e) {
-      const int a = cv[kEdges[e][0]], b = cv[kEdges[e][1]];
-      if (a < 0 || b < 0) inBall |= 1u << e;
-      for (int j = 0; j < 2 && a >= 0 && b >= 0; ++j)
-        if (const int v = cv[kOffEdge[e][j]];
-            v >= 0 && detail::insideDiametralBall(t.points[a], t.points[b], t.points[v]))
-          inBall |= 1u << e;
-    }
-    return std::uint8_t(~inBall & 63u);
-  }
-  const Vec3 p[4] = {t.points[cv[0]], t.points[cv[1]], t.points[cv[2]], t.points[cv[3]]};
-  for (int u = 0; u < 4; ++u) {
-    Vec3 d[4];
-    double m[4];
-    for (int k = 0; k < 4; ++k) d[k] = p[k] - p[u], m[k] = detail::maxAbs(d[k]);
-    for (int e = 0; e < 6; ++e) {
-      const int i = kEdges[e][0], j = kEdges[e][1];
-      if (i == u || j == u || (inBall >> e & 1)) continue;
-      if (detail::insideDiametralBall(d[i], d[j], std::max(m[i], m[j]), p[i], p[j], p[u])) inBall |= 1u << e;
-    }
-  }
-  return std::uint8_t(~inBall & 63u);
-}
+/// The walks' per-cell state is cellSaddleBits with bits 8-13 reused for the edges already
+/// walked (the facet bits there are cleared first).
+constexpr int kWalkedShift = 8;
 
 /// Ring walks around the edges of a range of cells (see findIndexOneSaddles), kLanes at a time.
 /// A walk that goes round sets, in `found` of its lowest ring cell, bit e of that cell's edge e if
@@ -314,7 +283,45 @@ class RingWalks {
   int cell_ = 0, hi_ = 0, todo_ = -1;
 };
 
+/// For each vertex u of a cell and each edge (a, b) of the other three (lane u of angle j),
+/// u inside the edge's diametral ball is the angle at u of triangle uab being obtuse.
+constexpr int kAngleEdge[3][4][2] = {{{1, 2}, {0, 2}, {0, 1}, {0, 1}},
+                                     {{1, 3}, {0, 3}, {0, 3}, {0, 2}},
+                                     {{2, 3}, {2, 3}, {1, 3}, {1, 2}}};
+
 }  // namespace
+
+std::uint16_t cellSaddleBits(const Tetrahedralization& t, int c, bool inside) {
+  const auto& cv = t.cells[c];
+  unsigned inBall = 0;  // bit e: a vertex off edge e inside its ball
+  unsigned facets = 0;  // bit i: facet i contains its circumcenter
+  if (t.isInfinite(c)) {
+    for (int e = 0; e < 6; ++e) {
+      const int a = cv[kEdges[e][0]], b = cv[kEdges[e][1]];
+      if (a < 0 || b < 0) inBall |= 1u << e;
+      for (int j = 0; j < 2 && a >= 0 && b >= 0; ++j)
+        if (const int v = cv[kOffEdge[e][j]];
+            v >= 0 && detail::insideDiametralBall(t.points[a], t.points[b], t.points[v]))
+          inBall |= 1u << e;
+    }
+  } else {
+    // The twelve angles of the four facets, four lanes at a time.
+    const Vec3* p[4] = {&t.points[cv[0]], &t.points[cv[1]], &t.points[cv[2]], &t.points[cv[3]]};
+    unsigned obtuse = 0;  // facet i has an obtuse angle
+    for (int j = 0; j < 3; ++j) {
+      const auto& e = kAngleEdge[j];
+      const Vec3* a[4] = {p[e[0][0]], p[e[1][0]], p[e[2][0]], p[e[3][0]]};
+      const Vec3* b[4] = {p[e[0][1]], p[e[1][1]], p[e[2][1]], p[e[3][1]]};
+      for (unsigned in = detail::insideDiametralBalls(a, b, p); in != 0; in &= in - 1) {
+        const int u = std::countr_zero(in), ea = e[u][0], eb = e[u][1];
+        inBall |= 1u << kEdgeOf[ea][eb];
+        obtuse |= 1u << (6 - u - ea - eb);
+      }
+    }
+    facets = ~obtuse & 15u;
+  }
+  return std::uint16_t((~inBall & 63u) | (inside ? 1u << kInsideBit : 0u) | facets << kFacetCentreShift);
+}
 
 void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
   const Tetrahedralization& t = rd.del;
@@ -394,15 +401,14 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
   addBlueEdges(fc, int(t.points.size()));
 }
 
-std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd) {
+std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd, std::vector<std::uint16_t> state) {
   const Tetrahedralization& t = rd.del;
   // The Gabriel bit of edge e of cell c: both its link vertices in c (off the edge) lie outside
   // its diametral ball. The edge is Gabriel (no sample strictly inside) iff the bit is set in
   // every cell of its ring; most edges fail in their first cell, without a walk.
-  std::vector<std::uint16_t> state(t.cells.size(), 0), found(t.cells.size(), 0);
-  tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 4096), [&](const tbb::blocked_range<int>& r) {
-    for (int c = r.begin(); c != r.end(); ++c)
-      state[c] = std::uint16_t(gabrielBits(t, c) | (rd.inside[c] ? 1u << kInsideBit : 0u));
+  std::vector<std::uint16_t> found(t.cells.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 1 << 16), [&](const tbb::blocked_range<int>& r) {
+    for (int c = r.begin(); c != r.end(); ++c) state[c] &= (1u << kWalkedShift) - 1;
   });
   // Each ring is walked about once: a walk marks the edge in the cells it visits and the cells
   // skip marked edges. That is safe: a walk stops early only at a cell without the Gabriel bit,
