@@ -7,7 +7,6 @@
 #include <deque>
 #include <cstdint>
 #include <limits>
-#include <unordered_map>
 
 #include <tbb/parallel_for.h>
 
@@ -43,33 +42,42 @@ void measureMouths(const RestrictedDelaunay& rd, const FlowComplex& fc, Feature&
   }
 }
 
-void measureShape(const RestrictedDelaunay& rd, Feature& f) {
+/// Volume, centroid, axis and wall area; returns the cells' volumes. The per-cell and per-triangle terms are evaluated in
+/// parallel; the sums run in the order of the cells, so they do not depend on the threads.
+std::vector<double> measureShape(const RestrictedDelaunay& rd, Feature& f) {
   const Tetrahedralization& t = rd.del;
+  const std::size_t n = f.cells.size();
+  std::vector<double> volume(n);
+  std::vector<Vec3> corners(n);  // sum of the cell's four vertices
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      const auto& p = t.cells[f.cells[k]];
+      volume[k] = cellVolume(t, f.cells[k]);
+      corners[k] = t.points[p[0]] + t.points[p[1]] + t.points[p[2]] + t.points[p[3]];
+    }
+  });
   Vec3 weighted{};
-  std::vector<double> volume(f.cells.size());
-  for (std::size_t k = 0; k < f.cells.size(); ++k) {
-    const int c = f.cells[k];
-    const double v = volume[k] = cellVolume(t, c);
-    f.volume += v;
-    const auto& p = t.cells[c];
-    weighted += (t.points[p[0]] + t.points[p[1]] + t.points[p[2]] + t.points[p[3]]) * (v / 4.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    f.volume += volume[k];
+    weighted += corners[k] * (volume[k] / 4.0);
   }
   f.centroid = f.volume > 0 ? weighted / f.volume : Vec3{};
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (std::size_t k = 0; k < f.cells.size(); ++k) {
-    const double v = volume[k];
-    const auto& p = t.cells[f.cells[k]];
-    const Vec3 d = (t.points[p[0]] + t.points[p[1]] + t.points[p[2]] + t.points[p[3]]) / 4.0 - f.centroid;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3 d = corners[k] / 4.0 - f.centroid;
     const Eigen::Vector3d e(d.x, d.y, d.z);
-    cov += v * e * e.transpose();
+    cov += volume[k] * e * e.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
   const Eigen::Vector3d ax = eig.eigenvectors().col(2);
   f.axis = normalized(Vec3{ax.x(), ax.y(), ax.z()});
-  for (int w : f.wall) {
-    const RestrictedFacet& rf = rd.facets[w];
-    f.wallArea += norm(facetVectorArea(t, rf.cell, rf.facet));
-  }
+  std::vector<double> area(f.wall.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, f.wall.size(), 4096), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k)
+      area[k] = norm(facetVectorArea(t, rd.facets[f.wall[k]].cell, rd.facets[f.wall[k]].facet));
+  });
+  for (double a : area) f.wallArea += a;
+  return volume;
 }
 
 /// Wall samples of the feature (vertices of its wall triangles).
@@ -164,12 +172,14 @@ std::vector<Step> regionSteps(const Tetrahedralization& t, const FlowComplex& fc
   const int cells = int(f.cells.size());
   std::vector<std::vector<Step>> blocks((cells + kBlock - 1) / kBlock);
   tbb::parallel_for(0, int(blocks.size()), [&](int b) {
-    Vec3 at;
     for (int u = b * kBlock; u < std::min(cells, (b + 1) * kBlock); ++u)
       for (int i = 0; i < 4; ++i) {
         const int n = t.neighbors[f.cells[u]][i];
-        if (const int v = node(n); v >= 0 && n > f.cells[u])
-          blocks[b].push_back({stepWidth(t, fc, si, f, balls, node, u, i, at), u, v, i, 0});
+        // stepWidth between two region cells (an infinite one has an infinite radius).
+        if (const int v = node(n); v >= 0 && n > f.cells[u]) {
+          const int s = si.find(f.cells[u], i);
+          blocks[b].push_back({s >= 0 ? fc.saddles[s].h : std::min(balls.radius[u], balls.radius[v]), u, v, i, 0});
+        }
       }
   });
   std::size_t total = 0;
@@ -297,31 +307,32 @@ PathResult widestPath(const RestrictedDelaunay& rd, const FlowComplex& fc, const
 
 /// The principal tunnel of a path (see PrincipalTunnel): flood the cluster's maxima from the
 /// path's through type-A saddles with h >= the bottleneck.
-PrincipalTunnel principalTunnel(const RestrictedDelaunay& rd, const FlowComplex& fc, const Feature& f,
+PrincipalTunnel principalTunnel(const FlowComplex& fc, const Feature& f, const std::vector<double>& volume,
                                 const PathResult& path) {
   PrincipalTunnel p;
   p.mouths = path.mouths;
   p.bottleneckRadius = path.bottleneck;
-  std::unordered_map<int, int> local;  // maximum -> index in f.maxima
-  for (int k = 0; k < int(f.maxima.size()); ++k) local.emplace(f.maxima[k], k);
+  // Maximum -> index in f.maxima (sorted), over the range of its maxima; -1 for the others.
+  const int first = f.maxima.front();
+  std::vector<int> local(f.maxima.back() - first + 1, -1);
+  for (int k = 0; k < int(f.maxima.size()); ++k) local[f.maxima[k] - first] = k;
+  auto localOf = [&](int m) { return m < first || m - first >= int(local.size()) ? -1 : local[m - first]; };
   UnionFind uf(int(f.maxima.size()));
   for (int s : f.saddles) {
     const IndexTwoSaddle& sd = fc.saddles[s];
     // Exterior: both sides outside, so both maxima belong to this cluster unless one is m∞
     // (a type B/C saddle on a mouth).
     if (sd.location != Location::Exterior || sd.h < path.bottleneck) continue;
-    const auto a = local.find(sd.maxima[0]), b = local.find(sd.maxima[1]);
-    if (a != local.end() && b != local.end()) uf.unite(a->second, b->second);
+    const int a = localOf(sd.maxima[0]), b = localOf(sd.maxima[1]);
+    if (a >= 0 && b >= 0) uf.unite(a, b);
   }
   std::vector<std::uint8_t> rootOnPath(f.maxima.size(), 0);
-  for (int c : path.cells) rootOnPath[uf.find(local.at(fc.basin[c]))] = 1;
-  std::unordered_map<int, bool> in;  // maximum -> in the sub-cluster
-  for (int k = 0; k < int(f.maxima.size()); ++k) {
-    in[f.maxima[k]] = rootOnPath[uf.find(k)];
-    if (in[f.maxima[k]]) p.maxima.push_back(f.maxima[k]);
-  }
-  for (int c : f.cells)
-    if (in.at(fc.basin[c])) p.volume += cellVolume(rd.del, c);
+  for (int c : path.cells) rootOnPath[uf.find(local[fc.basin[c] - first])] = 1;
+  std::vector<std::uint8_t> in(f.maxima.size());  // by index in f.maxima: in the sub-cluster
+  for (int k = 0; k < int(f.maxima.size()); ++k)
+    if ((in[k] = rootOnPath[uf.find(k)])) p.maxima.push_back(f.maxima[k]);
+  for (std::size_t k = 0; k < f.cells.size(); ++k)
+    if (in[local[fc.basin[f.cells[k]] - first]]) p.volume += volume[k];
   p.axis = normalized(path.profile.back().position - path.profile.front().position);
   return p;
 }
@@ -351,13 +362,13 @@ double depth(const Feature& f, const std::vector<Vec3>& wall) {
 void measureFeature(const RestrictedDelaunay& rd, const FlowComplex& fc, const SaddleIndex& si,
                     const std::vector<int>& regionIndex, Feature& f) {
   measureMouths(rd, fc, f);
-  measureShape(rd, f);
+  const std::vector<double> volume = measureShape(rd, f);
   for (int m : f.maxima) f.inscribedRadius = std::max(f.inscribedRadius, fc.maxima[m].h);
   const std::vector<Vec3> wall = wallPoints(rd, f);
   f.depth = depth(f, wall);
   if (f.type == FeatureType::Tunnel) {
     PathResult best = widestPath(rd, fc, si, f, regionIndex);
-    if (best.mouths[0] >= 0) f.principal = principalTunnel(rd, fc, f, best);
+    if (best.mouths[0] >= 0) f.principal = principalTunnel(fc, f, volume, best);
     f.bottleneckRadius = best.bottleneck;
     f.profile = std::move(best.profile);
     f.length = best.length;

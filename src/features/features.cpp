@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
@@ -90,61 +91,53 @@ std::vector<std::vector<std::array<int, 2>>> edgeComponents(const Tetrahedraliza
 }
 
 /// Components, through shared edges, of every feature's wall. Each Σ_P triangle is on at most
-/// one wall, so one table of the triangles at each sample serves all walls: a wall triangle is
-/// joined to the triangles of the same wall that hold both ends of one of its edges.
+/// one wall, so one table of the wall triangles at each sample serves all walls. Two triangles
+/// of the same wall sharing an edge are paired at the edge's lower end (samples in parallel, in
+/// blocks); the pairs are joined in order, and a wall has as many components as triangles less
+/// the joins that merged two of its sets.
 void countWallComponents(const RestrictedDelaunay& rd, std::vector<Feature>& features) {
-  const int n = int(rd.facets.size());
-  std::vector<std::array<int, 3>> corners(n);
-  std::vector<int> start(rd.del.points.size() + 1, 0);
-  for (int w = 0; w < n; ++w) {
-    corners[w] = detail::facetVertices(rd.del, rd.facets[w].cell, rd.facets[w].facet);
-    for (int v : corners[w]) ++start[v + 1];
-  }
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<int> at(n * std::size_t(3)), fill(start.begin(), start.end() - 1);
-  for (int w = 0; w < n; ++w)
-    for (int v : corners[w]) at[fill[v]++] = w;
-  std::vector<int> owner(n, -1), local(n, -1);
+  const int n = int(rd.facets.size()), samples = int(rd.del.points.size());
+  std::vector<int> owner(n, -1);
   for (int k = 0; k < int(features.size()); ++k)
-    for (int j = 0; j < int(features[k].wall.size()); ++j) owner[features[k].wall[j]] = k, local[features[k].wall[j]] = j;
-  tbb::parallel_for(0, int(features.size()), [&](int k) {
-    Feature& f = features[k];
-    UnionFind uf(f.wall.size());
-    for (int w : f.wall)
-      for (int e = 0; e < 3; ++e) {
-        const int a = corners[w][e], b = corners[w][(e + 1) % 3];
-        for (int j = start[a]; j < start[a + 1]; ++j) {
-          const int o = at[j];
-          const auto& oc = corners[o];
-          if (o != w && owner[o] == k && (oc[0] == b || oc[1] == b || oc[2] == b)) uf.unite(local[w], local[o]);
+    for (int w : features[k].wall) owner[w] = k;
+  std::vector<std::array<int, 3>> corners(n);
+  std::vector<int> start(samples + 1, 0);
+  for (int w = 0; w < n; ++w)
+    if (owner[w] >= 0) {
+      corners[w] = detail::facetVertices(rd.del, rd.facets[w].cell, rd.facets[w].facet);
+      for (int v : corners[w]) ++start[v + 1];
+    }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<int> at(start.back()), fill(start.begin(), start.end() - 1);
+  for (int w = 0; w < n; ++w)
+    if (owner[w] >= 0)
+      for (int v : corners[w]) at[fill[v]++] = w;
+  constexpr int kBlock = 1 << 14;
+  std::vector<std::vector<std::array<int, 2>>> pairs((samples + kBlock - 1) / kBlock);
+  tbb::parallel_for(0, int(pairs.size()), [&](int b) {
+    for (int v = b * kBlock; v < std::min(samples, (b + 1) * kBlock); ++v)
+      for (int j = start[v]; j < start[v + 1]; ++j)
+        for (int l = j + 1; l < start[v + 1]; ++l) {
+          const int w = at[j], o = at[l];
+          if (owner[w] != owner[o]) continue;
+          const auto& cw = corners[w];
+          for (int u : corners[o])
+            if (u > v && (cw[0] == u || cw[1] == u || cw[2] == u)) pairs[b].push_back({w, o});
         }
-      }
-    int roots = 0;
-    for (int j = 0; j < int(f.wall.size()); ++j) roots += uf.find(j) == j;
-    f.wallComponents = roots;
   });
+  std::vector<int> merges(features.size(), 0);
+  UnionFind uf(n);
+  for (const auto& block : pairs)
+    for (const auto& [w, o] : block)
+      if (uf.unite(w, o)) ++merges[owner[w]];
+  for (int k = 0; k < int(features.size()); ++k) features[k].wallComponents = int(features[k].wall.size()) - merges[k];
 }
 
-/// Regions, walls, mouths and the cluster's saddles of every cluster.
-std::vector<Feature> buildFeatures(const RestrictedDelaunay& rd, const FlowComplex& fc,
-                                   const std::vector<std::vector<int>>& clusters, const detail::SaddleIndex& si) {
-  const Tetrahedralization& t = rd.del;
-  std::vector<int> clusterOfMax(fc.maxima.size(), -1);
-  for (int k = 0; k < int(clusters.size()); ++k)
-    for (int m : clusters[k]) clusterOfMax[m] = k;
-  std::vector<int> clusterOfCell(t.cells.size(), -1);
-  std::vector<Feature> features(clusters.size());
-  for (int c = 0; c < t.cellCount(); ++c) {
-    const int k = clusterOfMax[fc.basin[c]];
-    if (k < 0 || rd.inside[c]) continue;
-    clusterOfCell[c] = k;
-    features[k].cells.push_back(c);
-  }
-  for (int w = 0; w < int(rd.facets.size()); ++w) {
-    const int outsideCell = t.neighbors[rd.facets[w].cell][rd.facets[w].facet];
-    if (clusterOfCell[outsideCell] >= 0) features[clusterOfCell[outsideCell]].wall.push_back(w);
-  }
-  for (int k = 0; k < int(clusters.size()); ++k) {
+/// Mouths of every feature (its region's cells set): the interface with m∞'s basin, by edge
+/// components; its saddles; the feature's type by its number of mouths.
+void findMouths(const Tetrahedralization& t, const FlowComplex& fc, const detail::SaddleIndex& si,
+                const std::vector<std::vector<int>>& clusters, std::vector<Feature>& features) {
+  tbb::parallel_for(0, int(clusters.size()), [&](int k) {
     Feature& f = features[k];
     f.maxima = clusters[k];
     std::vector<std::array<int, 2>> interface;
@@ -159,8 +152,29 @@ std::vector<Feature> buildFeatures(const RestrictedDelaunay& rd, const FlowCompl
       f.mouths.push_back(std::move(m));
     }
     f.type = f.mouths.empty() ? FeatureType::Void : (f.mouths.size() == 1 ? FeatureType::Pocket : FeatureType::Tunnel);
+  });
+}
+
+/// Regions, walls, mouths and the cluster's saddles of every cluster.
+std::vector<Feature> buildFeatures(const RestrictedDelaunay& rd, const FlowComplex& fc,
+                                   const std::vector<std::vector<int>>& clusters, const detail::SaddleIndex& si) {
+  const Tetrahedralization& t = rd.del;
+  std::vector<int> clusterOfMax(fc.maxima.size(), -1);
+  for (int k = 0; k < int(clusters.size()); ++k)
+    for (int m : clusters[k]) clusterOfMax[m] = k;
+  std::vector<int> clusterOfCell(t.cells.size());
+  tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 1 << 14), [&](const tbb::blocked_range<int>& r) {
+    for (int c = r.begin(); c != r.end(); ++c) clusterOfCell[c] = rd.inside[c] ? -1 : clusterOfMax[fc.basin[c]];
+  });
+  std::vector<Feature> features(clusters.size());
+  for (int c = 0; c < t.cellCount(); ++c)
+    if (clusterOfCell[c] >= 0) features[clusterOfCell[c]].cells.push_back(c);
+  for (int w = 0; w < int(rd.facets.size()); ++w) {
+    const int outsideCell = t.neighbors[rd.facets[w].cell][rd.facets[w].facet];
+    if (clusterOfCell[outsideCell] >= 0) features[clusterOfCell[outsideCell]].wall.push_back(w);
   }
-  countWallComponents(rd, features);
+  // Mouths and the walls' components are independent (each writes its own members).
+  tbb::parallel_invoke([&] { findMouths(t, fc, si, clusters, features); }, [&] { countWallComponents(rd, features); });
   for (int s = 0; s < int(fc.saddles.size()); ++s) {
     const IndexTwoSaddle& sd = fc.saddles[s];
     if (sd.location == Location::Interior) continue;
@@ -223,13 +237,7 @@ OutsideTopology outsideTopology(const RestrictedDelaunay& rd) {
   o.genus = analyzeMesh(rd.surface).totalGenus();
   std::vector<std::uint8_t> outside(rd.inside.size());
   for (std::size_t c = 0; c < outside.size(); ++c) outside[c] = !rd.inside[c];
-  o.homology = cellSetHomology(t, outside);
-  const int infinite = int(t.points.size());
-  auto vid = [&](int v) { return v == Tetrahedralization::kInfinite ? infinite : v; };
-  o.vertexComponents = UnionFind(infinite + 1);
-  for (int c = 0; c < t.cellCount(); ++c)
-    if (!rd.inside[c])
-      for (int i = 1; i < 4; ++i) o.vertexComponents.unite(vid(t.cells[c][0]), vid(t.cells[c][i]));
+  o.homology = cellSetHomology(t, outside, &o.vertexComponents);
   return o;
 }
 

@@ -1,9 +1,13 @@
 // Betti numbers of a set of cells of the triangulated 3-sphere (DESIGN.md §7 invariants).
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <atomic>
 #include <numeric>
+#include <tuple>
 
 #include "common/union_find.hpp"
 #include "flow/flow.hpp"
@@ -11,98 +15,132 @@
 namespace isocurate {
 namespace {
 
-/// The edges {lo, hi} of the cells in the set, bucketed by lo (compressed rows), each bucket
-/// sorted and without repeats: sorting small buckets in parallel beats one global sort.
+constexpr int kGrain = 1 << 14;
+// The six edges of a cell as vertex positions, and the two other positions: the facets opposite
+// those hold the edge too.
+constexpr int kEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+constexpr int kOther[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};
+
+/// Sums over the cells of the set, and over the others.
+struct CellCounts {
+  long long cells = 0, triangles = 0, complement = 0;
+};
+
+/// Counts the cells and triangles; marks the vertices used; per cell of the set, `listed` gets
+/// bit e when edge e is listed from it: unless a cell of the set across one of its two facets
+/// through the edge has a lower index. The set's lowest cell around an edge lists it, so every
+/// edge is listed, and only from the local minima around it (about 2 cells of 5, not all 5).
+CellCounts scanCells(const Tetrahedralization& t, const std::vector<std::uint8_t>& inSet, auto&& vid,
+                     std::vector<std::uint8_t>& vertexUsed, std::vector<std::uint8_t>& listed) {
+  return tbb::parallel_reduce(
+      tbb::blocked_range<int>(0, t.cellCount(), kGrain), CellCounts{},
+      [&](const tbb::blocked_range<int>& r, CellCounts s) {
+        for (int c = r.begin(); c != r.end(); ++c) {
+          if (!inSet[c]) {
+            ++s.complement;
+            continue;
+          }
+          ++s.cells;
+          int lower = 0;  // bit i: the neighbour across facet i is in the set and lower
+          for (int i = 0; i < 4; ++i) {
+            std::atomic_ref<std::uint8_t>(vertexUsed[vid(t.cells[c][i])]).store(1, std::memory_order_relaxed);
+            // Each triangle of Del(P) bounds exactly two cells: count it from the lower one in the set.
+            const int n = t.neighbors[c][i];
+            if (!inSet[n] || c < n) ++s.triangles;
+            else lower |= 1 << i;
+          }
+          int mask = 0;
+          for (int e = 0; e < 6; ++e)
+            if (!(lower >> kOther[e][0] & 1) && !(lower >> kOther[e][1] & 1)) mask |= 1 << e;
+          listed[c] = std::uint8_t(mask);
+        }
+        return s;
+      },
+      [](CellCounts a, const CellCounts& b) {
+        a.cells += b.cells, a.triangles += b.triangles, a.complement += b.complement;
+        return a;
+      });
+}
+
+/// The listed edges {lo, hi}, bucketed by lo (compressed rows), each row sorted.
 struct EdgeRows {
   std::vector<int> start, hi;
 };
 
-EdgeRows uniqueEdges(const Tetrahedralization& t, const std::vector<std::uint8_t>& inSet, int nVertices,
+EdgeRows listedEdges(const Tetrahedralization& t, const std::vector<std::uint8_t>& listed, int nVertices,
                      auto&& vid) {
-  EdgeRows e;
-  e.start.assign(nVertices + 1, 0);
   auto forEdges = [&](auto&& fn) {
-    for (int c = 0; c < t.cellCount(); ++c) {
-      if (!inSet[c]) continue;
-      for (int i = 0; i < 4; ++i)
-        for (int j = i + 1; j < 4; ++j) {
-          const int a = vid(t.cells[c][i]), b = vid(t.cells[c][j]);
+    for (int c = 0; c < t.cellCount(); ++c)
+      for (int e = 0; listed[c] >> e; ++e)
+        if (listed[c] >> e & 1) {
+          const int a = vid(t.cells[c][kEdge[e][0]]), b = vid(t.cells[c][kEdge[e][1]]);
           fn(std::min(a, b), std::max(a, b));
         }
-    }
   };
-  forEdges([&](int lo, int) { ++e.start[lo + 1]; });
-  std::partial_sum(e.start.begin(), e.start.end(), e.start.begin());
-  std::vector<int> all(e.start.back()), fill(e.start.begin(), e.start.end() - 1);
-  forEdges([&](int lo, int hi) { all[fill[lo]++] = hi; });
-  std::vector<int> count(nVertices, 0);
+  EdgeRows rows;
+  rows.start.assign(nVertices + 1, 0);
+  forEdges([&](int lo, int) { ++rows.start[lo + 1]; });
+  std::partial_sum(rows.start.begin(), rows.start.end(), rows.start.begin());
+  rows.hi.resize(rows.start.back());
+  std::vector<int> fill(rows.start.begin(), rows.start.end() - 1);
+  forEdges([&](int lo, int hi) { rows.hi[fill[lo]++] = hi; });
   tbb::parallel_for(tbb::blocked_range<int>(0, nVertices, 4096), [&](const tbb::blocked_range<int>& r) {
-    for (int v = r.begin(); v != r.end(); ++v) {
-      const auto first = all.begin() + e.start[v], last = all.begin() + e.start[v + 1];
-      std::sort(first, last);
-      count[v] = int(std::unique(first, last) - first);
-    }
+    for (int v = r.begin(); v != r.end(); ++v) std::sort(rows.hi.begin() + rows.start[v], rows.hi.begin() + rows.start[v + 1]);
   });
-  e.hi.reserve(std::accumulate(count.begin(), count.end(), std::size_t(0)));
-  for (int v = 0; v < nVertices; ++v) {
-    e.hi.insert(e.hi.end(), all.begin() + e.start[v], all.begin() + e.start[v] + count[v]);
-    e.start[v] = int(e.hi.size()) - count[v];
+  return rows;
+}
+
+/// Distinct edges of the rows; joins their ends in `uf` and returns (edges, merges).
+std::pair<long long, long long> distinctEdges(const EdgeRows& rows, UnionFind& uf) {
+  long long edges = 0, merges = 0;
+  for (int v = 0; v + 1 < int(rows.start.size()); ++v)
+    for (int k = rows.start[v]; k < rows.start[v + 1]; ++k)
+      if (k == rows.start[v] || rows.hi[k] != rows.hi[k - 1]) ++edges, merges += uf.unite(v, rows.hi[k]);
+  return {edges, merges};
+}
+
+/// Merges of the complement's cells through their shared facets.
+long long complementMerges(const Tetrahedralization& t, const std::vector<std::uint8_t>& inSet) {
+  UnionFind uf(t.cellCount());
+  long long merges = 0;
+  for (int c = 0; c < t.cellCount(); ++c) {
+    if (inSet[c]) continue;
+    for (int i = 0; i < 4; ++i) {
+      const int n = t.neighbors[c][i];
+      if (!inSet[n] && n < c) merges += uf.unite(c, n);
+    }
   }
-  e.start[nVertices] = int(e.hi.size());
-  return e;
+  return merges;
 }
 
 }  // namespace
 
-CellSetHomology cellSetHomology(const Tetrahedralization& t, const std::vector<std::uint8_t>& inSet) {
+CellSetHomology cellSetHomology(const Tetrahedralization& t, const std::vector<std::uint8_t>& inSet,
+                                UnionFind* components) {
   const int nPoints = int(t.points.size());
   const int infinite = nPoints;  // the infinite vertex as an ordinary vertex of S³
   auto vid = [&](int v) { return v < 0 ? infinite : v; };
-  std::vector<std::uint8_t> vertexUsed(nPoints + 1, 0);
-  long long cells = 0, nt = 0;
-  bool complementEmpty = true;
-  for (int c = 0; c < t.cellCount(); ++c) {
-    if (!inSet[c]) {
-      complementEmpty = false;
-      continue;
-    }
-    ++cells;
-    for (int i = 0; i < 4; ++i) {
-      vertexUsed[vid(t.cells[c][i])] = 1;
-      // Each triangle of Del(P) bounds exactly two cells: count it from the lower one in the set.
-      const int n = t.neighbors[c][i];
-      if (!inSet[n] || c < n) ++nt;
-    }
-  }
-  CellSetHomology h;
-  if (cells == 0) return h;
-  const long long nv = std::count(vertexUsed.begin(), vertexUsed.end(), 1);
-  const EdgeRows edges = uniqueEdges(t, inSet, nPoints + 1, vid);
-  const long long ne = edges.hi.size();
-  h.euler = nv - ne + nt - cells;
+  std::vector<std::uint8_t> vertexUsed(nPoints + 1, 0), listed(t.cells.size(), 0);
+  const CellCounts counts = scanCells(t, inSet, vid, vertexUsed, listed);
   UnionFind uf(nPoints + 1);
-  int components = int(nv);
-  for (int lo = 0; lo <= nPoints; ++lo)
-    for (int k = edges.start[lo]; k < edges.start[lo + 1]; ++k)
-      if (uf.unite(lo, edges.hi[k])) --components;
-  h.b0 = components;
-  if (complementEmpty) {  // the whole 3-sphere: b3 = 1, χ = 0
-    h.b1 = 0;
-    h.b2 = 0;
-    return h;
-  }
-  UnionFind cuf(t.cellCount());
-  int complementParts = 0;
-  for (int c = 0; c < t.cellCount(); ++c) {
-    if (inSet[c]) continue;
-    ++complementParts;
-    for (int i = 0; i < 4; ++i) {
-      const int n = t.neighbors[c][i];
-      if (!inSet[n] && n < c && cuf.unite(c, n)) --complementParts;
+  CellSetHomology h;
+  if (counts.cells > 0) {
+    // The 1-skeleton and the complement's components are independent.
+    long long ne = 0, merges = 0, complementParts = 0;
+    tbb::parallel_invoke(
+        [&] { std::tie(ne, merges) = distinctEdges(listedEdges(t, listed, nPoints + 1, vid), uf); },
+        [&] { if (counts.complement > 0) complementParts = counts.complement - complementMerges(t, inSet); });
+    const long long nv = std::count(vertexUsed.begin(), vertexUsed.end(), 1);
+    h.euler = nv - ne + counts.triangles - counts.cells;
+    h.b0 = int(nv - merges);
+    if (counts.complement == 0) {  // the whole 3-sphere: b3 = 1, χ = 0
+      h.b1 = h.b2 = 0;
+    } else {
+      h.b2 = int(complementParts) - 1;
+      h.b1 = int(h.b0 + h.b2 - h.euler);
     }
   }
-  h.b2 = complementParts - 1;
-  h.b1 = int(h.b0 + h.b2 - h.euler);
+  if (components) *components = std::move(uf);
   return h;
 }
 
