@@ -3,7 +3,6 @@
 // contour each arc carries (Pascucci & Cole-McLaughlin 2003). Two merges give the same tree: on
 // C' (the samples that are not PL-regular; the others labelled in critical_labels.cpp) when C' is
 // sparse, over every sample when it is dense.
-#include <malloc.h>
 #include <sys/mman.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
@@ -651,41 +650,105 @@ Buffer<MergeVertex> mergeRecords(const CriticalSweeps& sw, bool genusNodes, std:
 // ---------------------------------------------------------------------------------------------
 // The merge over every sample (used when C' is dense: noisy maps).
 
-// Nodes, by decreasing rank: the vertices critical in the join or split tree (contour-tree
-// up-degree = join-tree up-degree, down-degree = split-tree down-degree) and, optionally,
-// regular vertices where the contour's genus changes (δ ≠ 0). Both lists are sorted by rank
-// (the join list descending) and consumed, so that their blocks are freed as they go.
-std::vector<std::uint32_t> nodeList(const VertexOrder& ord, CandidateList& join, CandidateList& split,
-                                    bool genusNodes) {
-  std::vector<std::uint32_t> nodes;
-  while (!join.empty() || !split.empty()) {
-    const std::uint32_t j = join.empty() ? kNone : join.front(), jr = j & ~kJoinCritical;
-    const std::uint32_t sr = split.empty() ? kNone : split.back();
-    std::uint32_t r;
-    bool node;
-    if (sr == kNone || (j != kNone && jr > sr)) {
-      r = jr;
-      node = (j & kJoinCritical) || genusNodes;  // else χ != 1 only: a genus change
-      join.pop_front();
-    } else {
-      r = sr;
-      node = true;
-      split.pop_back();
-      if (j != kNone && jr == sr) join.pop_front();
+// The merge records are indexed by rank, not by grid vertex: a vertex's join-tree parent is
+// mostly the next vertex its (large) superlevel component takes in, a few ranks below, and its
+// split-tree parent a few ranks above, so the merge's parent chases and the sweeps' parent writes
+// mostly hit lines already in cache (grid-indexed records: one miss per step, the merge 2x slower).
+
+// One sweep over every vertex (descending = the join sweep), its tree indexed by rank:
+// parent[r] = the rank of the vertex below (join) / above (split) in the augmented tree,
+// degree[r] = components merged, linkEuler[r] (join only) = χ of the upper link. Union-find
+// roots carry kRoot | the extreme RANK of their component. Separate compact arrays, not the
+// merge records: two sweeps filling one record array each paid the write-allocate of every
+// 16-byte record (measured ~25% slower sweeps).
+template <bool kDescending>
+void rankSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, std::uint32_t* parent,
+               std::uint8_t* degree, std::int8_t* linkEuler) {
+  const auto& chi = linkEulerTable();
+  const std::uint32_t* order = ord.order.get();
+  const std::size_t n = g.n;
+  for (std::size_t step = 0; step < n; ++step) {
+    const std::size_t r = kDescending ? n - 1 - step : step;
+    if (step + kAhead < n) {
+      const std::size_t ra = kDescending ? r - kAhead : r + kAhead;
+      if (ra >= ord.numPad) {
+        const std::int64_t w = order[ra];
+        for (int q = 0; q < 14; ++q) __builtin_prefetch(&s[w + g.offset[q]]);
+      }
     }
-    if (node) nodes.push_back(ord.order[r]);
+    const std::uint32_t v = order[r];
+    s[v].uf = kRoot | std::uint32_t(r);
+    parent[r] = kNone;
+    std::uint32_t rv = v;  // root of v's component
+    unsigned count = 0, mask = 0;
+    forNeighbours(g, v, r < ord.numPad, [&](std::uint32_t u, int q) {
+      if (kDescending ? s[u].rank <= r : s[u].rank >= r) return;
+      mask |= 1u << q;
+      const std::uint32_t ru = findRoot(s, u);
+      if (ru == rv) return;
+      parent[s[ru].uf & ~kRoot] = std::uint32_t(r);
+      ++count;
+      if (linkPriority(ru) > linkPriority(rv)) {
+        s[rv].uf = ru;
+        rv = ru;
+      } else {
+        s[ru].uf = rv;
+      }
+      s[rv].uf = kRoot | std::uint32_t(r);
+    });
+    degree[r] = std::uint8_t(count);
+    if constexpr (kDescending) linkEuler[r] = chi[mask];
   }
-  nodes.shrink_to_fit();
-  return nodes;
 }
 
-// Sorts the vertices, runs the join and split sweeps (one per core) and returns the merge
-// records, with the node vertices (by decreasing rank) flagged and numbered. Peak memory is the
-// sweeps' state (~31 bytes/sample plus the candidate lists).
+// The trees of both sweeps by rank.
+struct RankTrees {
+  Buffer<std::uint32_t> jParent, sParent;
+  Buffer<std::uint8_t> up, down;
+  Buffer<std::int8_t> linkEuler;
+};
+
+// The rank-indexed merge records with the padding (the lowest numPad ranks) and the nodes
+// flagged, the nodes numbered by decreasing rank: the data vertices critical in the join or split
+// tree (contour-tree up-degree = join-tree up-degree, down-degree = split-tree down-degree) and,
+// optionally, regular vertices where the contour's genus changes (δ ≠ 0). nodeVertices
+// receives their vertices.
+Buffer<MergeVertex> rankRecords(const VertexOrder& ord, std::size_t n, const RankTrees& t, bool genusNodes,
+                                std::vector<std::uint32_t>& nodeVertices) {
+  const std::size_t chunks = 64, size = (n + chunks - 1) / chunks;
+  auto isNode = [&](std::size_t r) {
+    return r >= ord.numPad && (t.up[r] != 1 || t.down[r] != 1 || (genusNodes && t.linkEuler[r] != 1));
+  };
+  // Chunk c covers ranks [n - (c + 1) size, n - c size): the chunks go down the ranks.
+  auto range = [&](std::size_t c) { return std::pair{n - std::min(n, (c + 1) * size), n - std::min(n, c * size)}; };
+  std::vector<std::size_t> count(chunks + 1, 0);
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    const auto [lo, hi] = range(c);
+    for (std::size_t r = lo; r < hi; ++r) count[c + 1] += isNode(r);
+  });
+  for (std::size_t c = 0; c < chunks; ++c) count[c + 1] += count[c];
+  nodeVertices.resize(count[chunks]);
+  auto m = makeBuffer<MergeVertex>(n);
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    const auto [lo, hi] = range(c);
+    std::size_t id = count[c];
+    for (std::size_t r = hi; r-- > lo;) {
+      const bool node = isNode(r);
+      m[r] = {t.jParent[r], t.sParent[r], node ? std::uint32_t(id) : kNone, t.up[r], t.down[r],
+              std::uint8_t((r < ord.numPad ? kPad : 0) | (node ? kNode : 0)), t.linkEuler[r]};
+      if (node) nodeVertices[id++] = ord.order[r];
+    }
+  });
+  return m;
+}
+
+// Sorts the vertices, runs the join and split sweeps (one per core) and returns the rank-indexed
+// merge records. `ord` keeps the order (the labels need it). Peak memory is the sweeps' state:
+// order, two sweep slots and the trees (31 bytes/sample), then trees, order and records.
 Buffer<MergeVertex> sweepAllSamples(const PaddedGrid& g, bool genusNodes, const ProgressFn& progress,
-                                      std::vector<std::uint32_t>& nodeVertices) {
+                                    VertexOrder& ord, std::vector<std::uint32_t>& nodeVertices) {
   const std::size_t n = g.n;
-  VertexOrder ord = sortVertices(g);
+  ord = sortVertices(g);
   auto slotsJ = makeBuffer<SweepSlot>(n);
   auto slotsS = makeBuffer<SweepSlot>(n);
   initSweepSlots(ord, n, slotsJ.get());
@@ -693,55 +756,26 @@ Buffer<MergeVertex> sweepAllSamples(const PaddedGrid& g, bool genusNodes, const 
   ord.rank.reset();
   report(progress, "contour tree", 0.2);
 
-  auto jParent = makeBuffer<std::uint32_t>(n);
-  auto sParent = makeBuffer<std::uint32_t>(n);
-  auto upDeg = makeBuffer<std::uint8_t>(n);
-  auto downDeg = makeBuffer<std::uint8_t>(n);
-  auto linkEuler = makeBuffer<std::int8_t>(n);
-  // The two sweeps are independent: one per core. Each lists the ranks of the data vertices
-  // that may be nodes, in its sweep order.
-  CandidateList joinCritical, splitCritical;
+  RankTrees t{makeBuffer<std::uint32_t>(n), makeBuffer<std::uint32_t>(n), makeBuffer<std::uint8_t>(n),
+              makeBuffer<std::uint8_t>(n), makeBuffer<std::int8_t>(n)};
   tbb::parallel_invoke(
-      [&] { joinSweep(g, ord, slotsJ.get(), jParent.get(), upDeg.get(), linkEuler.get(), &joinCritical); },
-      [&] { splitSweep(g, ord, slotsS.get(), sParent.get(), downDeg.get(), &splitCritical); });
-  slotsJ.reset();  // the ranks the node list needs are in the candidate lists
+      [&] { rankSweep<true>(g, ord, slotsJ.get(), t.jParent.get(), t.up.get(), t.linkEuler.get()); },
+      [&] { rankSweep<false>(g, ord, slotsS.get(), t.sParent.get(), t.down.get(), nullptr); });
+  slotsJ.reset();
   slotsS.reset();
-  nodeVertices = nodeList(ord, joinCritical, splitCritical, genusNodes);
-  ord.order.reset();
-  malloc_trim(0);  // the lists' freed blocks sit inside the heap: hand their pages back now
-
-  auto merge = makeBuffer<MergeVertex>(n);
-  tbb::parallel_for(0, g.nz, [&](int k) {
-    for (int j = 0; j < g.ny; ++j) {
-      const bool padRow = k == 0 || j == 0 || k == g.nz - 1 || j == g.ny - 1;
-      for (int i = 0; i < g.nx; ++i) {
-        const std::size_t v = g.index(i, j, k);
-        const bool pad = padRow || i == 0 || i == g.nx - 1;
-        merge[v] = {jParent[v], sParent[v], kNone, upDeg[v], downDeg[v], std::uint8_t(pad ? kPad : 0),
-                    linkEuler[v]};
-      }
-    }
-  });
-  for (std::size_t q = 0; q < nodeVertices.size(); ++q) {
-    merge[nodeVertices[q]].flags |= kNode;
-    merge[nodeVertices[q]].id = std::uint32_t(q);
-  }
-  return merge;
+  return rankRecords(ord, n, t, genusNodes, nodeVertices);
 }
 
-// Per sample: kNodeLabel | node id, or the raw id of the arc holding it.
-std::vector<std::uint32_t> rawLabels(const PaddedGrid& g, const MergeVertex* m, const LastJoin& joined) {
-  const Volume& volume = *g.volume;
-  std::vector<std::uint32_t> label(volume.size());
-  tbb::parallel_for(0, volume.dims[2], [&](int k) {
-    for (int j = 0; j < volume.dims[1]; ++j) {
-      const std::size_t base = volume.index(0, j, k), p0 = g.fromVolume(0, j, k);
-      for (int i = 0; i < volume.dims[0]; ++i) {
-        const MergeVertex& mv = m[p0 + i];
-        label[base + i] = (mv.flags & kNode) ? (ContourTree::kNodeLabel | mv.id)
-                          : mv.id == joined.dropped ? joined.kept
-                                                    : mv.id;
-      }
+// Per sample: kNodeLabel | node id, or the raw id of the arc holding it (records by rank).
+std::vector<std::uint32_t> rawLabels(const PaddedGrid& g, const VertexOrder& ord, const MergeVertex* m,
+                                     const LastJoin& joined) {
+  std::vector<std::uint32_t> label(g.volume->size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(ord.numPad, g.n), [&](const auto& range) {
+    for (std::size_t r = range.begin(); r != range.end(); ++r) {
+      const MergeVertex& mv = m[r];
+      label[std::size_t(g.toVolumeIndex(ord.order[r]))] = (mv.flags & kNode) ? (ContourTree::kNodeLabel | mv.id)
+                                                         : mv.id == joined.dropped ? joined.kept
+                                                                                   : mv.id;
     }
   });
   return label;
@@ -945,6 +979,7 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
                                                  estimateCriticalFraction(g) <= kCriticalMergeMaxFraction));
   std::vector<std::uint32_t> nodeVertices;
   CriticalSweeps sweeps;
+  VertexOrder order;  // the merge over every sample: rank -> vertex, for the labels
   Buffer<MergeVertex> merge;
   std::size_t merged = g.n;
   if (onCritical) {
@@ -954,7 +989,7 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
     sweeps.split.reset();
     merged = sweeps.numCritical;
   } else {
-    merge = sweepAllSamples(g, opt.genusNodes, opt.progress, nodeVertices);
+    merge = sweepAllSamples(g, opt.genusNodes, opt.progress, order, nodeVertices);
   }
   report(opt.progress, "contour tree", 0.6);
 
@@ -984,9 +1019,10 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
     sweeps = {};
     if (!opt.labelVertices) std::vector<std::uint32_t>().swap(t.vertexLabel);
   } else if (opt.labelVertices) {
-    t.vertexLabel = rawLabels(g, merge.get(), joined);
+    t.vertexLabel = rawLabels(g, order, merge.get(), joined);
   }
   merge.reset();
+  order = {};
   report(opt.progress, "contour tree", 0.8);
   const std::vector<std::uint32_t> newId = sortArcs(raw, nodeVertices.size() + 1, t.arcs);
   std::vector<RawArc>().swap(raw);
