@@ -766,14 +766,39 @@ Buffer<MergeVertex> sweepAllSamples(const PaddedGrid& g, bool genusNodes, const 
   return rankRecords(ord, n, t, genusNodes, nodeVertices);
 }
 
+// Padded vertex -> Volume::index of a data vertex, with the two divisions by the row and slab
+// sizes done by multiplication with a 64-bit reciprocal (Lemire, Kaser & Kurz 2019: exact for
+// 32-bit numerators). The labels and the node list convert one vertex per sample / node (24M on
+// noisy GroEL 256³): 3.8 ns per vertex against 8.5 with PaddedGrid::toVolumeIndex's divisions.
+class VolumeIndexer {
+ public:
+  explicit VolumeIndexer(const PaddedGrid& g)
+      : nx_(std::uint32_t(g.nx)), ny_(std::uint32_t(g.ny)), dx_(g.volume->dims[0]), dy_(g.volume->dims[1]),
+        invX_(~std::uint64_t(0) / nx_ + 1), invY_(~std::uint64_t(0) / ny_ + 1) {}
+  std::size_t operator()(std::uint32_t p) const {
+    const std::uint32_t row = divide(p, invX_), i = p - row * nx_;  // row = j + ny k
+    const std::uint32_t k = divide(row, invY_), j = row - k * ny_;
+    return std::size_t(i - 1) + dx_ * (std::size_t(j - 1) + dy_ * std::size_t(k - 1));
+  }
+
+ private:
+  static std::uint32_t divide(std::uint32_t a, std::uint64_t inverse) {
+    return std::uint32_t((static_cast<unsigned __int128>(inverse) * a) >> 64);
+  }
+  std::uint32_t nx_, ny_;  // > 2: the reciprocals fit
+  std::size_t dx_, dy_;
+  std::uint64_t invX_, invY_;
+};
+
 // Per sample: kNodeLabel | node id, or the raw id of the arc holding it (records by rank).
 std::vector<std::uint32_t> rawLabels(const PaddedGrid& g, const VertexOrder& ord, const MergeVertex* m,
                                      const LastJoin& joined) {
   std::vector<std::uint32_t> label(g.volume->size());
+  const VolumeIndexer toVolume(g);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(ord.numPad, g.n), [&](const auto& range) {
     for (std::size_t r = range.begin(); r != range.end(); ++r) {
       const MergeVertex& mv = m[r];
-      label[std::size_t(g.toVolumeIndex(ord.order[r]))] = (mv.flags & kNode) ? (ContourTree::kNodeLabel | mv.id)
+      label[toVolume(ord.order[r])] = (mv.flags & kNode) ? (ContourTree::kNodeLabel | mv.id)
                                                          : mv.id == joined.dropped ? joined.kept
                                                                                    : mv.id;
     }
@@ -855,29 +880,56 @@ void resolveArcEnds(const MergeVertex* m, std::uint32_t outside, std::vector<Raw
   });
 }
 
+// In-place exclusive prefix sum of a (a[i] = Σ a[0..i)), in parallel chunks; returns the total.
+template <class T>
+T exclusiveScan(std::vector<T>& a) {
+  const std::size_t n = a.size(), chunks = n < (std::size_t(1) << 16) ? 1 : 64, size = (n + chunks - 1) / chunks;
+  std::vector<T> sum(chunks + 1, 0);
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    for (std::size_t i = c * size, e = std::min(n, i + size); i < e; ++i) sum[c + 1] += a[i];
+  });
+  for (std::size_t c = 0; c < chunks; ++c) sum[c + 1] += sum[c];
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    T at = sum[c];
+    for (std::size_t i = c * size, e = std::min(n, i + size); i < e; ++i) {
+      const T k = a[i];
+      a[i] = at;
+      at += k;
+    }
+  });
+  return sum[chunks];
+}
+
+template <class T>
+T fetchAdd(T& x) {
+  return std::atomic_ref<T>(x).fetch_add(1, std::memory_order_relaxed);
+}
+
 // The arcs in (upper, lower) order (counting sort by upper node, then each node's few
 // down-arcs), with their Euler characteristics checked. Returns the new id of each raw arc.
+// Counts and scatter in parallel with atomic counters; the order within a node's range is then
+// fixed by the sort (by lower node, then raw id: deterministic).
 std::vector<std::uint32_t> sortArcs(const std::vector<RawArc>& raw, std::size_t numNodes,
                                     std::vector<ContourTreeArc>& arcs) {
   std::vector<std::uint32_t> start(numNodes + 1, 0);
-  std::size_t kept = 0;
-  for (const RawArc& r : raw) {
-    if (r.dropped) continue;
-    ++start[r.start + 1];
-    ++kept;
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
+    for (std::size_t a = range.begin(); a != range.end(); ++a)
+      if (!raw[a].dropped) fetchAdd(start[raw[a].start]);
+  });
+  const std::size_t kept = exclusiveScan(start);
   if (kept + 1 != numNodes)
     throw std::logic_error("contour tree: " + std::to_string(kept) + " arcs for " +
                            std::to_string(numNodes) + " nodes");
-  for (std::size_t q = 0; q < numNodes; ++q) start[q + 1] += start[q];
-  std::vector<std::uint32_t> sorted(kept), newId(raw.size(), kNone);
-  for (std::size_t a = 0; a < raw.size(); ++a)
-    if (!raw[a].dropped) sorted[start[raw[a].start]++] = std::uint32_t(a);
-  // start[q] is now the end of node q's range, i.e. the beginning of node q + 1's.
+  std::vector<std::uint32_t> sorted(kept), newId(raw.size(), kNone), fill(numNodes, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
+    for (std::size_t a = range.begin(); a != range.end(); ++a)
+      if (!raw[a].dropped) sorted[start[raw[a].start] + fetchAdd(fill[raw[a].start])] = std::uint32_t(a);
+  });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, numNodes), [&](const auto& range) {
     for (std::size_t q = range.begin(); q != range.end(); ++q)
-      std::sort(sorted.begin() + (q == 0 ? 0 : start[q - 1]), sorted.begin() + start[q],
-                [&](std::uint32_t x, std::uint32_t y) { return raw[x].end < raw[y].end; });
+      std::sort(sorted.begin() + start[q], sorted.begin() + start[q + 1], [&](std::uint32_t x, std::uint32_t y) {
+        return raw[x].end != raw[y].end ? raw[x].end < raw[y].end : x < y;
+      });
   });
   arcs.resize(kept);
   std::atomic<bool> impossible = false;
@@ -918,25 +970,28 @@ NodeKind kindOf(int up, int down) {
 void buildIncidence(ContourTree& t) {
   const std::size_t nn = t.nodes.size(), na = t.arcs.size();
   std::vector<int> upCount(nn, 0), downCount(nn, 0);
-  auto increment = [](int& x) { return std::atomic_ref<int>(x).fetch_add(1, std::memory_order_relaxed); };
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, na), [&](const auto& range) {
     for (std::size_t a = range.begin(); a != range.end(); ++a) {
-      increment(upCount[std::size_t(t.arcs[a].lower)]);
-      increment(downCount[std::size_t(t.arcs[a].upper)]);
+      fetchAdd(upCount[std::size_t(t.arcs[a].lower)]);
+      fetchAdd(downCount[std::size_t(t.arcs[a].upper)]);
     }
   });
   t.adjacencyStart.assign(nn + 1, 0);
   std::vector<int> downFirst(nn + 1, 0);
-  for (std::size_t q = 0; q < nn; ++q) {
-    t.adjacencyStart[q + 1] = t.adjacencyStart[q] + upCount[q] + downCount[q];
-    downFirst[q + 1] = downFirst[q] + downCount[q];
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn), [&](const auto& range) {
+    for (std::size_t q = range.begin(); q != range.end(); ++q) {
+      t.adjacencyStart[q] = upCount[q] + downCount[q];
+      downFirst[q] = downCount[q];
+    }
+  });
+  exclusiveScan(t.adjacencyStart);
+  exclusiveScan(downFirst);
   t.adjacency.assign(std::size_t(t.adjacencyStart[nn]), -1);
   std::vector<int> upFill(nn, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, na), [&](const auto& range) {
     for (std::size_t a = range.begin(); a != range.end(); ++a) {
       const std::size_t lower = std::size_t(t.arcs[a].lower);
-      t.adjacency[std::size_t(t.adjacencyStart[lower] + increment(upFill[lower]))] = int(a);
+      t.adjacency[std::size_t(t.adjacencyStart[lower] + fetchAdd(upFill[lower]))] = int(a);
     }
   });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn), [&](const auto& range) {
@@ -1035,10 +1090,11 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   report(opt.progress, "contour tree", 0.9);
 
   t.nodes.resize(nodeVertices.size() + 1);
+  const VolumeIndexer toVolume(g);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodeVertices.size()), [&](const auto& range) {
     for (std::size_t q = range.begin(); q != range.end(); ++q) {
       ContourTreeNode& node = t.nodes[q];
-      node.vertex = std::int32_t(g.toVolumeIndex(nodeVertices[q]));
+      node.vertex = std::int32_t(toVolume(nodeVertices[q]));
       node.value = volume.values[std::size_t(node.vertex)];
     }
   });
