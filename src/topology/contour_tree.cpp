@@ -887,10 +887,10 @@ void resolveArcEnds(const MergeVertex* m, std::uint32_t outside, std::vector<Raw
   });
 }
 
-// In-place exclusive prefix sum of a[0..n) (a[i] = Σ a[0..i)), in parallel chunks; returns the total.
+// In-place exclusive prefix sum of a (a[i] = Σ a[0..i)), in parallel chunks; returns the total.
 template <class T>
-T exclusiveScan(T* a, std::size_t n) {
-  const std::size_t chunks = n < (std::size_t(1) << 16) ? 1 : 64, size = (n + chunks - 1) / chunks;
+T exclusiveScan(std::vector<T>& a) {
+  const std::size_t n = a.size(), chunks = n < (std::size_t(1) << 16) ? 1 : 64, size = (n + chunks - 1) / chunks;
   std::vector<T> sum(chunks + 1, 0);
   tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
     for (std::size_t i = c * size, e = std::min(n, i + size); i < e; ++i) sum[c + 1] += a[i];
@@ -915,30 +915,26 @@ T fetchAdd(T& x) {
 // The arcs in (upper, lower) order (counting sort by upper node, then each node's few
 // down-arcs), with their Euler characteristics checked. Returns the new id of each raw arc.
 // Counts and scatter in parallel with atomic counters; the order within a node's range is then
-// fixed by the sort (by lower node, then raw id: deterministic). The temporaries are mmapped
-// Buffers: zero without a serial initializing pass, their pages faulted in by the parallel loops
-// (on noisy maps there are millions of arcs, and serial first touches were a third of the output).
-Buffer<std::uint32_t> sortArcs(const std::vector<RawArc>& raw, std::size_t numNodes,
-                               std::vector<ContourTreeArc>& arcs) {
-  const auto start = makeBuffer<std::uint32_t>(numNodes + 1);
-  auto newId = makeBuffer<std::uint32_t>(raw.size());
+// fixed by the sort (by lower node, then raw id: deterministic).
+std::vector<std::uint32_t> sortArcs(const std::vector<RawArc>& raw, std::size_t numNodes,
+                                    std::vector<ContourTreeArc>& arcs) {
+  std::vector<std::uint32_t> start(numNodes + 1, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
     for (std::size_t a = range.begin(); a != range.end(); ++a)
-      if (raw[a].dropped) newId[a] = kNone;
-      else fetchAdd(start[raw[a].start]);
+      if (!raw[a].dropped) fetchAdd(start[raw[a].start]);
   });
-  const std::size_t kept = exclusiveScan(start.get(), numNodes + 1);
+  const std::size_t kept = exclusiveScan(start);
   if (kept + 1 != numNodes)
     throw std::logic_error("contour tree: " + std::to_string(kept) + " arcs for " +
                            std::to_string(numNodes) + " nodes");
-  const auto sorted = makeBuffer<std::uint32_t>(kept), fill = makeBuffer<std::uint32_t>(numNodes);
+  std::vector<std::uint32_t> sorted(kept), newId(raw.size(), kNone), fill(numNodes, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
     for (std::size_t a = range.begin(); a != range.end(); ++a)
       if (!raw[a].dropped) sorted[start[raw[a].start] + fetchAdd(fill[raw[a].start])] = std::uint32_t(a);
   });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, numNodes), [&](const auto& range) {
     for (std::size_t q = range.begin(); q != range.end(); ++q)
-      std::sort(sorted.get() + start[q], sorted.get() + start[q + 1], [&](std::uint32_t x, std::uint32_t y) {
+      std::sort(sorted.begin() + start[q], sorted.begin() + start[q + 1], [&](std::uint32_t x, std::uint32_t y) {
         return raw[x].end != raw[y].end ? raw[x].end < raw[y].end : x < y;
       });
   });
@@ -980,7 +976,7 @@ NodeKind kindOf(int up, int down) {
 // counters and then sorted: each list ascends by arc id, as a sequential pass would give.
 void buildIncidence(ContourTree& t) {
   const std::size_t nn = t.nodes.size(), na = t.arcs.size();
-  const auto upCount = makeBuffer<int>(nn), downCount = makeBuffer<int>(nn), upFill = makeBuffer<int>(nn);
+  std::vector<int> upCount(nn, 0), downCount(nn, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, na), [&](const auto& range) {
     for (std::size_t a = range.begin(); a != range.end(); ++a) {
       fetchAdd(upCount[std::size_t(t.arcs[a].lower)]);
@@ -988,16 +984,17 @@ void buildIncidence(ContourTree& t) {
     }
   });
   t.adjacencyStart.assign(nn + 1, 0);
-  const auto downFirst = makeBuffer<int>(nn + 1);
+  std::vector<int> downFirst(nn + 1, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn), [&](const auto& range) {
     for (std::size_t q = range.begin(); q != range.end(); ++q) {
       t.adjacencyStart[q] = upCount[q] + downCount[q];
       downFirst[q] = downCount[q];
     }
   });
-  exclusiveScan(t.adjacencyStart.data(), nn + 1);
-  exclusiveScan(downFirst.get(), nn + 1);
+  exclusiveScan(t.adjacencyStart);
+  exclusiveScan(downFirst);
   t.adjacency.assign(std::size_t(t.adjacencyStart[nn]), -1);
+  std::vector<int> upFill(nn, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, na), [&](const auto& range) {
     for (std::size_t a = range.begin(); a != range.end(); ++a) {
       const std::size_t lower = std::size_t(t.arcs[a].lower);
@@ -1089,7 +1086,7 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   merge.reset();
   order = {};
   report(opt.progress, "contour tree", 0.8);
-  const Buffer<std::uint32_t> newId = sortArcs(raw, nodeVertices.size() + 1, t.arcs);
+  const std::vector<std::uint32_t> newId = sortArcs(raw, nodeVertices.size() + 1, t.arcs);
   std::vector<RawArc>().swap(raw);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, t.vertexLabel.size()), [&](const auto& range) {
     for (std::size_t q = range.begin(); q != range.end(); ++q) {
