@@ -65,8 +65,10 @@ void initSweepSlots(const VertexOrder& order, std::size_t n, SweepSlot* slots);
 /// upDegree[v] = number of components joined at v. linkEuler (optional) receives χ of each
 /// vertex's upper link (its 14-bit upper-neighbour mask is known here at no extra cost).
 /// `candidates` (optional, needs linkEuler) receives, in sweep order, the RANKS of the data
-/// vertices with up-degree != 1 (flagged kJoinCritical) or upper-link χ != 1: those that may be
-/// contour-tree nodes. Ranks, not vertices: two rank-sorted lists merge without lookups.
+/// vertices with up-degree != 1 (flagged kJoinCritical) or upper-link χ != 1.
+/// joinSweep is the benchmark's floor; it and splitSweep are kept exactly as measured (removing
+/// splitSweep or the candidate lists changes joinSweep's machine code). The contour tree no
+/// longer calls them: its sweeps write rank-indexed trees, or trees on C'.
 void joinSweep(const PaddedGrid& grid, const VertexOrder& order, SweepSlot* slots,
                std::uint32_t* parent, std::uint8_t* upDegree, std::int8_t* linkEuler,
                CandidateList* candidates = nullptr);
