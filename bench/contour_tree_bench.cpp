@@ -32,6 +32,11 @@
 // serial, the contour tree's sort, two sweeps and labelling want both cores. The noisy map stays
 // over the 1.5x target: its two concurrent sweeps cost ~1.1x the floor's one and the merge over
 // every sample ~0.7x.
+// Merge over every sample with rank-indexed trees and records (parents mostly a few ranks away)
+// and the node sums prefetched, measured only under load (2 cores, load 4-6, A/B alternating):
+// noisy 128³ merge 0.26-0.36 -> 0.10-0.14 s, ratio 2.44 -> 1.71-1.78 at load 4.5; noisy 256³
+// merge 2.3-3.8 -> 0.75-1.27 s, ratio 3.55-3.57 -> 1.68 at load 4 (2.87 at load 6);
+// 39.0 / 38.7 bytes/voxel. Idle ratios not yet measured.
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 #include <tbb/parallel_for.h>
