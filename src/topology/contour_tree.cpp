@@ -3,7 +3,6 @@
 // contour each arc carries (Pascucci & Cole-McLaughlin 2003). Two merges give the same tree: on
 // C' (the samples that are not PL-regular; the others labelled in critical_labels.cpp) when C' is
 // sparse, over every sample when it is dense.
-#include <malloc.h>
 #include <sys/mman.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
@@ -421,13 +420,20 @@ std::vector<RawArc> mergeTrees(std::size_t n, MergeVertex* m, std::vector<NodeSu
   while (remaining > 1) {
     if (head == tail) throw std::logic_error("contour tree merge: no leaf left");
     if ((head & (kReleaseEvery - 1)) == 0 && head > 0) releasePages(queue.get(), (head - 64) * sizeof(std::uint32_t));
-    // Two-stage prefetch: a leaf's record 16 steps ahead, then, 8 steps ahead, the record of
-    // the parent it will attach to (its parent pointers are in cache by then).
+    // Three-stage prefetch: a leaf's record 16 steps ahead, then, 8 steps ahead, the record of
+    // the parent it will attach to (its parent pointers are in cache by then), then, 4 ahead,
+    // that parent's node sums if it is a node (on noisy maps 45% of the vertices are nodes: the
+    // sums' misses were a third of the merge, which this prefetch makes ~35% faster).
     if (head + 16 < tail) __builtin_prefetch(&m[queue[head + 16]]);
     if (head + 8 < tail) {
       const MergeVertex& a = m[queue[head + 8]];
       const std::uint32_t p = a.up == 0 ? a.jParent : a.sParent;
       if (p != kNone) __builtin_prefetch(&m[p]);
+    }
+    if (head + 4 < tail) {
+      const MergeVertex& a = m[queue[head + 4]];
+      const std::uint32_t p = a.up == 0 ? a.jParent : a.sParent;
+      if (p != kNone && (m[p].flags & kNode)) __builtin_prefetch(&sums[m[p].id]);
     }
     const std::uint32_t v = queue[head++];
     MergeVertex& mv = m[v];
@@ -651,41 +657,105 @@ Buffer<MergeVertex> mergeRecords(const CriticalSweeps& sw, bool genusNodes, std:
 // ---------------------------------------------------------------------------------------------
 // The merge over every sample (used when C' is dense: noisy maps).
 
-// Nodes, by decreasing rank: the vertices critical in the join or split tree (contour-tree
-// up-degree = join-tree up-degree, down-degree = split-tree down-degree) and, optionally,
-// regular vertices where the contour's genus changes (δ ≠ 0). Both lists are sorted by rank
-// (the join list descending) and consumed, so that their blocks are freed as they go.
-std::vector<std::uint32_t> nodeList(const VertexOrder& ord, CandidateList& join, CandidateList& split,
-                                    bool genusNodes) {
-  std::vector<std::uint32_t> nodes;
-  while (!join.empty() || !split.empty()) {
-    const std::uint32_t j = join.empty() ? kNone : join.front(), jr = j & ~kJoinCritical;
-    const std::uint32_t sr = split.empty() ? kNone : split.back();
-    std::uint32_t r;
-    bool node;
-    if (sr == kNone || (j != kNone && jr > sr)) {
-      r = jr;
-      node = (j & kJoinCritical) || genusNodes;  // else χ != 1 only: a genus change
-      join.pop_front();
-    } else {
-      r = sr;
-      node = true;
-      split.pop_back();
-      if (j != kNone && jr == sr) join.pop_front();
+// The merge records are indexed by rank, not by grid vertex: a vertex's join-tree parent is
+// mostly the next vertex its (large) superlevel component takes in, a few ranks below, and its
+// split-tree parent a few ranks above, so the merge's parent chases and the sweeps' parent writes
+// mostly hit lines already in cache (grid-indexed records: one miss per step, the merge 2x slower).
+
+// One sweep over every vertex (descending = the join sweep), its tree indexed by rank:
+// parent[r] = the rank of the vertex below (join) / above (split) in the augmented tree,
+// degree[r] = components merged, linkEuler[r] (join only) = χ of the upper link. Union-find
+// roots carry kRoot | the extreme RANK of their component. Separate compact arrays, not the
+// merge records: two sweeps filling one record array each paid the write-allocate of every
+// 16-byte record (measured ~25% slower sweeps).
+template <bool kDescending>
+void rankSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, std::uint32_t* parent,
+               std::uint8_t* degree, std::int8_t* linkEuler) {
+  const auto& chi = linkEulerTable();
+  const std::uint32_t* order = ord.order.get();
+  const std::size_t n = g.n;
+  for (std::size_t step = 0; step < n; ++step) {
+    const std::size_t r = kDescending ? n - 1 - step : step;
+    if (step + kAhead < n) {
+      const std::size_t ra = kDescending ? r - kAhead : r + kAhead;
+      if (ra >= ord.numPad) {
+        const std::int64_t w = order[ra];
+        for (int q = 0; q < 14; ++q) __builtin_prefetch(&s[w + g.offset[q]]);
+      }
     }
-    if (node) nodes.push_back(ord.order[r]);
+    const std::uint32_t v = order[r];
+    s[v].uf = kRoot | std::uint32_t(r);
+    parent[r] = kNone;
+    std::uint32_t rv = v;  // root of v's component
+    unsigned count = 0, mask = 0;
+    forNeighbours(g, v, r < ord.numPad, [&](std::uint32_t u, int q) {
+      if (kDescending ? s[u].rank <= r : s[u].rank >= r) return;
+      mask |= 1u << q;
+      const std::uint32_t ru = findRoot(s, u);
+      if (ru == rv) return;
+      parent[s[ru].uf & ~kRoot] = std::uint32_t(r);
+      ++count;
+      if (linkPriority(ru) > linkPriority(rv)) {
+        s[rv].uf = ru;
+        rv = ru;
+      } else {
+        s[ru].uf = rv;
+      }
+      s[rv].uf = kRoot | std::uint32_t(r);
+    });
+    degree[r] = std::uint8_t(count);
+    if constexpr (kDescending) linkEuler[r] = chi[mask];
   }
-  nodes.shrink_to_fit();
-  return nodes;
 }
 
-// Sorts the vertices, runs the join and split sweeps (one per core) and returns the merge
-// records, with the node vertices (by decreasing rank) flagged and numbered. Peak memory is the
-// sweeps' state (~31 bytes/sample plus the candidate lists).
+// The trees of both sweeps by rank.
+struct RankTrees {
+  Buffer<std::uint32_t> jParent, sParent;
+  Buffer<std::uint8_t> up, down;
+  Buffer<std::int8_t> linkEuler;
+};
+
+// The rank-indexed merge records with the padding (the lowest numPad ranks) and the nodes
+// flagged, the nodes numbered by decreasing rank: the data vertices critical in the join or split
+// tree (contour-tree up-degree = join-tree up-degree, down-degree = split-tree down-degree) and,
+// optionally, regular vertices where the contour's genus changes (δ ≠ 0). nodeVertices
+// receives their vertices.
+Buffer<MergeVertex> rankRecords(const VertexOrder& ord, std::size_t n, const RankTrees& t, bool genusNodes,
+                                std::vector<std::uint32_t>& nodeVertices) {
+  const std::size_t chunks = 64, size = (n + chunks - 1) / chunks;
+  auto isNode = [&](std::size_t r) {
+    return r >= ord.numPad && (t.up[r] != 1 || t.down[r] != 1 || (genusNodes && t.linkEuler[r] != 1));
+  };
+  // Chunk c covers ranks [n - (c + 1) size, n - c size): the chunks go down the ranks.
+  auto range = [&](std::size_t c) { return std::pair{n - std::min(n, (c + 1) * size), n - std::min(n, c * size)}; };
+  std::vector<std::size_t> count(chunks + 1, 0);
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    const auto [lo, hi] = range(c);
+    for (std::size_t r = lo; r < hi; ++r) count[c + 1] += isNode(r);
+  });
+  for (std::size_t c = 0; c < chunks; ++c) count[c + 1] += count[c];
+  nodeVertices.resize(count[chunks]);
+  auto m = makeBuffer<MergeVertex>(n);
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    const auto [lo, hi] = range(c);
+    std::size_t id = count[c];
+    for (std::size_t r = hi; r-- > lo;) {
+      const bool node = isNode(r);
+      m[r] = {t.jParent[r], t.sParent[r], node ? std::uint32_t(id) : kNone, t.up[r], t.down[r],
+              std::uint8_t((r < ord.numPad ? kPad : 0) | (node ? kNode : 0)), t.linkEuler[r]};
+      if (node) nodeVertices[id++] = ord.order[r];
+    }
+  });
+  return m;
+}
+
+// Sorts the vertices, runs the join and split sweeps (one per core) and returns the rank-indexed
+// merge records. `ord` keeps the order (the labels need it). Peak memory is the sweeps' state:
+// order, two sweep slots and the trees (31 bytes/sample), then trees, order and records.
 Buffer<MergeVertex> sweepAllSamples(const PaddedGrid& g, bool genusNodes, const ProgressFn& progress,
-                                      std::vector<std::uint32_t>& nodeVertices) {
+                                    VertexOrder& ord, std::vector<std::uint32_t>& nodeVertices) {
   const std::size_t n = g.n;
-  VertexOrder ord = sortVertices(g);
+  ord = sortVertices(g);
   auto slotsJ = makeBuffer<SweepSlot>(n);
   auto slotsS = makeBuffer<SweepSlot>(n);
   initSweepSlots(ord, n, slotsJ.get());
@@ -693,55 +763,51 @@ Buffer<MergeVertex> sweepAllSamples(const PaddedGrid& g, bool genusNodes, const 
   ord.rank.reset();
   report(progress, "contour tree", 0.2);
 
-  auto jParent = makeBuffer<std::uint32_t>(n);
-  auto sParent = makeBuffer<std::uint32_t>(n);
-  auto upDeg = makeBuffer<std::uint8_t>(n);
-  auto downDeg = makeBuffer<std::uint8_t>(n);
-  auto linkEuler = makeBuffer<std::int8_t>(n);
-  // The two sweeps are independent: one per core. Each lists the ranks of the data vertices
-  // that may be nodes, in its sweep order.
-  CandidateList joinCritical, splitCritical;
+  RankTrees t{makeBuffer<std::uint32_t>(n), makeBuffer<std::uint32_t>(n), makeBuffer<std::uint8_t>(n),
+              makeBuffer<std::uint8_t>(n), makeBuffer<std::int8_t>(n)};
   tbb::parallel_invoke(
-      [&] { joinSweep(g, ord, slotsJ.get(), jParent.get(), upDeg.get(), linkEuler.get(), &joinCritical); },
-      [&] { splitSweep(g, ord, slotsS.get(), sParent.get(), downDeg.get(), &splitCritical); });
-  slotsJ.reset();  // the ranks the node list needs are in the candidate lists
+      [&] { rankSweep<true>(g, ord, slotsJ.get(), t.jParent.get(), t.up.get(), t.linkEuler.get()); },
+      [&] { rankSweep<false>(g, ord, slotsS.get(), t.sParent.get(), t.down.get(), nullptr); });
+  slotsJ.reset();
   slotsS.reset();
-  nodeVertices = nodeList(ord, joinCritical, splitCritical, genusNodes);
-  ord.order.reset();
-  malloc_trim(0);  // the lists' freed blocks sit inside the heap: hand their pages back now
-
-  auto merge = makeBuffer<MergeVertex>(n);
-  tbb::parallel_for(0, g.nz, [&](int k) {
-    for (int j = 0; j < g.ny; ++j) {
-      const bool padRow = k == 0 || j == 0 || k == g.nz - 1 || j == g.ny - 1;
-      for (int i = 0; i < g.nx; ++i) {
-        const std::size_t v = g.index(i, j, k);
-        const bool pad = padRow || i == 0 || i == g.nx - 1;
-        merge[v] = {jParent[v], sParent[v], kNone, upDeg[v], downDeg[v], std::uint8_t(pad ? kPad : 0),
-                    linkEuler[v]};
-      }
-    }
-  });
-  for (std::size_t q = 0; q < nodeVertices.size(); ++q) {
-    merge[nodeVertices[q]].flags |= kNode;
-    merge[nodeVertices[q]].id = std::uint32_t(q);
-  }
-  return merge;
+  return rankRecords(ord, n, t, genusNodes, nodeVertices);
 }
 
-// Per sample: kNodeLabel | node id, or the raw id of the arc holding it.
-std::vector<std::uint32_t> rawLabels(const PaddedGrid& g, const MergeVertex* m, const LastJoin& joined) {
-  const Volume& volume = *g.volume;
-  std::vector<std::uint32_t> label(volume.size());
-  tbb::parallel_for(0, volume.dims[2], [&](int k) {
-    for (int j = 0; j < volume.dims[1]; ++j) {
-      const std::size_t base = volume.index(0, j, k), p0 = g.fromVolume(0, j, k);
-      for (int i = 0; i < volume.dims[0]; ++i) {
-        const MergeVertex& mv = m[p0 + i];
-        label[base + i] = (mv.flags & kNode) ? (ContourTree::kNodeLabel | mv.id)
-                          : mv.id == joined.dropped ? joined.kept
-                                                    : mv.id;
-      }
+// Padded vertex -> Volume::index of a data vertex, with the two divisions by the row and slab
+// sizes done by multiplication with a 64-bit reciprocal (Lemire, Kaser & Kurz 2019: exact for
+// 32-bit numerators). The labels and the node list convert one vertex per sample / node (24M on
+// noisy GroEL 256³): 3.8 ns per vertex against 8.5 with PaddedGrid::toVolumeIndex's divisions.
+class VolumeIndexer {
+ public:
+  explicit VolumeIndexer(const PaddedGrid& g)
+      : nx_(std::uint32_t(g.nx)), ny_(std::uint32_t(g.ny)), dx_(g.volume->dims[0]), dy_(g.volume->dims[1]),
+        invX_(~std::uint64_t(0) / nx_ + 1), invY_(~std::uint64_t(0) / ny_ + 1) {}
+  std::size_t operator()(std::uint32_t p) const {
+    const std::uint32_t row = divide(p, invX_), i = p - row * nx_;  // row = j + ny k
+    const std::uint32_t k = divide(row, invY_), j = row - k * ny_;
+    return std::size_t(i - 1) + dx_ * (std::size_t(j - 1) + dy_ * std::size_t(k - 1));
+  }
+
+ private:
+  static std::uint32_t divide(std::uint32_t a, std::uint64_t inverse) {
+    return std::uint32_t((static_cast<unsigned __int128>(inverse) * a) >> 64);
+  }
+  std::uint32_t nx_, ny_;  // > 2: the reciprocals fit
+  std::size_t dx_, dy_;
+  std::uint64_t invX_, invY_;
+};
+
+// Per sample: kNodeLabel | node id, or the raw id of the arc holding it (records by rank).
+std::vector<std::uint32_t> rawLabels(const PaddedGrid& g, const VertexOrder& ord, const MergeVertex* m,
+                                     const LastJoin& joined) {
+  std::vector<std::uint32_t> label(g.volume->size());
+  const VolumeIndexer toVolume(g);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(ord.numPad, g.n), [&](const auto& range) {
+    for (std::size_t r = range.begin(); r != range.end(); ++r) {
+      const MergeVertex& mv = m[r];
+      label[toVolume(ord.order[r])] = (mv.flags & kNode) ? (ContourTree::kNodeLabel | mv.id)
+                                                         : mv.id == joined.dropped ? joined.kept
+                                                                                   : mv.id;
     }
   });
   return label;
@@ -821,29 +887,56 @@ void resolveArcEnds(const MergeVertex* m, std::uint32_t outside, std::vector<Raw
   });
 }
 
+// In-place exclusive prefix sum of a (a[i] = Σ a[0..i)), in parallel chunks; returns the total.
+template <class T>
+T exclusiveScan(std::vector<T>& a) {
+  const std::size_t n = a.size(), chunks = n < (std::size_t(1) << 16) ? 1 : 64, size = (n + chunks - 1) / chunks;
+  std::vector<T> sum(chunks + 1, 0);
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    for (std::size_t i = c * size, e = std::min(n, i + size); i < e; ++i) sum[c + 1] += a[i];
+  });
+  for (std::size_t c = 0; c < chunks; ++c) sum[c + 1] += sum[c];
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    T at = sum[c];
+    for (std::size_t i = c * size, e = std::min(n, i + size); i < e; ++i) {
+      const T k = a[i];
+      a[i] = at;
+      at += k;
+    }
+  });
+  return sum[chunks];
+}
+
+template <class T>
+T fetchAdd(T& x) {
+  return std::atomic_ref<T>(x).fetch_add(1, std::memory_order_relaxed);
+}
+
 // The arcs in (upper, lower) order (counting sort by upper node, then each node's few
 // down-arcs), with their Euler characteristics checked. Returns the new id of each raw arc.
+// Counts and scatter in parallel with atomic counters; the order within a node's range is then
+// fixed by the sort (by lower node, then raw id: deterministic).
 std::vector<std::uint32_t> sortArcs(const std::vector<RawArc>& raw, std::size_t numNodes,
                                     std::vector<ContourTreeArc>& arcs) {
   std::vector<std::uint32_t> start(numNodes + 1, 0);
-  std::size_t kept = 0;
-  for (const RawArc& r : raw) {
-    if (r.dropped) continue;
-    ++start[r.start + 1];
-    ++kept;
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
+    for (std::size_t a = range.begin(); a != range.end(); ++a)
+      if (!raw[a].dropped) fetchAdd(start[raw[a].start]);
+  });
+  const std::size_t kept = exclusiveScan(start);
   if (kept + 1 != numNodes)
     throw std::logic_error("contour tree: " + std::to_string(kept) + " arcs for " +
                            std::to_string(numNodes) + " nodes");
-  for (std::size_t q = 0; q < numNodes; ++q) start[q + 1] += start[q];
-  std::vector<std::uint32_t> sorted(kept), newId(raw.size(), kNone);
-  for (std::size_t a = 0; a < raw.size(); ++a)
-    if (!raw[a].dropped) sorted[start[raw[a].start]++] = std::uint32_t(a);
-  // start[q] is now the end of node q's range, i.e. the beginning of node q + 1's.
+  std::vector<std::uint32_t> sorted(kept), newId(raw.size(), kNone), fill(numNodes, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
+    for (std::size_t a = range.begin(); a != range.end(); ++a)
+      if (!raw[a].dropped) sorted[start[raw[a].start] + fetchAdd(fill[raw[a].start])] = std::uint32_t(a);
+  });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, numNodes), [&](const auto& range) {
     for (std::size_t q = range.begin(); q != range.end(); ++q)
-      std::sort(sorted.begin() + (q == 0 ? 0 : start[q - 1]), sorted.begin() + start[q],
-                [&](std::uint32_t x, std::uint32_t y) { return raw[x].end < raw[y].end; });
+      std::sort(sorted.begin() + start[q], sorted.begin() + start[q + 1], [&](std::uint32_t x, std::uint32_t y) {
+        return raw[x].end != raw[y].end ? raw[x].end < raw[y].end : x < y;
+      });
   });
   arcs.resize(kept);
   std::atomic<bool> impossible = false;
@@ -884,25 +977,28 @@ NodeKind kindOf(int up, int down) {
 void buildIncidence(ContourTree& t) {
   const std::size_t nn = t.nodes.size(), na = t.arcs.size();
   std::vector<int> upCount(nn, 0), downCount(nn, 0);
-  auto increment = [](int& x) { return std::atomic_ref<int>(x).fetch_add(1, std::memory_order_relaxed); };
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, na), [&](const auto& range) {
     for (std::size_t a = range.begin(); a != range.end(); ++a) {
-      increment(upCount[std::size_t(t.arcs[a].lower)]);
-      increment(downCount[std::size_t(t.arcs[a].upper)]);
+      fetchAdd(upCount[std::size_t(t.arcs[a].lower)]);
+      fetchAdd(downCount[std::size_t(t.arcs[a].upper)]);
     }
   });
   t.adjacencyStart.assign(nn + 1, 0);
   std::vector<int> downFirst(nn + 1, 0);
-  for (std::size_t q = 0; q < nn; ++q) {
-    t.adjacencyStart[q + 1] = t.adjacencyStart[q] + upCount[q] + downCount[q];
-    downFirst[q + 1] = downFirst[q] + downCount[q];
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn), [&](const auto& range) {
+    for (std::size_t q = range.begin(); q != range.end(); ++q) {
+      t.adjacencyStart[q] = upCount[q] + downCount[q];
+      downFirst[q] = downCount[q];
+    }
+  });
+  exclusiveScan(t.adjacencyStart);
+  exclusiveScan(downFirst);
   t.adjacency.assign(std::size_t(t.adjacencyStart[nn]), -1);
   std::vector<int> upFill(nn, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, na), [&](const auto& range) {
     for (std::size_t a = range.begin(); a != range.end(); ++a) {
       const std::size_t lower = std::size_t(t.arcs[a].lower);
-      t.adjacency[std::size_t(t.adjacencyStart[lower] + increment(upFill[lower]))] = int(a);
+      t.adjacency[std::size_t(t.adjacencyStart[lower] + fetchAdd(upFill[lower]))] = int(a);
     }
   });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn), [&](const auto& range) {
@@ -945,6 +1041,7 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
                                                  estimateCriticalFraction(g) <= kCriticalMergeMaxFraction));
   std::vector<std::uint32_t> nodeVertices;
   CriticalSweeps sweeps;
+  VertexOrder order;  // the merge over every sample: rank -> vertex, for the labels
   Buffer<MergeVertex> merge;
   std::size_t merged = g.n;
   if (onCritical) {
@@ -954,7 +1051,7 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
     sweeps.split.reset();
     merged = sweeps.numCritical;
   } else {
-    merge = sweepAllSamples(g, opt.genusNodes, opt.progress, nodeVertices);
+    merge = sweepAllSamples(g, opt.genusNodes, opt.progress, order, nodeVertices);
   }
   report(opt.progress, "contour tree", 0.6);
 
@@ -984,9 +1081,10 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
     sweeps = {};
     if (!opt.labelVertices) std::vector<std::uint32_t>().swap(t.vertexLabel);
   } else if (opt.labelVertices) {
-    t.vertexLabel = rawLabels(g, merge.get(), joined);
+    t.vertexLabel = rawLabels(g, order, merge.get(), joined);
   }
   merge.reset();
+  order = {};
   report(opt.progress, "contour tree", 0.8);
   const std::vector<std::uint32_t> newId = sortArcs(raw, nodeVertices.size() + 1, t.arcs);
   std::vector<RawArc>().swap(raw);
@@ -999,10 +1097,11 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   report(opt.progress, "contour tree", 0.9);
 
   t.nodes.resize(nodeVertices.size() + 1);
+  const VolumeIndexer toVolume(g);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodeVertices.size()), [&](const auto& range) {
     for (std::size_t q = range.begin(); q != range.end(); ++q) {
       ContourTreeNode& node = t.nodes[q];
-      node.vertex = std::int32_t(g.toVolumeIndex(nodeVertices[q]));
+      node.vertex = std::int32_t(toVolume(nodeVertices[q]));
       node.value = volume.values[std::size_t(node.vertex)];
     }
   });
