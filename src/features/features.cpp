@@ -234,7 +234,10 @@ struct OutsideTopology {
 OutsideTopology outsideTopology(const RestrictedDelaunay& rd) {
   const Tetrahedralization& t = rd.del;
   OutsideTopology o;
-  o.genus = analyzeMesh(rd.surface).totalGenus();
+  // A closed Σ_P's components and χ are in the sampling report (the refinement's last check):
+  // its genus is Σ (2 - χ_i) / 2 = C - χ/2, without analyzeMesh's passes (~1 s on GroEL 256).
+  const SamplingReport& rep = rd.report;
+  o.genus = rep.closedManifold ? rep.components - rep.euler / 2 : analyzeMesh(rd.surface).totalGenus();
   std::vector<std::uint8_t> outside(rd.inside.size());
   for (std::size_t c = 0; c < outside.size(); ++c) outside[c] = !rd.inside[c];
   o.homology = cellSetHomology(t, outside, &o.vertexComponents);
