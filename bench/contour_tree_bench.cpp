@@ -101,7 +101,7 @@ double floorSeconds(const Volume& v) {
   ord.rank.reset();
   auto parent = detail::makeBuffer<std::uint32_t>(g.n);
   auto degree = detail::makeBuffer<std::uint8_t>(g.n);
-  detail::joinSweep(g, ord, slots.get(), parent.get(), degree.get(), nullptr);
+  detail::floorJoinSweep(g, ord, slots.get(), parent.get(), degree.get());
   benchmark::DoNotOptimize(parent[g.n / 2]);
   return seconds(std::chrono::steady_clock::now() - t0);
 }

@@ -176,9 +176,9 @@ inline void forNeighbours(const PaddedGrid& g, std::uint32_t v, bool pad, Fn&& f
 
 // The neighbourhood of the vertex kAhead steps further in the order, prefetched: the sweeps are
 // bound by the latency of these scattered loads (prefetching measured 1.3-2x faster). `order` is
-// passed as a raw pointer: read through the Buffer, the C' sweeps ran 1.7x slower. The plain
-// sweep keeps its own inline copy of this and of linkRoots, exactly as before the C' sweeps
-// existed: it is the benchmark's floor, and calling these from it measured 1.45-1.7x slower.
+// passed as a raw pointer: read through the Buffer, the C' sweeps ran 1.7x slower. The sweep of
+// the merge over every sample (rankSweep, also the benchmark's floor) keeps its own inline copy
+// of this and of linkRoots: calling these from the plain sweep measured 1.45-1.7x slower.
 constexpr std::size_t kAhead = 12;
 
 template <bool kDescending>
@@ -199,51 +199,6 @@ inline std::uint32_t linkRoots(SweepSlot* s, std::uint32_t ru, std::uint32_t rv)
   }
   s[ru].uf = rv;
   return rv;
-}
-
-// The sweep body shared by the join and split sweeps. Going through `order` (descending for the
-// join sweep), each vertex v merges the components of its already-swept neighbours; each such
-// component's extreme vertex (lowest so far for the join sweep) gets v as tree parent.
-// The neighbourhoods a few steps ahead in the order are prefetched: the sweep is bound by the
-// latency of these scattered loads (prefetching measured 1.3-2x faster).
-template <bool kDescending, class Extra>
-void sweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, std::uint32_t* parent,
-           std::uint8_t* degree, Extra&& extra) {
-  constexpr std::size_t kAhead = 12;
-  const std::uint32_t* order = ord.order.get();
-  const std::size_t n = g.n;
-  for (std::size_t step = 0; step < n; ++step) {
-    const std::size_t r = kDescending ? n - 1 - step : step;
-    if (step + kAhead < n) {
-      const std::size_t ra = kDescending ? r - kAhead : r + kAhead;
-      if (ra >= ord.numPad) {
-        const std::int64_t w = order[ra];
-        for (int q = 0; q < 14; ++q) __builtin_prefetch(&s[w + g.offset[q]]);
-      }
-    }
-    const std::uint32_t v = order[r];
-    s[v].uf = kRoot | v;
-    parent[v] = kNone;
-    std::uint32_t rv = v;  // root of v's component
-    unsigned count = 0, mask = 0;
-    forNeighbours(g, v, r < ord.numPad, [&](std::uint32_t u, int q) {
-      if (kDescending ? s[u].rank <= r : s[u].rank >= r) return;
-      mask |= 1u << q;
-      const std::uint32_t ru = findRoot(s, u);
-      if (ru == rv) return;
-      parent[s[ru].uf & ~kRoot] = v;
-      ++count;
-      if (linkPriority(ru) > linkPriority(rv)) {
-        s[rv].uf = ru;
-        rv = ru;
-      } else {
-        s[ru].uf = rv;
-      }
-      s[rv].uf = kRoot | v;  // the merged component's extreme vertex is now v
-    });
-    degree[v] = std::uint8_t(count);
-    extra(v, r, count, mask);
-  }
 }
 
 }  // namespace
@@ -292,29 +247,6 @@ void initSweepSlots(const VertexOrder& ord, std::size_t n, SweepSlot* slots) {
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
     for (std::size_t v = range.begin(); v != range.end(); ++v) slots[v].rank = rank[v];
   });
-}
-
-void joinSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots,
-               std::uint32_t* parent, std::uint8_t* upDegree, std::int8_t* linkEuler,
-               CandidateList* candidates) {
-  const auto& table = linkEulerTable();
-  sweep<true>(g, ord, slots, parent, upDegree,
-              [&](std::uint32_t v, std::size_t r, unsigned count, unsigned mask) {
-                if (!linkEuler) return;
-                const std::int8_t chi = table[mask];
-                linkEuler[v] = chi;
-                if (candidates && r >= ord.numPad && (count != 1 || chi != 1))
-                  candidates->push_back(std::uint32_t(r) | (count != 1 ? kJoinCritical : 0));
-              });
-}
-
-void splitSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots,
-                std::uint32_t* parent, std::uint8_t* downDegree,
-                CandidateList* candidates) {
-  sweep<false>(g, ord, slots, parent, downDegree,
-               [&](std::uint32_t, std::size_t r, unsigned count, unsigned) {
-                 if (candidates && r >= ord.numPad && count != 1) candidates->push_back(std::uint32_t(r));
-               });
 }
 
 const std::array<bool, 1 << 14>& plRegularTable() {
@@ -667,8 +599,8 @@ Buffer<MergeVertex> mergeRecords(const CriticalSweeps& sw, bool genusNodes, std:
 // degree[r] = components merged, linkEuler[r] (join only) = χ of the upper link. Union-find
 // roots carry kRoot | the extreme RANK of their component. Separate compact arrays, not the
 // merge records: two sweeps filling one record array each paid the write-allocate of every
-// 16-byte record (measured ~25% slower sweeps).
-template <bool kDescending>
+// 16-byte record (measured ~25% slower sweeps). kLinkEuler false: the benchmark's floor.
+template <bool kDescending, bool kLinkEuler = kDescending>
 void rankSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, std::uint32_t* parent,
                std::uint8_t* degree, std::int8_t* linkEuler) {
   const auto& chi = linkEulerTable();
@@ -704,7 +636,7 @@ void rankSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, std::u
       s[rv].uf = kRoot | std::uint32_t(r);
     });
     degree[r] = std::uint8_t(count);
-    if constexpr (kDescending) linkEuler[r] = chi[mask];
+    if constexpr (kLinkEuler) linkEuler[r] = chi[mask];
   }
 }
 
@@ -748,6 +680,15 @@ Buffer<MergeVertex> rankRecords(const VertexOrder& ord, std::size_t n, const Ran
   });
   return m;
 }
+
+}  // namespace
+
+void floorJoinSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots, std::uint32_t* parent,
+                    std::uint8_t* upDegree) {
+  rankSweep<true, false>(g, ord, slots, parent, upDegree, nullptr);
+}
+
+namespace {
 
 // Sorts the vertices, runs the join and split sweeps (one per core) and returns the rank-indexed
 // merge records. `ord` keeps the order (the labels need it). Peak memory is the sweeps' state:

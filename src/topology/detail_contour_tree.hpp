@@ -3,7 +3,6 @@
 #include <cstdint>
 #include <algorithm>
 #include <array>
-#include <deque>
 #include <memory>
 #include <type_traits>
 #include <vector>
@@ -51,35 +50,13 @@ inline constexpr std::uint32_t kRoot = 0x80000000u;
 /// Largest padded grid the sweeps handle (31-bit vertex ids).
 inline constexpr std::size_t kMaxSweepVertices = std::size_t(kRoot) - 2;
 
-/// Vertices listed by a sweep. On noisy maps half the vertices are listed: a deque grows in
-/// blocks, without a vector's doubling slack and reallocation copy (~8 bytes/sample at the peak).
-using CandidateList = std::deque<std::uint32_t>;
-inline constexpr std::uint32_t kJoinCritical = 0x80000000u;  // flag on a join candidate's rank
-
 /// Fills slots[v].rank from the order (the union-find part is set by the sweep).
 void initSweepSlots(const VertexOrder& order, std::size_t n, SweepSlot* slots);
 
-/// Join tree by a sweep from the top: for each vertex, the union-find roots of its upper
-/// neighbours name the superlevel components it joins, each of which records its lowest vertex.
-/// parent[v] = the vertex below v in the augmented join tree (kNone for the global minimum);
-/// upDegree[v] = number of components joined at v. linkEuler (optional) receives χ of each
-/// vertex's upper link (its 14-bit upper-neighbour mask is known here at no extra cost).
-/// `candidates` (optional, needs linkEuler) receives, in sweep order, the RANKS of the data
-/// vertices with up-degree != 1 (flagged kJoinCritical) or upper-link χ != 1.
-/// joinSweep is the benchmark's floor; it and splitSweep are kept exactly as measured (removing
-/// splitSweep or the candidate lists changes joinSweep's machine code). The contour tree no
-/// longer calls them: its sweeps write rank-indexed trees, or trees on C'.
-void joinSweep(const PaddedGrid& grid, const VertexOrder& order, SweepSlot* slots,
-               std::uint32_t* parent, std::uint8_t* upDegree, std::int8_t* linkEuler,
-               CandidateList* candidates = nullptr);
-
-/// Split tree by the mirror sweep from the bottom: parent[v] = the vertex above v in the
-/// augmented split tree (kNone for the global maximum), downDegree[v] = components merged.
-/// `candidates` (optional) receives the ranks of the data vertices with down-degree != 1, in
-/// sweep order (ascending).
-void splitSweep(const PaddedGrid& grid, const VertexOrder& order, SweepSlot* slots,
-                std::uint32_t* parent, std::uint8_t* downDegree,
-                CandidateList* candidates = nullptr);
+/// The benchmark's floor: the join sweep of the merge over every sample (the tree indexed by
+/// rank: parent[r] = the rank below, upDegree[r]) without the upper links' χ.
+void floorJoinSweep(const PaddedGrid& grid, const VertexOrder& order, SweepSlot* slots, std::uint32_t* parent,
+                    std::uint8_t* upDegree);
 
 /// PL-regular vertices: the 14-bit mask of a data vertex's upper neighbours leaves both its upper
 /// and its lower link connected. They are regular in the join, split and contour trees alike, and
