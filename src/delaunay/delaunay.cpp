@@ -102,8 +102,14 @@ namespace detail {
 
 void buildSurfaceMesh(RestrictedDelaunay& rd) {
   const Tetrahedralization& t = rd.del;
-  rd.surface = Mesh{};
+  // Cleared, not replaced: the memory of the last mesh, paged in already, takes the new one (a
+  // fresh allocation's page faults cost more than the loop), and the vertices reserve their
+  // bound (growth by doubling would page in and copy twice as much).
+  rd.surface.vertices.clear();
+  rd.surface.triangles.clear();
   rd.surfaceSample.clear();
+  rd.surface.vertices.reserve(t.points.size());
+  rd.surfaceSample.reserve(t.points.size());
   std::vector<int> compact(t.points.size(), -1);
   rd.surface.triangles.reserve(rd.facets.size());
   for (const RestrictedFacet& f : rd.facets) {

@@ -95,28 +95,46 @@ class PoissonFilter {
   std::vector<Vec3> kept_;
 };
 
-/// The crossing of the segment a-b with {f = iso} nearest the parameter t0 (a is inside, b
-/// outside): sample outwards from t0 in both directions at `step`, then bisect the first bracket.
-std::optional<Vec3> crossingNear(const Interpolant& f, double iso, Vec3 a, Vec3 b, double t0, double step) {
+/// Parameters on a segment a-b (either order) between which it crosses {f = iso}.
+struct Bracket {
+  double lo, hi;
+};
+Vec3 pointAt(Vec3 a, Vec3 b, double t) { return a + (b - a) * t; }
+
+/// The first bracket of the segment a-b's crossing with {f = iso} nearest the parameter t0:
+/// sampled outwards from t0 in both directions at `step`.
+std::optional<Bracket> bracketNear(const Interpolant& f, double iso, Vec3 a, Vec3 b, double t0, double step) {
   const double len = distance(a, b);
   if (len <= 0) return std::nullopt;
   const double dt = std::min(1.0, step / len);
-  auto in = [&](double t) { return f(a + (b - a) * t) >= iso; };
-  auto bisect = [&](double lo, double hi) {  // in(lo) != in(hi)
-    const bool loIn = in(lo);
-    for (int it = 0; it < 40; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      (in(mid) == loIn ? lo : hi) = mid;
-    }
-    return a + (b - a) * (0.5 * (lo + hi));
-  };
+  auto in = [&](double t) { return f(pointAt(a, b, t)) >= iso; };
   const bool centre = in(t0);
   for (double d = dt;; d += dt) {
     const double up = std::min(1.0, t0 + d), down = std::max(0.0, t0 - d);
-    if (in(up) != centre) return bisect(std::min(1.0, t0 + d - dt), up);
-    if (in(down) != centre) return bisect(std::max(0.0, t0 - d + dt), down);
+    if (in(up) != centre) return Bracket{std::min(1.0, t0 + d - dt), up};
+    if (in(down) != centre) return Bracket{std::max(0.0, t0 - d + dt), down};
     if (up >= 1.0 && down <= 0.0) return std::nullopt;
   }
+}
+
+/// The crossing in a bracket, by 40 bisections.
+Vec3 bisect(const Interpolant& f, double iso, Vec3 a, Vec3 b, Bracket br) {
+  auto in = [&](double t) { return f(pointAt(a, b, t)) >= iso; };
+  const bool loIn = in(br.lo);
+  for (int it = 0; it < 40; ++it) {
+    const double mid = 0.5 * (br.lo + br.hi);
+    (in(mid) == loIn ? br.lo : br.hi) = mid;
+  }
+  return pointAt(a, b, 0.5 * (br.lo + br.hi));
+}
+
+/// Whether bisect's point is certainly within `bound` of p: the distance to p is convex along
+/// the segment, so both bracket ends within it, by more than the rounding of the points and
+/// distances (orders of magnitude below 1e-9 of the coordinates), put every point between them
+/// there too.
+bool bracketWithin(Vec3 a, Vec3 b, Bracket br, Vec3 p, double bound) {
+  const double margin = 1e-9 * (norm(a) + norm(b) + bound);
+  return std::max(distance(pointAt(a, b, br.lo), p), distance(pointAt(a, b, br.hi), p)) <= bound - margin;
 }
 
 /// Clips the segment a-b to the grid's box (outside it every point is outside Σ).
@@ -421,8 +439,21 @@ void allFacets(const std::vector<std::uint8_t>& mask, std::vector<RestrictedFace
   for (const auto& f : perBlock) facets.insert(facets.end(), f.begin(), f.end());
 }
 
+/// The indices of the set flags, in order, skipping clear flags 8 at a time.
+std::vector<int> flaggedIndices(const std::vector<std::uint8_t>& flag) {
+  std::vector<int> out;
+  for (std::size_t w = 0; w < flag.size(); w += 8) {
+    std::uint64_t word = 0;
+    std::memcpy(&word, flag.data() + w, std::min<std::size_t>(8, flag.size() - w));
+    if (word)
+      for (std::size_t c = w; c < std::min(flag.size(), w + 8); ++c)
+        if (flag[c]) out.push_back(int(c));
+  }
+  return out;
+}
+
 /// The slots whose masks may have changed in the last update (freed, created, rewired), in
-/// order: sorted when few, else picked from flags 8 at a time.
+/// order: sorted when few, else picked from flags.
 std::vector<int> changedSlots(const SlotChanges& changes, std::size_t slots) {
   std::vector<int> out(changes.freed.begin(), changes.freed.end());
   out.insert(out.end(), changes.created.begin(), changes.created.end());
@@ -434,15 +465,7 @@ std::vector<int> changedSlots(const SlotChanges& changes, std::size_t slots) {
   }
   std::vector<std::uint8_t> dirty(slots, 0);
   for (int s : out) dirty[s] = 1;
-  out.clear();
-  for (std::size_t w = 0; w < slots; w += 8) {
-    std::uint64_t word = 0;
-    std::memcpy(&word, dirty.data() + w, std::min<std::size_t>(8, slots - w));
-    if (word)
-      for (std::size_t c = w; c < std::min(slots, w + 8); ++c)
-        if (dirty[c]) out.push_back(int(c));
-  }
-  return out;
+  return flaggedIndices(dirty);
 }
 
 /// Σ_P in slot order after an update: the last list with the facets of the changed slots
@@ -503,25 +526,23 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
   for (int p : renamed) bad_[p] = 0, cellOf_[p] = -1;
   // Any live cell of a vertex starts its star walk (the walk's result does not depend on where
   // it starts), so concurrent stores may race to set it.
+  // Many changes (the first round): the whole surface's check is faster than star walks, whose
+  // cells are scattered in memory.
+  meshBuilt = double(changes.created.size()) > wholeSurfaceAbove_ * double(t.cells.size());
+  // The vertices of the changed cells (their stars changed) are flagged, then listed in order.
+  std::vector<std::uint8_t> touchedFlag(meshBuilt ? 0 : t.points.size(), 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changes.created.size(), 4096), [&](const auto& r) {
     for (std::size_t k = r.begin(); k != r.end(); ++k) {
       const int c = changes.created[k];
       mask_[c] = restricted(c);
       for (int v : t.cells[c])
-        if (v >= 0) std::atomic_ref<int>(cellOf_[v]).store(c, std::memory_order_relaxed);
+        if (v >= 0) {
+          std::atomic_ref<int>(cellOf_[v]).store(c, std::memory_order_relaxed);
+          if (!meshBuilt) std::atomic_ref<std::uint8_t>(touchedFlag[v]).store(1, std::memory_order_relaxed);
+        }
     }
   });
-  // Many changes (the first round): the whole surface's check is faster than star walks, whose
-  // cells are scattered in memory.
-  meshBuilt = double(changes.created.size()) > wholeSurfaceAbove_ * double(t.cells.size());
-  std::vector<int> touched;  // the vertices of the changed cells: their stars changed
-  if (!meshBuilt) {
-    for (int s : changes.created)
-      for (int v : t.cells[s])
-        if (v >= 0) touched.push_back(v);
-    std::sort(touched.begin(), touched.end());
-    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-  }
+  const std::vector<int> touched = flaggedIndices(touchedFlag);
   if (meshBuilt) allFacets(mask_, rd.facets);
   else replaceFacets(mask_, changes, rd.facets, spare_);
   if (meshBuilt) {
@@ -654,10 +675,16 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
       // nearest the triangle (the edge's point closest to the triangle's circumcenter).
       const Vec3 cf = toVec(CGAL::circumcenter(toPoint(p0), toPoint(p1), toPoint(p2)));
       const double along = squaredNorm(cb - ca) > 0 ? dot(cf - ca, cb - ca) / squaredNorm(cb - ca) : 0.0;
-      const std::optional<Vec3> crossing = crossingNear(f, iso, ca, cb, std::clamp(along, 0.0, 1.0), 0.25 * voxel);
-      const bool tooBig = crossing && distance(*crossing, p0) > sizeBound;
+      const std::optional<Bracket> bracket = bracketNear(f, iso, ca, cb, std::clamp(along, 0.0, 1.0), 0.25 * voxel);
+      // Most crossings are within the bound: then only a non-manifold facet needs the point.
+      if (!bracket || (!nonManifold && bracketWithin(ca, cb, *bracket, p0, sizeBound))) {
+        settled[block].push_back(rf);
+        continue;
+      }
+      const Vec3 crossing = bisect(f, iso, ca, cb, *bracket);
+      const bool tooBig = distance(crossing, p0) > sizeBound;
       if (!tooBig) settled[block].push_back(rf);
-      if (crossing && (tooBig || nonManifold)) candidates[block].push_back(*crossing);
+      if (tooBig || nonManifold) candidates[block].push_back(crossing);
     }
   });
   for (const auto& block : settled)
