@@ -7,6 +7,7 @@
 
 #include "common/geometry.hpp"
 #include "delaunay/delaunay.hpp"
+#include "delaunay/detail_memory.hpp"
 
 namespace isocurate::detail {
 
@@ -55,7 +56,7 @@ void buildSlots(Delaunay& dt, Tetrahedralization& t, SlotChanges& changes);
 void updateSlots(Delaunay& dt, const std::vector<InsertedVertex>& inserted, Tetrahedralization& t,
                  SlotChanges& changes);
 /// Slot -> index among the live slots (−1 for free ones): the numbering of exportTriangulation.
-std::vector<int> denseIndex(const SlotChanges& changes);
+UninitializedVector<int> denseIndex(const SlotChanges& changes);
 struct CellCenters;  // detail_sampling.hpp
 /// updateCenters, and in the same pass the labels of the cells the last update created from
 /// those circumcenters (each computed once per cell, kept for the crossing searches); a
@@ -69,8 +70,8 @@ void compactSlots(RestrictedDelaunay& rd, const SlotChanges& changes);
 /// resize(n, fill) with the headroom of a growth past the capacity capped at 1/8 (resize alone
 /// may double it): refinement adds a few percent of cells and points per round, so one
 /// reallocation still covers several rounds while every per-slot array holds at most 1/8 spare.
-template <class T>
-void growTo(std::vector<T>& v, std::size_t n, const T& fill) {
+template <class T, class A>
+void growTo(std::vector<T, A>& v, std::size_t n, const T& fill) {
   if (n > v.capacity()) v.reserve(n + n / 8);
   v.resize(n, fill);
 }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "delaunay/delaunay.hpp"
+#include "delaunay/detail_memory.hpp"
 
 namespace isocurate::detail {
 
@@ -72,7 +73,7 @@ class SurfaceTracker {
 /// vertices and coordinates); `settled` only across facets whose neighbour survived too, so the
 /// whole Voronoi edge is unchanged and the crossing search would repeat itself.
 struct CellCenters {
-  std::vector<Vec3> center;
+  UninitializedVector<Vec3> center;  // 24 bytes a slot: paged in by the parallel writes
   std::vector<std::uint8_t> infinite, settled;
   double settledBound = -1;
 };

@@ -595,7 +595,7 @@ namespace {
 /// updateCenters, calling label(c) for each created cell once its circumcenter is set.
 template <class Label>
 void updateCentersThen(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc, Label&& label) {
-  growTo(cc.center, t.cells.size(), Vec3{});
+  growUninitialized(cc.center, t.cells.size());
   growTo(cc.infinite, t.cells.size(), std::uint8_t(1));
   growTo(cc.settled, t.cells.size(), std::uint8_t(0));
   for (int s : changes.freed) cc.infinite[s] = 1, cc.settled[s] = 0;

@@ -81,6 +81,7 @@ void buildSlots(Delaunay& dt, Tetrahedralization& t, SlotChanges& changes) {
     for (std::size_t s = r.begin(); s != r.end(); ++s)
       if (cells.is_used(s)) cells[s].info().index = int(s), changes.alive[s] = 1;
   });
+  changes.created.reserve(n);
   for (std::size_t s = 0; s < n; ++s)
     if (changes.alive[s]) changes.created.push_back(int(s));
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changes.created.size(), 4096), [&](const auto& r) {
@@ -149,27 +150,43 @@ void updateSlots(Delaunay& dt, const std::vector<InsertedVertex>& inserted, Tetr
     t.neighbors[changes.rewired[k].first][changes.rewired[k].second] = faces[k].first->info().index;
 }
 
-std::vector<int> denseIndex(const SlotChanges& changes) {
-  std::vector<int> dense(changes.alive.size(), -1);
-  int n = 0;
-  for (std::size_t s = 0; s < dense.size(); ++s)
-    if (changes.alive[s]) dense[s] = n++;
+UninitializedVector<int> denseIndex(const SlotChanges& changes) {
+  // Per block: count the live slots, then number them from the block's prefix sum.
+  constexpr std::size_t kBlock = 1 << 16;
+  const std::size_t n = changes.alive.size(), blocks = (n + kBlock - 1) / kBlock;
+  std::vector<int> first(blocks + 1, 0);
+  tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+    for (std::size_t s = b * kBlock; s < std::min(n, (b + 1) * kBlock); ++s) first[b + 1] += changes.alive[s];
+  });
+  for (std::size_t b = 0; b < blocks; ++b) first[b + 1] += first[b];
+  UninitializedVector<int> dense;
+  growUninitialized(dense, n);
+  tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+    int k = first[b];
+    for (std::size_t s = b * kBlock; s < std::min(n, (b + 1) * kBlock); ++s) dense[s] = changes.alive[s] ? k++ : -1;
+  });
   return dense;
 }
 
 void compactSlots(RestrictedDelaunay& rd, const SlotChanges& changes) {
-  const std::vector<int> dense = denseIndex(changes);
+  const UninitializedVector<int> dense = denseIndex(changes);
   Tetrahedralization& t = rd.del;
+  // The rows move down in order (serial, sequential); their neighbours are renumbered after, in
+  // parallel (the random reads of `dense` are the cost).
   int n = 0;
   for (std::size_t s = 0; s < dense.size(); ++s) {
     if (dense[s] < 0) continue;
     t.cells[n] = t.cells[s];
-    for (int i = 0; i < 4; ++i) t.neighbors[n][i] = dense[t.neighbors[s][i]];
+    t.neighbors[n] = t.neighbors[s];
     rd.inside[n++] = rd.inside[s];
   }
   t.cells.resize(n);
   t.neighbors.resize(n);
   rd.inside.resize(n);
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, 1 << 14), [&](const tbb::blocked_range<int>& r) {
+    for (int c = r.begin(); c != r.end(); ++c)
+      for (int& e : t.neighbors[c]) e = dense[e];
+  });
   for (RestrictedFacet& f : rd.facets) f.cell = dense[f.cell];
 }
 
