@@ -47,6 +47,9 @@ struct SlotChanges {
   std::vector<int> created;                 // slots whose rows were written (cells new to the rows)
   std::vector<int> freed;                   // slots whose cells were destroyed (some reused: created)
   std::vector<std::pair<int, int>> rewired; // (slot, i): a surviving cell whose neighbour i is new
+  /// updateSlots' per-slot scratch, clear between calls: fresh memory every round would cost
+  /// its page faults again.
+  std::vector<std::uint8_t> seen;
 };
 /// All rows; `created` lists every cell. t.points is set by the caller.
 void buildSlots(Delaunay& dt, Tetrahedralization& t, SlotChanges& changes);

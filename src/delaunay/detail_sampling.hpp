@@ -63,6 +63,8 @@ class SurfaceTracker {
   std::vector<int> cellOf_;         // per point: a live slot with it as a vertex (−1: none)
   std::vector<std::uint8_t> bad_;   // per point: its restricted triangles are not one disk
   std::vector<RestrictedFacet> spare_;  // the last round's facets: memory for the next list
+  // Per slot and per point, clear between updates (reused: fresh memory costs page faults).
+  std::vector<std::uint8_t> dirty_, touched_;
 };
 
 /// Per cell (slot) of the current round: whether it is infinite, and bit i of `settled` when

@@ -453,8 +453,9 @@ std::vector<int> flaggedIndices(const std::vector<std::uint8_t>& flag) {
 }
 
 /// The slots whose masks may have changed in the last update (freed, created, rewired), in
-/// order: sorted when few, else picked from flags.
-std::vector<int> changedSlots(const SlotChanges& changes, std::size_t slots) {
+/// order: sorted when few, else picked from flags (`dirty`, per slot, clear before and after).
+std::vector<int> changedSlots(const SlotChanges& changes, std::vector<std::uint8_t>& dirty) {
+  const std::size_t slots = dirty.size();
   std::vector<int> out(changes.freed.begin(), changes.freed.end());
   out.insert(out.end(), changes.created.begin(), changes.created.end());
   for (const auto& [s, i] : changes.rewired) out.push_back(s);
@@ -463,9 +464,10 @@ std::vector<int> changedSlots(const SlotChanges& changes, std::size_t slots) {
     out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
   }
-  std::vector<std::uint8_t> dirty(slots, 0);
   for (int s : out) dirty[s] = 1;
-  return flaggedIndices(dirty);
+  out = flaggedIndices(dirty);
+  for (int s : out) dirty[s] = 0;
+  return out;
 }
 
 /// Σ_P in slot order after an update: the last list with the facets of the changed slots
@@ -473,9 +475,9 @@ std::vector<int> changedSlots(const SlotChanges& changes, std::size_t slots) {
 /// of a late round).
 /// `out` is scratch: its memory, already paged in by an earlier round, takes the new list (a
 /// fresh allocation's page faults cost more than the copy).
-void replaceFacets(const std::vector<std::uint8_t>& mask, const SlotChanges& changes,
+void replaceFacets(const std::vector<std::uint8_t>& mask, const SlotChanges& changes, std::vector<std::uint8_t>& dirty,
                    std::vector<RestrictedFacet>& facets, std::vector<RestrictedFacet>& out) {
-  const std::vector<int> changed = changedSlots(changes, mask.size());
+  const std::vector<int> changed = changedSlots(changes, dirty);
   const std::size_t most = facets.size() + 4 * changed.size();
   out.clear();
   if (out.capacity() < most) out.reserve(most + most / 8);
@@ -515,6 +517,8 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
   growTo(mask_, t.cells.size(), std::uint8_t(0));
   growTo(cellOf_, t.points.size(), -1);
   growTo(bad_, t.points.size(), std::uint8_t(0));
+  growTo(dirty_, t.cells.size(), std::uint8_t(0));
+  growTo(touched_, t.points.size(), std::uint8_t(0));
   auto restricted = [&](int c) {
     std::uint8_t m = 0;
     if (rd.inside[c])
@@ -524,13 +528,12 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
   for (int s : changes.freed) mask_[s] = 0;
   for (const auto& [s, i] : changes.rewired) mask_[s] = restricted(s);
   for (int p : renamed) bad_[p] = 0, cellOf_[p] = -1;
-  // Any live cell of a vertex starts its star walk (the walk's result does not depend on where
-  // it starts), so concurrent stores may race to set it.
   // Many changes (the first round): the whole surface's check is faster than star walks, whose
   // cells are scattered in memory.
   meshBuilt = double(changes.created.size()) > wholeSurfaceAbove_ * double(t.cells.size());
-  // The vertices of the changed cells (their stars changed) are flagged, then listed in order.
-  std::vector<std::uint8_t> touchedFlag(meshBuilt ? 0 : t.points.size(), 0);
+  // Any live cell of a vertex starts its star walk (the walk's result does not depend on where
+  // it starts), so concurrent stores may race to set it. The vertices of the changed cells
+  // (their stars changed) are flagged, then listed in order.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changes.created.size(), 4096), [&](const auto& r) {
     for (std::size_t k = r.begin(); k != r.end(); ++k) {
       const int c = changes.created[k];
@@ -538,13 +541,14 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
       for (int v : t.cells[c])
         if (v >= 0) {
           std::atomic_ref<int>(cellOf_[v]).store(c, std::memory_order_relaxed);
-          if (!meshBuilt) std::atomic_ref<std::uint8_t>(touchedFlag[v]).store(1, std::memory_order_relaxed);
+          if (!meshBuilt) std::atomic_ref<std::uint8_t>(touched_[v]).store(1, std::memory_order_relaxed);
         }
     }
   });
-  const std::vector<int> touched = flaggedIndices(touchedFlag);
+  const std::vector<int> touched = meshBuilt ? std::vector<int>{} : flaggedIndices(touched_);
+  for (int p : touched) touched_[p] = 0;
   if (meshBuilt) allFacets(mask_, rd.facets);
-  else replaceFacets(mask_, changes, rd.facets, spare_);
+  else replaceFacets(mask_, changes, dirty_, rd.facets, spare_);
   if (meshBuilt) {
     buildSurfaceMesh(rd);
     ManifoldCheck check = checkManifold(rd);

@@ -114,7 +114,8 @@ void updateSlots(Delaunay& dt, const std::vector<InsertedVertex>& inserted, Tetr
   // rest of each destroyed region is reached through the old rows (a slot that is free now or
   // holds a new cell).
   auto gone = [&](int s) { return !cells.is_used(std::size_t(s)) || cells[s].info().index != s; };
-  std::vector<std::uint8_t> seen(changes.alive.size(), 0);
+  std::vector<std::uint8_t>& seen = changes.seen;
+  growTo(seen, changes.alive.size(), std::uint8_t(0));
   std::vector<std::pair<Delaunay::Cell_handle, int>> faces;  // (survivor's new neighbour, facet)
   for (const auto& c : fresh)
     for (int i = 0; i < 4; ++i) {
@@ -131,6 +132,7 @@ void updateSlots(Delaunay& dt, const std::vector<InsertedVertex>& inserted, Tetr
     for (int e : t.neighbors[changes.freed[k]])
       if (e >= 0 && !seen[e] && gone(e)) seen[e] = 1, changes.freed.push_back(e);
   for (int d : changes.freed) {
+    seen[d] = 0;
     changes.alive[d] = 0;
     t.cells[d] = t.neighbors[d] = {-1, -1, -1, -1};
   }
