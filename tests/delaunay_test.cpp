@@ -221,7 +221,7 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
   detail::Delaunay dt;
   detail::insertPoints(dt, rd.del.points, 0);
   detail::SlotChanges changes;
-  detail::CellFlags flags;
+  detail::CellCenters centers;
   std::vector<detail::InsertedVertex> inserted;
   detail::SurfaceTracker surface(wholeSurfaceAbove);
   std::vector<std::uint8_t> lastBad;
@@ -230,7 +230,7 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
   for (; rounds < 8; ++rounds) {
     if (rounds == 0) detail::buildSlots(dt, rd.del, changes);
     else detail::updateSlots(dt, inserted, rd.del, changes);
-    detail::relabelSlots(rd.del, changes, flags, v, iso, rd.inside);  // and the cell flags
+    detail::relabelSlots(rd.del, changes, centers, v, iso, rd.inside);  // and the circumcenters
     // Σ_P and its check kept up to date from the changed cells, against the whole surface.
     std::vector<int> renamed;
     for (const auto& iv : inserted)
@@ -258,7 +258,7 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
     std::vector<std::uint8_t> created(rd.del.cells.size(), 0);
     for (int c : changes.created) created[c] = 1;
     for (const RestrictedFacet& f : rd.facets)
-      if (flags.settled[f.cell] >> f.facet & 1)
+      if (centers.settled[f.cell] >> f.facet & 1)
         EXPECT_FALSE(created[f.cell] || created[rd.del.neighbors[f.cell][f.facet]]);
     RestrictedDelaunay dense = rd;
     detail::compactSlots(dense, changes);
@@ -277,12 +277,12 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
       EXPECT_EQ(dense.facets[k].facet, scratch.facets[k].facet);
     }
     EXPECT_EQ(dense.surface.triangles, scratch.surface.triangles);
-    // The crossing searches with every cell's flags fresh and nothing settled.
+    // The crossing searches with every cell's circumcenter fresh and nothing settled.
     RestrictedDelaunay slotsScratch = rd;
     detail::SlotChanges all;
     detail::buildSlots(dt, slotsScratch.del, all);  // also sets the infos back to slots
-    detail::CellFlags fresh;
-    detail::updateCellFlags(slotsScratch.del, all, fresh);
+    detail::CellCenters fresh;
+    detail::updateCenters(slotsScratch.del, all, fresh);
     // The bound halves every other round: carried settled searches and fresh ones both occur.
     const double bound = 1.5 * h * std::pow(0.5, rounds / 2);
     // The tracked check lists the cells near trouble, so settled facets elsewhere are skipped
@@ -297,13 +297,13 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
       surface.findNearBadCells(rd.del, widened);
       detail::ManifoldCheck unlisted = widened;
       unlisted.nearBadCellsKnown = false;
-      detail::CellFlags listedFlags = flags, unlistedFlags = flags;
-      const auto listedPoints = detail::refinementPoints(rd, listedFlags, v, iso, widened, bound, h);
-      EXPECT_EQ(listedPoints, detail::refinementPoints(rd, unlistedFlags, v, iso, unlisted, bound, h));
-      EXPECT_EQ(listedFlags.settled, unlistedFlags.settled);
+      detail::CellCenters listedCenters = centers, unlistedCenters = centers;
+      const auto listedPoints = detail::refinementPoints(rd, listedCenters, v, iso, widened, bound, h);
+      EXPECT_EQ(listedPoints, detail::refinementPoints(rd, unlistedCenters, v, iso, unlisted, bound, h));
+      EXPECT_EQ(listedCenters.settled, unlistedCenters.settled);
       EXPECT_GT(listedPoints.size(), std::size_t(0));
     }
-    const std::vector<Vec3> added = detail::refinementPoints(rd, flags, v, iso, tracked, bound, h);
+    const std::vector<Vec3> added = detail::refinementPoints(rd, centers, v, iso, tracked, bound, h);
     EXPECT_EQ(added, detail::refinementPoints(slotsScratch, fresh, v, iso, check, bound, h));
     if (added.empty()) break;
     const int first = int(rd.del.points.size());
@@ -318,7 +318,7 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
 }  // namespace
 
 // Each refinement round re-evaluates only the cells the last batch changed: labels, Σ_P and
-// its manifold check, cell flags and the settled crossing searches carried over must give
+// its manifold check, circumcenters and the settled crossing searches carried over must give
 // what evaluating every cell gives, round after round (one batch also repeats an existing
 // sample). A decimated torus needs several rounds; gramicidin's Σ_P is not a manifold at first.
 TEST(RestrictedDelaunay, IncrementalRoundsMatchFromScratch) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "delaunay/delaunay.hpp"
+#include "delaunay/detail_memory.hpp"
 
 namespace isocurate::detail {
 
@@ -67,26 +68,25 @@ class SurfaceTracker {
   std::vector<std::uint8_t> dirty_, touched_;
 };
 
-/// Per cell (slot) of the current round: whether it is infinite, and bit i of `settled` when
-/// restricted facet i yields no point by the size criterion at `settledBound` (both end balls
-/// of its Voronoi edge within it, no crossing, or a crossing whose ball is within it). A cell
-/// that survives an insertion keeps them (same vertices and coordinates); `settled` only across
-/// facets whose neighbour survived too, so the whole Voronoi edge is unchanged and the crossing
-/// search would repeat itself. The circumcenters are not kept: 24 bytes a cell of fresh memory
-/// (440 MB on GroEL, whose page faults cost more than computing the centres again for the
-/// facets searched).
-struct CellFlags {
+/// Per cell (slot) of the current round: its circumcenter (unset for infinite cells), whether it is
+/// infinite, and bit i of `settled` when restricted facet i yields no point by the size
+/// criterion at `settledBound` (both end balls of its Voronoi edge within it, no crossing, or a
+/// crossing whose ball is within it). A cell that survives an insertion keeps them (same
+/// vertices and coordinates); `settled` only across facets whose neighbour survived too, so the
+/// whole Voronoi edge is unchanged and the crossing search would repeat itself.
+struct CellCenters {
+  UninitializedVector<Vec3> center;  // 24 bytes a slot: paged in by the parallel writes
   std::vector<std::uint8_t> infinite, settled;
   double settledBound = -1;
 };
 /// Brings cc up to date with the last updateSlots/buildSlots (relabelSlots does too, and labels).
-void updateCellFlags(const Tetrahedralization& t, const SlotChanges& changes, CellFlags& cc);
+void updateCenters(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc);
 
 /// Voronoi-edge/Σ crossings of the restricted facets that violate a criterion: surface
 /// Delaunay ball radius above sizeBound (a) or a vertex near where Σ_P is not a disk
 /// (check.nearBad, b).
 /// Updates cc.settled and cc.settledBound to this call's size bound.
-std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellFlags& cc, const Volume& padded,
+std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc, const Volume& padded,
                                    double iso, const ManifoldCheck& check, double sizeBound, double voxel);
 
 }  // namespace isocurate::detail

@@ -72,7 +72,7 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
   // the last batch changed (compactSlots at the end gives exportTriangulation's numbering).
   std::vector<detail::InsertedVertex> inserted;
   detail::SlotChanges changes;
-  detail::CellFlags flags;
+  detail::CellCenters centers;
   detail::SurfaceTracker surface;
   rd.del.points = std::move(points);
   for (int round = 0;; ++round) {
@@ -81,8 +81,9 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
       else detail::updateSlots(dt, inserted, rd.del, changes);
     });
     // A cell that survived the insertion has the same vertices, so the same circumcenter and
-    // label: only the cells of the conflict zones are evaluated again.
-    timed(time.labels, [&] { detail::relabelSlots(rd.del, changes, flags, padded, iso, rd.inside); });
+    // label: only the cells of the conflict zones are evaluated again. The circumcenters serve
+    // the labels and the crossing searches.
+    timed(time.labels, [&] { detail::relabelSlots(rd.del, changes, centers, padded, iso, rd.inside); });
     // The mesh of Σ_P is built for the topology of a manifold round and for the result.
     bool meshBuilt = false;
     const detail::ManifoldCheck check = timed(time.surface, [&] {
@@ -115,11 +116,11 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
     // cannot point at: tighten the size bound (DESIGN.md §4, decimated samples).
     if (rep.closedManifold) sizeBound *= 0.5;
     std::vector<Vec3> added =
-        timed(time.refinement, [&] { return detail::refinementPoints(rd, flags, padded, iso, check, sizeBound, voxel); });
+        timed(time.refinement, [&] { return detail::refinementPoints(rd, centers, padded, iso, check, sizeBound, voxel); });
     while (added.empty() && rep.closedManifold && sizeBound > 0.05 * voxel) {
       sizeBound *= 0.5;
       added =
-          timed(time.refinement, [&] { return detail::refinementPoints(rd, flags, padded, iso, check, sizeBound, voxel); });
+          timed(time.refinement, [&] { return detail::refinementPoints(rd, centers, padded, iso, check, sizeBound, voxel); });
     }
     if (added.empty()) {
       if (!rep.closedManifold) recordTopology();

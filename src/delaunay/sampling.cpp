@@ -596,9 +596,10 @@ void SurfaceTracker::findNearBadCells(const Tetrahedralization& t, ManifoldCheck
 
 namespace {
 
-/// updateCellFlags, calling label(c) for each created cell.
+/// updateCenters, calling label(c) for each created cell once its circumcenter is set.
 template <class Label>
-void updateFlagsThen(const Tetrahedralization& t, const SlotChanges& changes, CellFlags& cc, Label&& label) {
+void updateCentersThen(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc, Label&& label) {
+  growUninitialized(cc.center, t.cells.size());
   growTo(cc.infinite, t.cells.size(), std::uint8_t(1));
   growTo(cc.settled, t.cells.size(), std::uint8_t(0));
   for (int s : changes.freed) cc.infinite[s] = 1, cc.settled[s] = 0;
@@ -608,6 +609,7 @@ void updateFlagsThen(const Tetrahedralization& t, const SlotChanges& changes, Ce
       const int c = changes.created[k];
       cc.infinite[c] = t.isInfinite(c);
       cc.settled[c] = 0;
+      if (!cc.infinite[c]) cc.center[c] = circumcenter(t, c);
       label(c);
     }
   });
@@ -615,19 +617,19 @@ void updateFlagsThen(const Tetrahedralization& t, const SlotChanges& changes, Ce
 
 }  // namespace
 
-void updateCellFlags(const Tetrahedralization& t, const SlotChanges& changes, CellFlags& cc) {
-  updateFlagsThen(t, changes, cc, [](int) {});
+void updateCenters(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc) {
+  updateCentersThen(t, changes, cc, [](int) {});
 }
 
-void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, CellFlags& cc, const Volume& padded,
+void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc, const Volume& padded,
                   double iso, std::vector<std::uint8_t>& inside) {
   const Interpolant f(padded);
   growTo(inside, t.cells.size(), std::uint8_t(0));
   for (int s : changes.freed) inside[s] = 0;
-  updateFlagsThen(t, changes, cc, [&](int c) { inside[c] = !cc.infinite[c] && f(circumcenter(t, c)) >= iso ? 1 : 0; });
+  updateCentersThen(t, changes, cc, [&](int c) { inside[c] = !cc.infinite[c] && f(cc.center[c]) >= iso ? 1 : 0; });
 }
 
-std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellFlags& cc, const Volume& padded,
+std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc, const Volume& padded,
                                    double iso, const ManifoldCheck& check, double sizeBound, double voxel) {
   if (cc.settledBound != sizeBound) std::fill(cc.settled.begin(), cc.settled.end(), 0);
   cc.settledBound = sizeBound;
@@ -661,10 +663,10 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellFlags& cc, 
                                nearBad[cv[kOutwardFacet[rf.facet][2]]];
       // Settled before, with the same Voronoi edge and bound: the search would find the same.
       if (!nonManifold && isSettled) continue;
-      const Vec3 a = circumcenter(t, rf.cell);
+      const Vec3 a = cc.center[rf.cell];
       const int n = t.neighbors[rf.cell][rf.facet];
       const bool infinite = cc.infinite[n];
-      const Vec3 b = infinite ? a + normalized(cross(p1 - p0, p2 - p0)) * rayLength : circumcenter(t, n);
+      const Vec3 b = infinite ? a + normalized(cross(p1 - p0, p2 - p0)) * rayLength : cc.center[n];
       // Balls centred on the Voronoi edge grow towards its ends, so when both end balls are
       // within the bound the surface Delaunay ball is too: skip the crossing search.
       const bool small = !infinite && std::max(distance(a, p0), distance(b, p0)) <= sizeBound;

@@ -152,7 +152,7 @@ void updateSlots(Delaunay& dt, const std::vector<InsertedVertex>& inserted, Tetr
     t.neighbors[changes.rewired[k].first][changes.rewired[k].second] = faces[k].first->info().index;
 }
 
-std::vector<int> denseIndex(const SlotChanges& changes) {
+UninitializedVector<int> denseIndex(const SlotChanges& changes) {
   // Per block: count the live slots, then number them from the block's prefix sum.
   constexpr std::size_t kBlock = 1 << 16;
   const std::size_t n = changes.alive.size(), blocks = (n + kBlock - 1) / kBlock;
@@ -161,7 +161,8 @@ std::vector<int> denseIndex(const SlotChanges& changes) {
     for (std::size_t s = b * kBlock; s < std::min(n, (b + 1) * kBlock); ++s) first[b + 1] += changes.alive[s];
   });
   for (std::size_t b = 0; b < blocks; ++b) first[b + 1] += first[b];
-  std::vector<int> dense(n);
+  UninitializedVector<int> dense;
+  growUninitialized(dense, n);
   tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
     int k = first[b];
     for (std::size_t s = b * kBlock; s < std::min(n, (b + 1) * kBlock); ++s) dense[s] = changes.alive[s] ? k++ : -1;
@@ -170,7 +171,7 @@ std::vector<int> denseIndex(const SlotChanges& changes) {
 }
 
 void compactSlots(RestrictedDelaunay& rd, const SlotChanges& changes) {
-  const std::vector<int> dense = denseIndex(changes);
+  const UninitializedVector<int> dense = denseIndex(changes);
   Tetrahedralization& t = rd.del;
   // The rows move down in order (serial, sequential); their neighbours are renumbered after, in
   // parallel (the random reads of `dense` are the cost).

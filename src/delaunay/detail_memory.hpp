@@ -1,0 +1,39 @@
+#pragma once
+// Memory helpers of the delaunay stage (internal).
+#include <memory>
+#include <new>
+#include <utility>
+#include <vector>
+
+namespace isocurate::detail {
+
+/// std::allocator whose construction without a value leaves the memory as it is, for per-slot
+/// arrays that a parallel loop writes: resize then reserves without a serial fill, and the
+/// pages are first touched (faulted in, which costs more than the writes) by the loop's threads.
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitializedAllocator<U>;
+  };
+  UninitializedAllocator() = default;
+  template <class U>
+  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U*) noexcept {}
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+template <class T>
+using UninitializedVector = std::vector<T, UninitializedAllocator<T>>;
+
+/// growTo without a fill (new elements unset) for an UninitializedVector.
+template <class T>
+void growUninitialized(UninitializedVector<T>& v, std::size_t n) {
+  if (n > v.capacity()) v.reserve(n + n / 8);
+  v.resize(n);
+}
+
+}  // namespace isocurate::detail
