@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -426,17 +427,24 @@ void pushFacets(const std::vector<std::uint8_t>& mask, int c, std::vector<Restri
     if (mask[c] >> i & 1) out.push_back({c, i});
 }
 
-/// Σ_P in slot order from the facet masks of every slot, by blocks in parallel.
+/// Σ_P in slot order from the facet masks of every slot, by blocks in parallel: each block
+/// counts its facets, then writes them at its prefix sum (one list, written once: per-block
+/// lists grown and concatenated page in and copy the facets twice more).
 void allFacets(const std::vector<std::uint8_t>& mask, std::vector<RestrictedFacet>& facets) {
   constexpr int kBlock = 1 << 16;
-  const int n = int(mask.size());
-  std::vector<std::vector<RestrictedFacet>> perBlock((n + kBlock - 1) / kBlock);
-  tbb::parallel_for(0, int(perBlock.size()), [&](int b) {
-    for (int c = b * kBlock; c < std::min(n, (b + 1) * kBlock); ++c)
-      if (mask[c]) pushFacets(mask, c, perBlock[b]);
+  const int n = int(mask.size()), blocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::size_t> first(blocks + 1, 0);
+  tbb::parallel_for(0, blocks, [&](int b) {
+    for (int c = b * kBlock; c < std::min(n, (b + 1) * kBlock); ++c) first[b + 1] += std::popcount(unsigned(mask[c]));
   });
-  facets.clear();
-  for (const auto& f : perBlock) facets.insert(facets.end(), f.begin(), f.end());
+  for (int b = 0; b < blocks; ++b) first[b + 1] += first[b];
+  facets.resize(first[blocks]);
+  tbb::parallel_for(0, blocks, [&](int b) {
+    std::size_t k = first[b];
+    for (int c = b * kBlock; c < std::min(n, (b + 1) * kBlock); ++c)
+      for (int i = 0; i < 4; ++i)
+        if (mask[c] >> i & 1) facets[k++] = {c, i};
+  });
 }
 
 /// The indices of the set flags, in order, skipping clear flags 8 at a time.
