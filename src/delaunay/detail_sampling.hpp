@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "delaunay/delaunay.hpp"
+#include "delaunay/detail_memory.hpp"
 
 namespace isocurate::detail {
 
@@ -63,6 +64,8 @@ class SurfaceTracker {
   std::vector<int> cellOf_;         // per point: a live slot with it as a vertex (−1: none)
   std::vector<std::uint8_t> bad_;   // per point: its restricted triangles are not one disk
   std::vector<RestrictedFacet> spare_;  // the last round's facets: memory for the next list
+  // Per slot and per point, clear between updates (reused: fresh memory costs page faults).
+  std::vector<std::uint8_t> dirty_, touched_;
 };
 
 /// Per cell (slot) of the current round: its circumcenter (unset for infinite cells), whether it is
@@ -72,7 +75,7 @@ class SurfaceTracker {
 /// vertices and coordinates); `settled` only across facets whose neighbour survived too, so the
 /// whole Voronoi edge is unchanged and the crossing search would repeat itself.
 struct CellCenters {
-  std::vector<Vec3> center;
+  UninitializedVector<Vec3> center;  // 24 bytes a slot: paged in by the parallel writes
   std::vector<std::uint8_t> infinite, settled;
   double settledBound = -1;
 };

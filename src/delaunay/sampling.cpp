@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -95,28 +96,46 @@ class PoissonFilter {
   std::vector<Vec3> kept_;
 };
 
-/// The crossing of the segment a-b with {f = iso} nearest the parameter t0 (a is inside, b
-/// outside): sample outwards from t0 in both directions at `step`, then bisect the first bracket.
-std::optional<Vec3> crossingNear(const Interpolant& f, double iso, Vec3 a, Vec3 b, double t0, double step) {
+/// Parameters on a segment a-b (either order) between which it crosses {f = iso}.
+struct Bracket {
+  double lo, hi;
+};
+Vec3 pointAt(Vec3 a, Vec3 b, double t) { return a + (b - a) * t; }
+
+/// The first bracket of the segment a-b's crossing with {f = iso} nearest the parameter t0:
+/// sampled outwards from t0 in both directions at `step`.
+std::optional<Bracket> bracketNear(const Interpolant& f, double iso, Vec3 a, Vec3 b, double t0, double step) {
   const double len = distance(a, b);
   if (len <= 0) return std::nullopt;
   const double dt = std::min(1.0, step / len);
-  auto in = [&](double t) { return f(a + (b - a) * t) >= iso; };
-  auto bisect = [&](double lo, double hi) {  // in(lo) != in(hi)
-    const bool loIn = in(lo);
-    for (int it = 0; it < 40; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      (in(mid) == loIn ? lo : hi) = mid;
-    }
-    return a + (b - a) * (0.5 * (lo + hi));
-  };
+  auto in = [&](double t) { return f(pointAt(a, b, t)) >= iso; };
   const bool centre = in(t0);
   for (double d = dt;; d += dt) {
     const double up = std::min(1.0, t0 + d), down = std::max(0.0, t0 - d);
-    if (in(up) != centre) return bisect(std::min(1.0, t0 + d - dt), up);
-    if (in(down) != centre) return bisect(std::max(0.0, t0 - d + dt), down);
+    if (in(up) != centre) return Bracket{std::min(1.0, t0 + d - dt), up};
+    if (in(down) != centre) return Bracket{std::max(0.0, t0 - d + dt), down};
     if (up >= 1.0 && down <= 0.0) return std::nullopt;
   }
+}
+
+/// The crossing in a bracket, by 40 bisections.
+Vec3 bisect(const Interpolant& f, double iso, Vec3 a, Vec3 b, Bracket br) {
+  auto in = [&](double t) { return f(pointAt(a, b, t)) >= iso; };
+  const bool loIn = in(br.lo);
+  for (int it = 0; it < 40; ++it) {
+    const double mid = 0.5 * (br.lo + br.hi);
+    (in(mid) == loIn ? br.lo : br.hi) = mid;
+  }
+  return pointAt(a, b, 0.5 * (br.lo + br.hi));
+}
+
+/// Whether bisect's point is certainly within `bound` of p: the distance to p is convex along
+/// the segment, so both bracket ends within it, by more than the rounding of the points and
+/// distances (orders of magnitude below 1e-9 of the coordinates), put every point between them
+/// there too.
+bool bracketWithin(Vec3 a, Vec3 b, Bracket br, Vec3 p, double bound) {
+  const double margin = 1e-9 * (norm(a) + norm(b) + bound);
+  return std::max(distance(pointAt(a, b, br.lo), p), distance(pointAt(a, b, br.hi), p)) <= bound - margin;
 }
 
 /// Clips the segment a-b to the grid's box (outside it every point is outside Σ).
@@ -408,22 +427,43 @@ void pushFacets(const std::vector<std::uint8_t>& mask, int c, std::vector<Restri
     if (mask[c] >> i & 1) out.push_back({c, i});
 }
 
-/// Σ_P in slot order from the facet masks of every slot, by blocks in parallel.
+/// Σ_P in slot order from the facet masks of every slot, by blocks in parallel: each block
+/// counts its facets, then writes them at its prefix sum (one list, written once: per-block
+/// lists grown and concatenated page in and copy the facets twice more).
 void allFacets(const std::vector<std::uint8_t>& mask, std::vector<RestrictedFacet>& facets) {
   constexpr int kBlock = 1 << 16;
-  const int n = int(mask.size());
-  std::vector<std::vector<RestrictedFacet>> perBlock((n + kBlock - 1) / kBlock);
-  tbb::parallel_for(0, int(perBlock.size()), [&](int b) {
-    for (int c = b * kBlock; c < std::min(n, (b + 1) * kBlock); ++c)
-      if (mask[c]) pushFacets(mask, c, perBlock[b]);
+  const int n = int(mask.size()), blocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::size_t> first(blocks + 1, 0);
+  tbb::parallel_for(0, blocks, [&](int b) {
+    for (int c = b * kBlock; c < std::min(n, (b + 1) * kBlock); ++c) first[b + 1] += std::popcount(unsigned(mask[c]));
   });
-  facets.clear();
-  for (const auto& f : perBlock) facets.insert(facets.end(), f.begin(), f.end());
+  for (int b = 0; b < blocks; ++b) first[b + 1] += first[b];
+  facets.resize(first[blocks]);
+  tbb::parallel_for(0, blocks, [&](int b) {
+    std::size_t k = first[b];
+    for (int c = b * kBlock; c < std::min(n, (b + 1) * kBlock); ++c)
+      for (int i = 0; i < 4; ++i)
+        if (mask[c] >> i & 1) facets[k++] = {c, i};
+  });
+}
+
+/// The indices of the set flags, in order, skipping clear flags 8 at a time.
+std::vector<int> flaggedIndices(const std::vector<std::uint8_t>& flag) {
+  std::vector<int> out;
+  for (std::size_t w = 0; w < flag.size(); w += 8) {
+    std::uint64_t word = 0;
+    std::memcpy(&word, flag.data() + w, std::min<std::size_t>(8, flag.size() - w));
+    if (word)
+      for (std::size_t c = w; c < std::min(flag.size(), w + 8); ++c)
+        if (flag[c]) out.push_back(int(c));
+  }
+  return out;
 }
 
 /// The slots whose masks may have changed in the last update (freed, created, rewired), in
-/// order: sorted when few, else picked from flags 8 at a time.
-std::vector<int> changedSlots(const SlotChanges& changes, std::size_t slots) {
+/// order: sorted when few, else picked from flags (`dirty`, per slot, clear before and after).
+std::vector<int> changedSlots(const SlotChanges& changes, std::vector<std::uint8_t>& dirty) {
+  const std::size_t slots = dirty.size();
   std::vector<int> out(changes.freed.begin(), changes.freed.end());
   out.insert(out.end(), changes.created.begin(), changes.created.end());
   for (const auto& [s, i] : changes.rewired) out.push_back(s);
@@ -432,16 +472,9 @@ std::vector<int> changedSlots(const SlotChanges& changes, std::size_t slots) {
     out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
   }
-  std::vector<std::uint8_t> dirty(slots, 0);
   for (int s : out) dirty[s] = 1;
-  out.clear();
-  for (std::size_t w = 0; w < slots; w += 8) {
-    std::uint64_t word = 0;
-    std::memcpy(&word, dirty.data() + w, std::min<std::size_t>(8, slots - w));
-    if (word)
-      for (std::size_t c = w; c < std::min(slots, w + 8); ++c)
-        if (dirty[c]) out.push_back(int(c));
-  }
+  out = flaggedIndices(dirty);
+  for (int s : out) dirty[s] = 0;
   return out;
 }
 
@@ -450,9 +483,9 @@ std::vector<int> changedSlots(const SlotChanges& changes, std::size_t slots) {
 /// of a late round).
 /// `out` is scratch: its memory, already paged in by an earlier round, takes the new list (a
 /// fresh allocation's page faults cost more than the copy).
-void replaceFacets(const std::vector<std::uint8_t>& mask, const SlotChanges& changes,
+void replaceFacets(const std::vector<std::uint8_t>& mask, const SlotChanges& changes, std::vector<std::uint8_t>& dirty,
                    std::vector<RestrictedFacet>& facets, std::vector<RestrictedFacet>& out) {
-  const std::vector<int> changed = changedSlots(changes, mask.size());
+  const std::vector<int> changed = changedSlots(changes, dirty);
   const std::size_t most = facets.size() + 4 * changed.size();
   out.clear();
   if (out.capacity() < most) out.reserve(most + most / 8);
@@ -492,6 +525,8 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
   growTo(mask_, t.cells.size(), std::uint8_t(0));
   growTo(cellOf_, t.points.size(), -1);
   growTo(bad_, t.points.size(), std::uint8_t(0));
+  growTo(dirty_, t.cells.size(), std::uint8_t(0));
+  growTo(touched_, t.points.size(), std::uint8_t(0));
   auto restricted = [&](int c) {
     std::uint8_t m = 0;
     if (rd.inside[c])
@@ -501,29 +536,27 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
   for (int s : changes.freed) mask_[s] = 0;
   for (const auto& [s, i] : changes.rewired) mask_[s] = restricted(s);
   for (int p : renamed) bad_[p] = 0, cellOf_[p] = -1;
+  // Many changes (the first round): the whole surface's check is faster than star walks, whose
+  // cells are scattered in memory.
+  meshBuilt = double(changes.created.size()) > wholeSurfaceAbove_ * double(t.cells.size());
   // Any live cell of a vertex starts its star walk (the walk's result does not depend on where
-  // it starts), so concurrent stores may race to set it.
+  // it starts), so concurrent stores may race to set it. The vertices of the changed cells
+  // (their stars changed) are flagged, then listed in order.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changes.created.size(), 4096), [&](const auto& r) {
     for (std::size_t k = r.begin(); k != r.end(); ++k) {
       const int c = changes.created[k];
       mask_[c] = restricted(c);
       for (int v : t.cells[c])
-        if (v >= 0) std::atomic_ref<int>(cellOf_[v]).store(c, std::memory_order_relaxed);
+        if (v >= 0) {
+          std::atomic_ref<int>(cellOf_[v]).store(c, std::memory_order_relaxed);
+          if (!meshBuilt) std::atomic_ref<std::uint8_t>(touched_[v]).store(1, std::memory_order_relaxed);
+        }
     }
   });
-  // Many changes (the first round): the whole surface's check is faster than star walks, whose
-  // cells are scattered in memory.
-  meshBuilt = double(changes.created.size()) > wholeSurfaceAbove_ * double(t.cells.size());
-  std::vector<int> touched;  // the vertices of the changed cells: their stars changed
-  if (!meshBuilt) {
-    for (int s : changes.created)
-      for (int v : t.cells[s])
-        if (v >= 0) touched.push_back(v);
-    std::sort(touched.begin(), touched.end());
-    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-  }
+  const std::vector<int> touched = meshBuilt ? std::vector<int>{} : flaggedIndices(touched_);
+  for (int p : touched) touched_[p] = 0;
   if (meshBuilt) allFacets(mask_, rd.facets);
-  else replaceFacets(mask_, changes, rd.facets, spare_);
+  else replaceFacets(mask_, changes, dirty_, rd.facets, spare_);
   if (meshBuilt) {
     buildSurfaceMesh(rd);
     ManifoldCheck check = checkManifold(rd);
@@ -574,7 +607,7 @@ namespace {
 /// updateCenters, calling label(c) for each created cell once its circumcenter is set.
 template <class Label>
 void updateCentersThen(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc, Label&& label) {
-  growTo(cc.center, t.cells.size(), Vec3{});
+  growUninitialized(cc.center, t.cells.size());
   growTo(cc.infinite, t.cells.size(), std::uint8_t(1));
   growTo(cc.settled, t.cells.size(), std::uint8_t(0));
   for (int s : changes.freed) cc.infinite[s] = 1, cc.settled[s] = 0;
@@ -654,10 +687,16 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
       // nearest the triangle (the edge's point closest to the triangle's circumcenter).
       const Vec3 cf = toVec(CGAL::circumcenter(toPoint(p0), toPoint(p1), toPoint(p2)));
       const double along = squaredNorm(cb - ca) > 0 ? dot(cf - ca, cb - ca) / squaredNorm(cb - ca) : 0.0;
-      const std::optional<Vec3> crossing = crossingNear(f, iso, ca, cb, std::clamp(along, 0.0, 1.0), 0.25 * voxel);
-      const bool tooBig = crossing && distance(*crossing, p0) > sizeBound;
+      const std::optional<Bracket> bracket = bracketNear(f, iso, ca, cb, std::clamp(along, 0.0, 1.0), 0.25 * voxel);
+      // Most crossings are within the bound: then only a non-manifold facet needs the point.
+      if (!bracket || (!nonManifold && bracketWithin(ca, cb, *bracket, p0, sizeBound))) {
+        settled[block].push_back(rf);
+        continue;
+      }
+      const Vec3 crossing = bisect(f, iso, ca, cb, *bracket);
+      const bool tooBig = distance(crossing, p0) > sizeBound;
       if (!tooBig) settled[block].push_back(rf);
-      if (crossing && (tooBig || nonManifold)) candidates[block].push_back(*crossing);
+      if (tooBig || nonManifold) candidates[block].push_back(crossing);
     }
   });
   for (const auto& block : settled)
