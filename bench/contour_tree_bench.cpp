@@ -11,32 +11,24 @@
 // (a busy tree, like a noisy cryo-EM map); and the real betaGal cryo-EM map (100³) upsampled by
 // the PL interpolant.
 //
-// Measured (idle; seconds; before = the merge over every sample, mean of 2; after = the merge on
-// C' where C' is sparse, min of 3 alternating with the floor; two idle runs of the after build,
-// ratio [run 1 / run 2]; the floor itself varies 1.18-1.40 s between runs at 256³):
-//   input             before ct [ratio]  after ct (s)   ratio       ratio_lean  B/voxel before->after
-//   GroEL 128³        0.267 [2.27]       0.146 / 0.138  1.02 / 1.14  - / 1.44   32.6 -> 29.5
-//   GroEL 256³        2.86  [2.46]       1.27  / 1.32   0.91 / 1.11  - / 1.30   31.8 -> 24.6
-//   betaGal 128³      0.329 [1.85]       0.231 / 0.231  1.15 / 1.29  - / 1.74   32.8 -> 34.4
-//   betaGal 256³      3.69  [2.05]       1.87  / 2.16   0.94 / 1.00  - / 1.28   31.8 -> 24.6
-//   noisy GroEL 128³  0.551 [2.70]       0.601 / 0.631  2.57 / 2.63  - / 2.83   38.9
-//   noisy GroEL 256³  6.09  [2.42]       6.25  / 6.22   2.31 / 2.06  - / 2.24   38.5
-// Phases of GroEL 256³ after: sort 0.41-0.45, sweeps 0.72-0.75, merge on C' 0.01, labels 0.24,
-// output 0.01 s. C' is ~2% of the samples of the clean maps (the merge on it takes 0.01 s
-// instead of 1.3 s); the noisy map (45%) is merged over every sample: merge 1.97 s, output 0.82.
-// The C' sweeps take one find per PL-regular sample, which the plain floor does not: ratio_lean
-// (run 2 only) was the ratio to a floor whose sweep did the same, 8-25% below floor_s. That lean
-// sweep is gone again (it shared the plain sweep's template and made the floor itself ~10% slower,
-// which flatters the ratio; run 2's floor had it, run 1's did not). Under load
-// (another job on the 2 cores) the ratios rise to 1.4-1.9 on the clean maps: the floor's sweep is
-// serial, the contour tree's sort, two sweeps and labelling want both cores. The noisy map stays
-// over the 1.5x target: its two concurrent sweeps cost ~1.1x the floor's one and the merge over
-// every sample ~0.7x.
-// Merge over every sample with rank-indexed trees and records (parents mostly a few ranks away)
-// and the node sums prefetched, measured only under load (2 cores, load 4-6, A/B alternating):
-// noisy 128³ merge 0.26-0.36 -> 0.10-0.14 s, ratio 2.44 -> 1.71-1.78 at load 4.5; noisy 256³
-// merge 2.3-3.8 -> 0.75-1.27 s, ratio 3.55-3.57 -> 1.68 at load 4 (2.87 at load 6);
-// 39.0 / 38.7 bytes/voxel. Idle ratios not yet measured.
+// Figures (earlier ones, with the old floor, in bench/HISTORY.md). Since this session the floor's
+// sweep is the contour tree's own sweep of the merge over every sample (rank-indexed tree,
+// without the links' χ): the old grid-indexed join sweep had become 10-25% slower than that
+// (GroEL 256³ 0.90-1.10 vs 0.73-0.83 s, noisy 2.3-3.9 vs 2.1-2.6 s) and flattered the ratio.
+// Idle, min of 3 alternating runs (noisy 128³ also alone, twice):
+//   input             floor_s  ct_s   ratio  sort  sweeps  merge  labels  output  B/voxel
+//   GroEL 128³        0.122    0.173  1.41   0.054 0.085   0.003  0.036   0.003   29.5
+//   GroEL 256³        1.06     1.33   1.25   0.44  0.68    0.008  0.24    0.013   24.6
+//   betaGal 128³      0.177    0.243  1.37   0.062 0.107   0.009  0.071   0.008   32.1
+//   betaGal 256³      1.54     1.89   1.23   0.45  1.07    0.013  0.38    0.015   24.6
+//   noisy GroEL 128³  0.195    0.39   1.98-2.31  0.061 0.29  0.074  0.022   0.071   39.0 (42.7 once, run after the 256³ cases)
+//   noisy GroEL 256³  2.26     4.22   1.87   0.50  2.28    0.65   0.22    0.80    38.7
+// Clean maps: C' (padding and non-PL-regular samples) is ~2% of the samples, the trees are built
+// and merged on it. Noisy maps (45% of the samples in C'): the merge over every sample, now on
+// rank-indexed trees (parents mostly a few ranks away: merge 1.97 -> 0.65 s at 256³) with parallel
+// output; still over the 1.5x target: its two concurrent sweeps cost ~1x the floor, merge and
+// output ~0.65x together. Under load the ratios rise (the floor's sweep is serial, the contour
+// tree's sort, two sweeps and labelling want both cores).
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 #include <tbb/parallel_for.h>

@@ -27,11 +27,13 @@
 //
 // Figures: the latest idle run is in the table below; how each change moved them (every
 // measurement since the first version, with its load) is in bench/HISTORY.md.
-// Latest (main, idle; ratios to cgal_s of the same run; before the features' flow dropped the
-// patches, so flow_s here is today's flow_full_s):
-//   input      cgal_s  refine  flow (core s)       features  after  bytes/sample
-//   1EVE 1 Å   0.353   0.43    0.76 (0.103)        0.25      1.44   1341
-//   GroEL 256  12.9    0.42    0.80 (4.27)         0.39      1.62   1363
+// Latest (main, idle, two runs, ranges; ratios to cgal_s of the same run; flow_s is the
+// pipeline's flow, without the stable-manifold patches; after_full with them):
+//   input      cgal_s       refine     flow (core s)             features   after      after_full  bytes/sample
+//   1GRM 1 Å   0.038-0.039  0.22       0.46-0.48 (0.012-0.013)   0.15-0.16  0.83-0.86  0.99-1.05   1203
+//   1EVE 1 Å   0.351-0.355  0.34-0.41  0.49-0.54 (0.13-0.16)     0.18-0.19  1.00-1.15  1.24-1.43   1196
+//   GroEL 256  11.8-11.9    0.38-0.40  0.52-0.56 (4.2-4.3)       0.26       1.15-1.22  1.54-1.55   1174
+// (before this session's changes, idle: 1.05-1.43 / 1.44 / 1.62, see bench/HISTORY.md.)
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
