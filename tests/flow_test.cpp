@@ -248,11 +248,12 @@ TEST(FlowComplex, BasinsPartitionTheCellsAndSaddlesJoinTheirBasins) {
     const Maximum& m = fc.maxima[fc.basin[c]];
     EXPECT_EQ(rd.inside[c] != 0, m.location == Location::Interior);
   }
-  for (const IndexTwoSaddle& s : fc.saddles) {
+  ASSERT_EQ(fc.patches.size(), int(fc.saddles.size()));
+  for (int k = 0; k < int(fc.saddles.size()); ++k) {
+    const IndexTwoSaddle& s = fc.saddles[k];
     EXPECT_EQ(s.maxima[0], fc.basin[s.cell]);
     EXPECT_EQ(s.maxima[1], fc.basin[t.neighbors[s.cell][s.facet]]);
-    ASSERT_GE(s.patch, 0);
-    EXPECT_FALSE(fc.patches.triangles(s.patch).empty());
+    EXPECT_FALSE(fc.patches.triangles(k).empty());
   }
   EXPECT_EQ(fc.graph.red.size() + fc.graph.green.size() > 0, !fc.saddles.empty());
 }

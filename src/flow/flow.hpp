@@ -47,7 +47,7 @@ struct IndexTwoSaddle {
   /// Its unstable manifold: the maxima reached by flowing from its two cells. Index into
   /// FlowComplex::maxima (0 is m∞). Equal when both sides reach the same maximum.
   std::array<int, 2> maxima{-1, -1};
-  int patch = -1;   // index into FlowComplex::patches (the saddle's own index once computed)
+  // Its stable-manifold patch is FlowComplex::patches' patch of the same index.
 };
 
 /// An index-1 saddle: a Gabriel Delaunay edge (its diametral ball holds no sample).

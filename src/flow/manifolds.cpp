@@ -377,7 +377,6 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
   tbb::parallel_for(0, int(perBlock.size()), [&](int blk) {
     std::vector<int> vs;
     for (int s = blk * kBlock; s < std::min(saddles, (blk + 1) * kBlock); ++s) {
-      fc.saddles[s].patch = s;
       std::array<int, 2>* tri = out.triangles_.data() + out.triangleStart_[s];
       vs.clear();
       if (rowStart[s] == rowStart[s + 1]) {
