@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/concatenate.hpp"
 #include "delaunay/detail_cgal.hpp"
 #include "delaunay/detail_sampling.hpp"
 
@@ -93,8 +94,7 @@ void extractRestrictedSurface(RestrictedDelaunay& rd) {
         if (!rd.inside[t.neighbors[c][i]]) perBlock[b].push_back({c, i});
     }
   });
-  rd.facets.clear();
-  for (const auto& f : perBlock) rd.facets.insert(rd.facets.end(), f.begin(), f.end());
+  rd.facets = concatenate(perBlock);
   detail::buildSurfaceMesh(rd);
 }
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/concatenate.hpp"
 #include "delaunay/detail_cgal.hpp"
 #include "flow/detail_manifolds.hpp"
 #include "flow/detail_predicates.hpp"
@@ -242,9 +243,7 @@ std::vector<IndexTwoSaddle> findIndexTwoSaddles(const RestrictedDelaunay& rd, co
       }
     }
   });
-  std::vector<IndexTwoSaddle> all;
-  for (auto& v : perBlock) all.insert(all.end(), v.begin(), v.end());
-  return all;
+  return concatenate(perBlock);
 }
 
 /// fc.flowTo of every finite cell, from the uncut step cellPass left there, and the counts of

@@ -9,6 +9,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "common/concatenate.hpp"
 #include "delaunay/detail_cgal.hpp"
 #include "flow/detail_manifolds.hpp"
 #include "flow/detail_predicates.hpp"
@@ -20,17 +21,6 @@ struct InterfaceTriangle {
   int cell, facet;  // cell is on the side of the lower basin
   std::array<int, 3> v;
 };
-
-/// The blocks' vectors one after another, copied in parallel.
-template <class T>
-std::vector<T> concatenate(const std::vector<std::vector<T>>& blocks) {
-  std::vector<std::size_t> at(blocks.size() + 1, 0);
-  for (std::size_t b = 0; b < blocks.size(); ++b) at[b + 1] = at[b] + blocks[b].size();
-  std::vector<T> out(at.back());
-  tbb::parallel_for(std::size_t(0), blocks.size(),
-                    [&](std::size_t b) { std::copy(blocks[b].begin(), blocks[b].end(), out.begin() + at[b]); });
-  return out;
-}
 
 /// Triangles between cells of different basins, each once, in (cell, facet) order (per block of
 /// cells in parallel, concatenated in block order).
