@@ -19,6 +19,8 @@ struct CriticalArgs {
 void run(CriticalArgs& args) {
   if (!args.ply.empty() && !meshFormatFromPath(args.ply))
     throw InputError(args.ply, "unknown mesh format (use .ply, .obj, .off or .stl)");
+  // The stable-manifold patches are read only by the blue-edge count of the points file.
+  args.analysis.pipeline.flow.computePatches = !args.points.empty();
   Analysis a = runAnalysis(args.analysis);
   if (!args.points.empty()) {
     const nlohmann::json full = criticalReport(a.result, true);
@@ -51,7 +53,6 @@ void run(CriticalArgs& args) {
 void addCriticalCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("critical", "Restricted Delaunay surface and critical points of the distance function");
   auto args = std::make_shared<CriticalArgs>();
-  args->analysis.pipeline.flow.computePatches = true;  // the blue edges of --points need them
   addAnalysisOptions(*cmd, args->analysis);
   cmd->add_option("-o,--points", args->points, "Write every critical point (JSON)");
   cmd->add_option("--markers", args->markers, "Write the critical points as PDB pseudo-atoms (h as B-factor)");
