@@ -11,7 +11,7 @@
 // (a busy tree, like a noisy cryo-EM map); and the real betaGal cryo-EM map (100³) upsampled by
 // the PL interpolant.
 //
-// Figures (earlier ones, with the old floor, in bench/HISTORY.md). Since this session the floor's
+// Figures (earlier ones, with the old floor, in bench/HISTORY.md). Since f76329a the floor's
 // sweep is the contour tree's own sweep of the merge over every sample (rank-indexed tree,
 // without the links' χ): the old grid-indexed join sweep had become 10-25% slower than that
 // (GroEL 256³ 0.90-1.10 vs 0.73-0.83 s, noisy 2.3-3.9 vs 2.1-2.6 s) and flattered the ratio.
@@ -103,7 +103,7 @@ void BM_ContourTree(benchmark::State& state, const std::string& name) {
   const Volume& v = input(name, n);
   double floorTotal = 0, ctTotal = 0, floorMin = 1e300, ctMin = 1e300, bytes = 0;
   // Phase split from the stage's own progress marks: 0.2 sorted, 0.6 swept, 0.7 merged, 0.8
-  // labelled (the PL-regular samples, when merged on C'), 1.0 done.
+  // arc ends resolved and samples labelled (both merges), 1.0 done.
   std::map<double, double> phaseEnd;
   std::size_t nodes = 0;
   for (auto _ : state) {

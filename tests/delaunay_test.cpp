@@ -327,11 +327,11 @@ TEST(RestrictedDelaunay, IncrementalRoundsMatchFromScratch) {
   const GramicidinCase g = gramicidin(1.0);
   for (const double wholeSurfaceAbove : {1.0, detail::SurfaceTracker::kDefaultWholeSurfaceAbove}) {
     SCOPED_TRACE("whole surface above " + std::to_string(wholeSurfaceAbove));
-    bool healed = false;
-    incrementalRoundsMatchFromScratch(torus, 0.0, h, 3, 4, healed, wholeSurfaceAbove);
+    bool torusHealed = false, healed = false;  // the torus's Σ_P may be a manifold from the start
+    incrementalRoundsMatchFromScratch(torus, 0.0, h, 3, 4, torusHealed, wholeSurfaceAbove);
     incrementalRoundsMatchFromScratch(g.padded, effectiveIsovalue(g.padded, g.iso()), 1.0, 0, 2, healed,
                                       wholeSurfaceAbove);
-    EXPECT_TRUE(healed);
+    EXPECT_TRUE(healed);  // gramicidin's is not
   }
 }
 

@@ -10,6 +10,7 @@
 #include <random>
 #include <set>
 
+#include "common/union_find.hpp"
 #include "delaunay/delaunay.hpp"
 #include "flow/detail_predicates.hpp"
 #include "flow/flow.hpp"
@@ -360,10 +361,18 @@ TEST(FlowComplex, OutsideComplexOfTorusHasOneLoop) {
   const Volume v = padVolume(sampleField(
       [&](Vec3 p) { return r - std::hypot(std::hypot(p.x, p.y) - R, p.z); }, {-13, -13, -5}, {13, 13, 5}, 0.5));
   const RestrictedDelaunay rd = triangulateAndLabel(v, 0.0, torusSamples(R, r, 120, 40, 5));
-  const CellSetHomology out = cellSetHomology(rd.del, outsideCells(rd));
+  UnionFind skeleton(0);
+  const std::vector<std::uint8_t> outside = outsideCells(rd);
+  const CellSetHomology out = cellSetHomology(rd.del, outside, &skeleton);
   EXPECT_EQ(out.b0, 1);
   EXPECT_EQ(out.b1, 1);
   EXPECT_EQ(out.b2, 0);
+  // The vertex partition handed back: the set's vertices fall into b0 classes.
+  std::set<int> roots;
+  for (int c = 0; c < rd.del.cellCount(); ++c)
+    if (outside[c])
+      for (int v : rd.del.cells[c]) roots.insert(skeleton.find(v < 0 ? int(rd.del.points.size()) : v));
+  EXPECT_EQ(int(roots.size()), out.b0);
   const CellSetHomology in = cellSetHomology(rd.del, rd.inside);
   EXPECT_EQ(in.b0, 1);
   EXPECT_EQ(in.b1, 1);

@@ -73,8 +73,8 @@ void compactSlots(RestrictedDelaunay& rd, const SlotChanges& changes);
 /// resize(n, fill) with the headroom of a growth past the capacity capped at 1/8 (resize alone
 /// may double it): refinement adds a few percent of cells and points per round, so one
 /// reallocation still covers several rounds while every per-slot array holds at most 1/8 spare.
-template <class T, class A>
-void growTo(std::vector<T, A>& v, std::size_t n, const T& fill) {
+template <class T>
+void growTo(std::vector<T>& v, std::size_t n, const T& fill) {
   if (n > v.capacity()) v.reserve(n + n / 8);
   v.resize(n, fill);
 }

@@ -2,7 +2,6 @@
 #include "flow/flow.hpp"
 
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <atomic>
@@ -157,8 +156,8 @@ void followFlowParallel(const std::vector<std::uint8_t>& beyond, const std::vect
 /// Follows flowTo to the maxima; returns per cell the index of its maximum cell (or -2 for
 /// m∞). Cycles (impossible when the circumradius grows strictly) are broken at their first
 /// cell, which becomes a maximum, and counted. The chains that end are followed in parallel
-/// first (their ends do not depend on the order); the rest, which meet only each other,
-/// sequentially in cell order, as if alone.
+/// first (their ends do not depend on the order); the rest sequentially in cell order, as if
+/// alone (they may run into ends found in parallel).
 std::vector<int> followFlow(const std::vector<std::uint8_t>& beyond, std::vector<int>& flowTo, int& brokenCycles) {
   const int n = int(flowTo.size());
   std::vector<int> end(n, kUnknown);
@@ -257,7 +256,7 @@ void flowDirections(const RestrictedDelaunay& rd, const std::vector<std::uint8_t
   tbb::parallel_for(0, int(perBlock.size()), [&](int b) {
     FlowStatistics& st = perBlock[b];
     for (int c = b * kBlock; c < std::min(t.cellCount(), (b + 1) * kBlock); ++c) {
-      if (t.isInfinite(c)) continue;
+      if (beyond[c] & kInfiniteCell) continue;
       const int bits = std::popcount(unsigned(beyond[c]));
       if (bits == 2) ++st.twoFacetCells;
       if (bits == 3) ++st.threeFacetCells;

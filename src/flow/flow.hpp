@@ -149,9 +149,9 @@ struct CellSetHomology {
   int b0 = 0, b1 = 0, b2 = 0;
   long long euler = 0;
 };
+struct UnionFind;
 /// `components`, when given, receives the partition of the vertices (the infinite vertex as
 /// t.points.size()) into the components of the set's 1-skeleton, other vertices alone.
-struct UnionFind;
 CellSetHomology cellSetHomology(const Tetrahedralization& t, const std::vector<std::uint8_t>& inSet,
                                 UnionFind* components = nullptr);
 

@@ -10,16 +10,12 @@
 #include <tuple>
 
 #include "common/union_find.hpp"
-#include "flow/flow.hpp"
+#include "flow/detail_manifolds.hpp"
 
 namespace isocurate {
 namespace {
 
 constexpr int kGrain = 1 << 14;
-// The six edges of a cell as vertex positions, and the two other positions: the facets opposite
-// those hold the edge too.
-constexpr int kEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-constexpr int kOther[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};
 
 /// Sums over the cells of the set, and over the others.
 struct CellCounts {
@@ -51,7 +47,7 @@ CellCounts scanCells(const Tetrahedralization& t, const std::vector<std::uint8_t
           }
           int mask = 0;
           for (int e = 0; e < 6; ++e)
-            if (!(lower >> kOther[e][0] & 1) && !(lower >> kOther[e][1] & 1)) mask |= 1 << e;
+            if (!(lower >> kOffEdge[e][0] & 1) && !(lower >> kOffEdge[e][1] & 1)) mask |= 1 << e;
           listed[c] = std::uint8_t(mask);
         }
         return s;
@@ -73,7 +69,7 @@ EdgeRows listedEdges(const Tetrahedralization& t, const std::vector<std::uint8_t
     for (int c = 0; c < t.cellCount(); ++c)
       for (int e = 0; listed[c] >> e; ++e)
         if (listed[c] >> e & 1) {
-          const int a = vid(t.cells[c][kEdge[e][0]]), b = vid(t.cells[c][kEdge[e][1]]);
+          const int a = vid(t.cells[c][kEdges[e][0]]), b = vid(t.cells[c][kEdges[e][1]]);
           fn(std::min(a, b), std::max(a, b));
         }
   };

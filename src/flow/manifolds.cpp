@@ -175,8 +175,6 @@ void addBlueEdges(FlowComplex& fc, int samples) {
   fc.graph.blue = concatenate(perBlock);
 }
 
-constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-constexpr int kOffEdge[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};  // the other two
 constexpr int kEdgeOf[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
 
 /// The walks' per-cell state is cellSaddleBits with bits 8-13 reused for the edges already
@@ -351,15 +349,13 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
       [&](int k, auto&& put) {
         if (owner[k] >= 0) put(owner[k], k);
       });
-  const std::vector<int>& rowStart = owned.start;
-  const std::vector<int>& rows = owned.entries;
   // A saddle that owns no triangle (both sides in one basin, or its triangle reached first from
   // another saddle) has its own triangle as patch. Triangle rows are sized up front; vertex rows
   // per block of saddles, concatenated in saddle order.
   StableManifoldPatches& out = fc.patches;
   out.triangleStart_.assign(std::size_t(saddles) + 1, 0);
   for (int s = 0; s < saddles; ++s)
-    out.triangleStart_[s + 1] = out.triangleStart_[s] + std::max(1, rowStart[s + 1] - rowStart[s]);
+    out.triangleStart_[s + 1] = out.triangleStart_[s] + std::max(1, owned.start[s + 1] - owned.start[s]);
   out.triangles_.resize(std::size_t(out.triangleStart_.back()));
   out.vertexStart_.assign(std::size_t(saddles) + 1, 0);
   constexpr int kBlock = 512;
@@ -369,13 +365,13 @@ void computePatches(const RestrictedDelaunay& rd, FlowComplex& fc) {
     for (int s = blk * kBlock; s < std::min(saddles, (blk + 1) * kBlock); ++s) {
       std::array<int, 2>* tri = out.triangles_.data() + out.triangleStart_[s];
       vs.clear();
-      if (rowStart[s] == rowStart[s + 1]) {
+      if (owned.start[s] == owned.start[s + 1]) {
         const int c = int(keyOf[s].first / 4), f = int(keyOf[s].first % 4);
         *tri++ = {c, f};
         for (int j = 0; j < 3; ++j) vs.push_back(t.cells[c][kOutwardFacet[f][j]]);
       }
-      for (int r = rowStart[s]; r < rowStart[s + 1]; ++r) {
-        const InterfaceTriangle& it = tris[rows[r]];
+      for (int r = owned.start[s]; r < owned.start[s + 1]; ++r) {
+        const InterfaceTriangle& it = tris[owned.entries[r]];
         *tri++ = {it.cell, it.facet};
         vs.insert(vs.end(), it.v.begin(), it.v.end());
       }

@@ -717,7 +717,7 @@ Buffer<MergeVertex> sweepAllSamples(const PaddedGrid& g, bool genusNodes, const 
 // Padded vertex -> Volume::index of a data vertex, with the two divisions by the row and slab
 // sizes done by multiplication with a 64-bit reciprocal (Lemire, Kaser & Kurz 2019: exact for
 // 32-bit numerators). The labels and the node list convert one vertex per sample / node (24M on
-// noisy GroEL 256³): 3.8 ns per vertex against 8.5 with PaddedGrid::toVolumeIndex's divisions.
+// noisy GroEL 256³): 3.8 ns per vertex against 8.5 with the two divisions.
 class VolumeIndexer {
  public:
   explicit VolumeIndexer(const PaddedGrid& g)

@@ -41,8 +41,10 @@ struct VertexOrder {
 VertexOrder sortVertices(const PaddedGrid& grid);
 
 /// Per-vertex state of a sweep, interleaved so that the rank test and the union-find step on a
-/// neighbour touch one cache line. `uf` holds the parent of a non-root, or kRoot | (the lowest
-/// vertex of the component, for the join sweep; the highest for the split sweep) at a root.
+/// neighbour touch one cache line. `uf` holds the parent of a non-root, or kRoot | the extreme of
+/// the component (lowest for the join sweep, highest for the split sweep) at a root, in the
+/// sweep's own numbering: a rank (rankSweep) or a C' index (criticalSweep, whose comment says
+/// what `rank` holds there).
 struct SweepSlot {
   std::uint32_t rank, uf;
 };
@@ -84,7 +86,7 @@ inline constexpr std::uint8_t kGone = 1, kNode = 2, kPad = 4;
 /// An arc of the minimal tree as the merge builds it; after resolveArcEnds, start/end are the
 /// node ids of its upper/lower ends.
 struct RawArc {
-  std::uint32_t start = kNone, end = kNone;  // padded vertices: where opened, where it ends
+  std::uint32_t start = kNone, end = kNone;  // merge-record indices: where opened, where it ends
   std::uint32_t vertices = 0;                // regular vertices (< 2^31)
   int chi = 0;  // χ of the contour at the arc's frontier (it changes at regular vertices by δ)
   int top = 0;  // χ just below the upper end: the arc's Euler characteristic

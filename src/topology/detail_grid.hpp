@@ -54,11 +54,6 @@ struct PaddedGrid {
   }
   /// Padded index of the volume's sample (i, j, k).
   std::size_t fromVolume(int i, int j, int k) const { return index(i + 1, j + 1, k + 1); }
-  std::int64_t toVolumeIndex(std::size_t p) const {
-    const auto c = coords(p);
-    if (isPad(c[0], c[1], c[2])) return -1;
-    return std::int64_t(volume->index(c[0] - 1, c[1] - 1, c[2] - 1));
-  }
   /// Value at padded coordinates (any in [0, n*)).
   float value(int i, int j, int k) const {
     if (isPad(i, j, k)) return padValue;
