@@ -8,6 +8,7 @@
 #include <cstring>
 #include <optional>
 
+#include "common/scatter.hpp"
 #include "delaunay/detail_cgal.hpp"
 #include "delaunay/detail_sampling.hpp"
 
@@ -431,20 +432,19 @@ void pushFacets(const std::vector<std::uint8_t>& mask, int c, std::vector<Restri
 /// counts its facets, then writes them at its prefix sum (one list, written once: per-block
 /// lists grown and concatenated page in and copy the facets twice more).
 void allFacets(const std::vector<std::uint8_t>& mask, std::vector<RestrictedFacet>& facets) {
-  constexpr int kBlock = 1 << 16;
-  const int n = int(mask.size()), blocks = (n + kBlock - 1) / kBlock;
-  std::vector<std::size_t> first(blocks + 1, 0);
-  tbb::parallel_for(0, blocks, [&](int b) {
-    for (int c = b * kBlock; c < std::min(n, (b + 1) * kBlock); ++c) first[b + 1] += std::popcount(unsigned(mask[c]));
-  });
-  for (int b = 0; b < blocks; ++b) first[b + 1] += first[b];
-  facets.resize(first[blocks]);
-  tbb::parallel_for(0, blocks, [&](int b) {
-    std::size_t k = first[b];
-    for (int c = b * kBlock; c < std::min(n, (b + 1) * kBlock); ++c)
-      for (int i = 0; i < 4; ++i)
-        if (mask[c] >> i & 1) facets[k++] = {c, i};
-  });
+  scatterInBlocks(
+      mask.size(), std::size_t(1) << 16,
+      [&](std::size_t lo, std::size_t hi) {
+        std::size_t k = 0;
+        for (std::size_t c = lo; c < hi; ++c) k += std::popcount(unsigned(mask[c]));
+        return k;
+      },
+      [&](std::size_t total) { facets.resize(total); },
+      [&](std::size_t lo, std::size_t hi, std::size_t k) {
+        for (std::size_t c = lo; c < hi; ++c)
+          for (int i = 0; i < 4; ++i)
+            if (mask[c] >> i & 1) facets[k++] = {int(c), i};
+      });
 }
 
 /// The indices of the set flags, in order, skipping clear flags 8 at a time.

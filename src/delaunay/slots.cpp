@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "common/scatter.hpp"
 #include "delaunay/detail_cgal.hpp"
 
 namespace isocurate::detail {
@@ -153,20 +154,17 @@ void updateSlots(Delaunay& dt, const std::vector<InsertedVertex>& inserted, Tetr
 }
 
 UninitializedVector<int> denseIndex(const SlotChanges& changes) {
-  // Per block: count the live slots, then number them from the block's prefix sum.
-  constexpr std::size_t kBlock = 1 << 16;
-  const std::size_t n = changes.alive.size(), blocks = (n + kBlock - 1) / kBlock;
-  std::vector<int> first(blocks + 1, 0);
-  tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
-    for (std::size_t s = b * kBlock; s < std::min(n, (b + 1) * kBlock); ++s) first[b + 1] += changes.alive[s];
-  });
-  for (std::size_t b = 0; b < blocks; ++b) first[b + 1] += first[b];
+  // The live slots numbered in order, the dead ones -1.
   UninitializedVector<int> dense;
-  growUninitialized(dense, n);
-  tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
-    int k = first[b];
-    for (std::size_t s = b * kBlock; s < std::min(n, (b + 1) * kBlock); ++s) dense[s] = changes.alive[s] ? k++ : -1;
-  });
+  scatterInBlocks(
+      changes.alive.size(), std::size_t(1) << 16,
+      [&](std::size_t lo, std::size_t hi) {
+        return std::size_t(std::count(changes.alive.begin() + lo, changes.alive.begin() + hi, 1));
+      },
+      [&](std::size_t) { growUninitialized(dense, changes.alive.size()); },
+      [&](std::size_t lo, std::size_t hi, std::size_t k) {
+        for (std::size_t s = lo; s < hi; ++s) dense[s] = changes.alive[s] ? int(k++) : -1;
+      });
   return dense;
 }
 
