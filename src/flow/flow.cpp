@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-#include "common/concatenate.hpp"
+#include "common/scatter.hpp"
 #include "delaunay/detail_cgal.hpp"
 #include "flow/detail_manifolds.hpp"
 #include "flow/detail_predicates.hpp"
@@ -205,44 +205,68 @@ Location locationOf(bool insideA, bool insideB) {
   return Location::Straddling;
 }
 
+/// The index-2 saddles counted from cell c: bit i for facet i (a finite triangle that contains
+/// its circumcenter and that neither cell's circumcenter lies beyond, each once: from its lower
+/// finite cell), and bit 4 + i the label of the cell across it (so the fill pass of
+/// findIndexTwoSaddles reads no neighbour again).
+unsigned saddleFacets(const RestrictedDelaunay& rd, const std::vector<std::uint8_t>& beyond, unsigned saddleBits,
+                      int c) {
+  const Tetrahedralization& t = rd.del;
+  if (beyond[c] & kInfiniteCell) return 0;
+  unsigned out = 0;
+  for (int i = 0; i < 4; ++i) {
+    if ((beyond[c] >> i & 1) || !(saddleBits >> (kFacetCentreShift + i) & 1)) continue;
+    const int n = t.neighbors[c][i];
+    const unsigned bn = beyond[n];
+    const bool nInfinite = bn & kInfiniteCell;
+    if (!nInfinite && n < c) continue;
+    if (!nInfinite && (bn & 15u) && (bn >> t.mirrorIndex(c, i) & 1)) continue;
+    out |= (1u | unsigned(rd.inside[n] != 0) << 4) << i;
+  }
+  return out;
+}
+
+/// The saddles in (cell, facet) order, written straight into place (scatterInBlocks: no
+/// per-block vectors to grow and copy, whose fresh pages cost as much as the test).
 std::vector<IndexTwoSaddle> findIndexTwoSaddles(const RestrictedDelaunay& rd, const std::vector<std::uint8_t>& beyond,
                                                 const std::vector<std::uint16_t>& saddleBits) {
   const Tetrahedralization& t = rd.del;
-  constexpr int kAhead = 8;
-  std::vector<std::vector<IndexTwoSaddle>> perBlock((t.cellCount() + 4095) / 4096);
-  tbb::parallel_for(0, int(perBlock.size()), [&](int b) {
-    const int end = std::min(t.cellCount(), (b + 1) * 4096);
-    for (int c = b * 4096; c < end; ++c) {
-      // The neighbours' bytes and rows are random reads behind a long loop body: fetch those of
-      // a cell kAhead cells on while this one is tested.
-      if (c + kAhead < end)
-        for (int i = 0; i < 4; ++i) {
-          const int n = t.neighbors[c + kAhead][i];
-          __builtin_prefetch(&beyond[n]);
-          __builtin_prefetch(&t.neighbors[n]);
+  std::vector<std::uint8_t> facets(t.cells.size());
+  std::vector<IndexTwoSaddle> out;
+  scatterInBlocks(
+      t.cells.size(), 4096,
+      [&](std::size_t lo, std::size_t hi) {
+        std::size_t count = 0;
+        for (std::size_t c = lo; c < hi; ++c) {
+          // The neighbours' bytes and rows are random reads behind a long loop body: fetch those
+          // of a cell kAhead cells on while this one is tested.
+          if (constexpr std::size_t kAhead = 8; c + kAhead < hi)
+            for (int n : t.neighbors[c + kAhead]) {
+              __builtin_prefetch(&beyond[n]);
+              __builtin_prefetch(&t.neighbors[n]);
+            }
+          facets[c] = std::uint8_t(saddleFacets(rd, beyond, saddleBits[c], int(c)));
+          count += std::popcount(facets[c] & 15u);
         }
-      if (beyond[c] & kInfiniteCell) continue;
-      for (int i = 0; i < 4; ++i) {
-        if ((beyond[c] >> i & 1) || !(saddleBits[c] >> (kFacetCentreShift + i) & 1)) continue;
-        const int n = t.neighbors[c][i];
-        const unsigned bn = beyond[n];
-        const bool nInfinite = bn & kInfiniteCell;
-        if (!nInfinite && n < c) continue;  // each triangle once, from its lower finite cell
-        if (!nInfinite && (bn & 15u) && (bn >> t.mirrorIndex(c, i) & 1)) continue;
-        IndexTwoSaddle s;
-        s.cell = c;
-        s.facet = i;
-        for (int k = 0; k < 3; ++k) s.vertices[k] = t.cells[c][kOutwardFacet[i][k]];
-        const auto& p = s.vertices;
-        s.position = detail::toVec(CGAL::circumcenter(toPoint(t.points[p[0]]), toPoint(t.points[p[1]]),
-                                                      toPoint(t.points[p[2]])));
-        s.h = distance(s.position, t.points[p[0]]);
-        s.location = locationOf(rd.inside[c], rd.inside[n]);
-        perBlock[b].push_back(s);
-      }
-    }
-  });
-  return concatenate(perBlock);
+        return count;
+      },
+      [&](std::size_t total) { out.resize(total); },
+      [&](std::size_t lo, std::size_t hi, std::size_t k) {
+        for (std::size_t c = lo; c < hi; ++c)
+          for (unsigned bits = facets[c] & 15u; bits != 0; bits &= bits - 1) {
+            const int i = std::countr_zero(bits);
+            IndexTwoSaddle& s = out[k++];
+            s.cell = int(c);
+            s.facet = i;
+            for (int j = 0; j < 3; ++j) s.vertices[j] = t.cells[c][kOutwardFacet[i][j]];
+            const auto& p = s.vertices;
+            s.position = detail::toVec(CGAL::circumcenter(toPoint(t.points[p[0]]), toPoint(t.points[p[1]]),
+                                                          toPoint(t.points[p[2]])));
+            s.h = distance(s.position, t.points[p[0]]);
+            s.location = locationOf(rd.inside[c], facets[c] >> (4 + i) & 1);
+          }
+      });
+  return out;
 }
 
 /// fc.flowTo of every finite cell, from the uncut step cellPass left there, and the counts of
@@ -279,6 +303,25 @@ void flowDirections(const RestrictedDelaunay& rd, const std::vector<std::uint8_t
     fc.stats.cutMaxima += st.cutMaxima;
     fc.stats.equalRadiusSteps += st.equalRadiusSteps;
   }
+}
+
+/// The red (or green) edges of the saddles' codes (see computeFlow), in saddle order.
+void graphEdges(const std::vector<IndexTwoSaddle>& saddles, const std::vector<std::uint8_t>& edges, bool red,
+                std::vector<IncidenceGraph::Edge>& out) {
+  auto mine = [&](std::size_t s) { return edges[s] & (red ? edges[s] >> 2 : ~edges[s] >> 2) & 3u; };
+  scatterInBlocks(
+      saddles.size(), 1 << 14,
+      [&](std::size_t lo, std::size_t hi) {
+        std::size_t n = 0;
+        for (std::size_t s = lo; s < hi; ++s) n += std::popcount(mine(s));
+        return n;
+      },
+      [&](std::size_t total) { out.resize(total); },
+      [&](std::size_t lo, std::size_t hi, std::size_t k) {
+        for (std::size_t s = lo; s < hi; ++s)
+          for (unsigned bits = mine(s); bits != 0; bits &= bits - 1)
+            out[k++] = {int(s), saddles[s].maxima[std::countr_zero(bits)]};
+      });
 }
 
 }  // namespace
@@ -334,19 +377,17 @@ FlowComplex computeFlow(const RestrictedDelaunay& rd, const FlowOptions& opt) {
   });
 
   fc.saddles = findIndexTwoSaddles(rd, beyond, cells.saddleBits);
-  // The basins on both sides (random reads) in parallel, the graph's edges in saddle order.
+  // The basins on both sides (random reads) in parallel, with which of the graph's edges each
+  // saddle has (bit k: an edge to maxima[k], bit 2 + k: red); the edges in saddle order.
+  std::vector<std::uint8_t> edges(fc.saddles.size());
   tbb::parallel_for(0, int(fc.saddles.size()), [&](int s) {
     IndexTwoSaddle& sd = fc.saddles[s];
     sd.maxima = {fc.basin[sd.cell], fc.basin[t.neighbors[sd.cell][sd.facet]]};
+    for (int k = 0; k < (sd.maxima[0] == sd.maxima[1] ? 1 : 2); ++k)
+      edges[s] |= (1u | unsigned(fc.maxima[sd.maxima[k]].location == Location::Interior) << 2) << k;
   });
-  for (int s = 0; s < int(fc.saddles.size()); ++s) {
-    const IndexTwoSaddle& sd = fc.saddles[s];
-    for (int k = 0; k < (sd.maxima[0] == sd.maxima[1] ? 1 : 2); ++k) {
-      const int m = sd.maxima[k];
-      const bool red = fc.maxima[m].location == Location::Interior;
-      (red ? fc.graph.red : fc.graph.green).push_back({s, m});
-    }
-  }
+  graphEdges(fc.saddles, edges, true, fc.graph.red);
+  graphEdges(fc.saddles, edges, false, fc.graph.green);
   if (opt.computePatches) computePatches(rd, fc);
   if (opt.computeIndexOneSaddles) fc.indexOneSaddles = findIndexOneSaddles(rd, std::move(cells.saddleBits));
   return fc;

@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "common/concatenate.hpp"
+#include "common/scatter.hpp"
 #include "delaunay/detail_cgal.hpp"
 #include "flow/detail_manifolds.hpp"
 #include "flow/detail_predicates.hpp"
@@ -409,28 +410,29 @@ std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd, st
   tbb::parallel_for(0, blocks, [&](int blk) {
     RingWalks(t, state, found).run(blk * kBlock, std::min(t.cellCount(), (blk + 1) * kBlock));
   });
-  // The saddles in (cell, edge) order: counts per block, offsets, then each block fills its part.
-  auto edges = [&](int c) { return unsigned(found[c] | found[c] >> 8) & 63u; };
-  std::vector<int> offset(blocks + 1, 0);
-  tbb::parallel_for(0, blocks, [&](int blk) {
-    for (int c = blk * kBlock; c < std::min(t.cellCount(), (blk + 1) * kBlock); ++c)
-      offset[blk + 1] += std::popcount(edges(c));
-  });
-  for (int blk = 0; blk < blocks; ++blk) offset[blk + 1] += offset[blk];
-  std::vector<IndexOneSaddle> all(offset.back());
-  tbb::parallel_for(0, blocks, [&](int blk) {
-    int k = offset[blk];
-    for (int c = blk * kBlock; c < std::min(t.cellCount(), (blk + 1) * kBlock); ++c)
-      for (unsigned bits = edges(c); bits != 0; bits &= bits - 1) {
-        const int e = std::countr_zero(bits);
-        const int a = t.cells[c][kEdges[e][0]], b = t.cells[c][kEdges[e][1]];
-        const bool in = found[c] >> e & 1, out = found[c] >> (8 + e) & 1;
-        IndexOneSaddle& s = all[k++];
-        s.vertices = {std::min(a, b), std::max(a, b)};
-        s.h = 0.5 * distance(t.points[a], t.points[b]);
-        s.location = in && out ? Location::Straddling : (in ? Location::Interior : Location::Exterior);
-      }
-  });
+  // The saddles in (cell, edge) order.
+  auto edges = [&](std::size_t c) { return unsigned(found[c] | found[c] >> 8) & 63u; };
+  std::vector<IndexOneSaddle> all;
+  scatterInBlocks(
+      t.cells.size(), kBlock,
+      [&](std::size_t lo, std::size_t hi) {
+        std::size_t n = 0;
+        for (std::size_t c = lo; c < hi; ++c) n += std::popcount(edges(c));
+        return n;
+      },
+      [&](std::size_t total) { all.resize(total); },
+      [&](std::size_t lo, std::size_t hi, std::size_t k) {
+        for (std::size_t c = lo; c < hi; ++c)
+          for (unsigned bits = edges(c); bits != 0; bits &= bits - 1) {
+            const int e = std::countr_zero(bits);
+            const int a = t.cells[c][kEdges[e][0]], b = t.cells[c][kEdges[e][1]];
+            const bool in = found[c] >> e & 1, out = found[c] >> (8 + e) & 1;
+            IndexOneSaddle& s = all[k++];
+            s.vertices = {std::min(a, b), std::max(a, b)};
+            s.h = 0.5 * distance(t.points[a], t.points[b]);
+            s.location = in && out ? Location::Straddling : (in ? Location::Interior : Location::Exterior);
+          }
+      });
   return all;
 }
 
