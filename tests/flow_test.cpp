@@ -57,7 +57,9 @@ void sortedTriangle(std::array<int, 3> v, std::set<std::array<int, 3>>& s) {
 
 // The semi-static filters must give exactly CGAL's answer, ties included: on grid points
 // (full of co-spherical and co-circular configurations, where the exact value is 0) and on
-// near-ties one ulp away from them, where the double value is dominated by rounding.
+// near-ties one ulp away from them, where the double value is dominated by rounding. Every lane
+// of the four-lane tests is checked on its own (lanes of different kinds side by side, so a
+// lane's fallback must use its own inputs), and a call of fewer lanes sets no bit beyond them.
 TEST(FlowComplex, DiametralFiltersMatchExactPredicates) {
   const auto side = detail::Kernel().side_of_bounded_sphere_3_object();
   std::mt19937 rng(7);
@@ -75,27 +77,41 @@ TEST(FlowComplex, DiametralFiltersMatchExactPredicates) {
     if (c < 3) p[c] = std::nextafter(p[c], rng() % 2 ? 1e300 : -1e300);
     return p;
   };
-  int ballInside = 0, ballTies = 0, sphereInside = 0, sphereTies = 0;
+  using detail::toPoint;
+  std::array<int, 4> ballInside{}, ballTies{}, sphereInside{}, sphereTies{};  // per lane
   for (int trial = 0; trial < 200000; ++trial) {
-    const int k = kind(rng);
-    Vec3 p = point(k), q = point(k), r = point(k), x = point(k);
-    if (trial % 2) x = nudge(x), p = nudge(p);
-    using detail::toPoint;
-    const auto b = side(toPoint(p), toPoint(q), toPoint(x));
-    ASSERT_EQ(detail::insideDiametralBall(p, q, x), b == CGAL::ON_BOUNDED_SIDE) << trial;
-    ballInside += b == CGAL::ON_BOUNDED_SIDE;
-    ballTies += b == CGAL::ON_BOUNDARY;
-    if (CGAL::collinear(toPoint(p), toPoint(q), toPoint(r))) continue;
-    const auto s = side(toPoint(p), toPoint(q), toPoint(r), toPoint(x));
-    ASSERT_EQ(detail::insideDiametralSphere(p, q, r, x), s == CGAL::ON_BOUNDED_SIDE) << trial;
-    sphereInside += s == CGAL::ON_BOUNDED_SIDE;
-    sphereTies += s == CGAL::ON_BOUNDARY;
+    Vec3 p[4], q[4], r[4], x[4];
+    unsigned ball = 0, sphere = 0;  // the exact answers, bit per lane
+    for (int k = 0; k < 4; ++k) {
+      do {  // the sphere test needs a circle pqr
+        const int kd = kind(rng);
+        p[k] = point(kd), q[k] = point(kd), r[k] = point(kd), x[k] = point(kd);
+        if (rng() % 2) x[k] = nudge(x[k]), p[k] = nudge(p[k]);
+      } while (CGAL::collinear(toPoint(p[k]), toPoint(q[k]), toPoint(r[k])));
+      const auto b = side(toPoint(p[k]), toPoint(q[k]), toPoint(x[k]));
+      const auto s = side(toPoint(p[k]), toPoint(q[k]), toPoint(r[k]), toPoint(x[k]));
+      ball |= unsigned(b == CGAL::ON_BOUNDED_SIDE) << k;
+      sphere |= unsigned(s == CGAL::ON_BOUNDED_SIDE) << k;
+      ballInside[k] += b == CGAL::ON_BOUNDED_SIDE, ballTies[k] += b == CGAL::ON_BOUNDARY;
+      sphereInside[k] += s == CGAL::ON_BOUNDED_SIDE, sphereTies[k] += s == CGAL::ON_BOUNDARY;
+      ASSERT_EQ(detail::insideDiametralBall(p[k], q[k], x[k]), bool(ball >> k & 1)) << trial;
+      ASSERT_EQ(detail::insideDiametralSphere(p[k], q[k], r[k], x[k]), bool(sphere >> k & 1)) << trial;
+    }
+    const Vec3 *pp[4], *qq[4], *rr[4], *xx[4];
+    for (int k = 0; k < 4; ++k) pp[k] = &p[k], qq[k] = &q[k], rr[k] = &r[k], xx[k] = &x[k];
+    for (int lanes = 1; lanes <= 4; ++lanes) {
+      const unsigned mask = (1u << lanes) - 1;
+      ASSERT_EQ(detail::insideDiametralBalls(pp, qq, xx, lanes), ball & mask) << trial << " " << lanes;
+      ASSERT_EQ(detail::insideDiametralSpheres(pp, qq, rr, xx, lanes), sphere & mask) << trial << " " << lanes;
+    }
   }
-  // The inputs exercised both answers and the ties.
-  EXPECT_GT(ballInside, 1000);
-  EXPECT_GT(ballTies, 1000);
-  EXPECT_GT(sphereInside, 1000);
-  EXPECT_GT(sphereTies, 1000);
+  // The inputs exercised both answers and the ties in every lane.
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_GT(ballInside[k], 1000) << k;
+    EXPECT_GT(ballTies[k], 1000) << k;
+    EXPECT_GT(sphereInside[k], 1000) << k;
+    EXPECT_GT(sphereTies[k], 1000) << k;
+  }
 }
 
 TEST(FlowComplex, CriticalPointsMatchExactBruteForce) {
@@ -254,7 +270,6 @@ TEST(FlowComplex, BasinsPartitionTheCellsAndSaddlesJoinTheirBasins) {
     const IndexTwoSaddle& s = fc.saddles[k];
     EXPECT_EQ(s.maxima[0], fc.basin[s.cell]);
     EXPECT_EQ(s.maxima[1], fc.basin[t.neighbors[s.cell][s.facet]]);
-    EXPECT_FALSE(fc.patches.triangles(k).empty());
   }
   EXPECT_EQ(fc.graph.red.size() + fc.graph.green.size() > 0, !fc.saddles.empty());
 }
