@@ -357,23 +357,34 @@ FlowComplex computeFlow(const RestrictedDelaunay& rd, const FlowOptions& opt) {
   flowDirections(rd, beyond, r2, opt, fc);
 
   const std::vector<int> end = followFlow(beyond, fc.flowTo, fc.stats.brokenCycles);
-  // Maxima: m∞ first, then finite maxima in cell order (deterministic numbering).
+  // Maxima: m∞ first, then finite maxima in cell order (deterministic numbering). A maximum
+  // cell's basin entry holds its number first; the other cells take it from there (a maximum
+  // cell is its own end, so the second pass reads only entries it does not write).
   fc.maxima.push_back(Maximum{-1, {}, std::numeric_limits<double>::infinity(), Location::Exterior, true, false});
-  std::vector<int> maxOfCell(n, -1);
-  for (int c = 0; c < n; ++c) {
-    if ((beyond[c] & kInfiniteCell) || fc.flowTo[c] >= 0) continue;
-    Maximum m;
-    m.cell = c;
-    m.position = circumcenter(t, c);
-    m.h = std::sqrt(r2[c]);
-    m.location = rd.inside[c] ? Location::Interior : Location::Exterior;
-    m.cut = beyond[c] != 0;  // finite: no kInfiniteCell bit
-    maxOfCell[c] = int(fc.maxima.size());
-    fc.maxima.push_back(m);
-  }
   fc.basin.resize(n);
+  auto isMaximum = [&](std::size_t c) { return !(beyond[c] & kInfiniteCell) && fc.flowTo[c] < 0; };
+  scatterInBlocks(
+      std::size_t(n), 4096,
+      [&](std::size_t lo, std::size_t hi) {
+        std::size_t count = 0;
+        for (std::size_t c = lo; c < hi; ++c) count += isMaximum(c);
+        return count;
+      },
+      [&](std::size_t total) { fc.maxima.resize(1 + total); },
+      [&](std::size_t lo, std::size_t hi, std::size_t k) {
+        for (std::size_t c = lo; c < hi; ++c) {
+          if (!isMaximum(c)) continue;
+          Maximum& m = fc.maxima[++k];  // number 1 + its rank: m∞ is 0
+          m.cell = int(c);
+          m.position = circumcenter(t, int(c));
+          m.h = std::sqrt(r2[c]);
+          m.location = rd.inside[c] ? Location::Interior : Location::Exterior;
+          m.cut = beyond[c] != 0;  // finite: no kInfiniteCell bit
+          fc.basin[c] = int(k);
+        }
+      });
   tbb::parallel_for(0, n, [&](int c) {
-    fc.basin[c] = end[c] < 0 ? FlowComplex::kInfinityMaximum : maxOfCell[end[c]];
+    if (end[c] != c) fc.basin[c] = end[c] < 0 ? FlowComplex::kInfinityMaximum : fc.basin[end[c]];
   });
 
   fc.saddles = findIndexTwoSaddles(rd, beyond, cells.saddleBits);
