@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/scatter.hpp"
+#include "common/union_find.hpp"
 #include "topology/detail_contour_tree.hpp"
 #include "topology/topology.hpp"
 
@@ -252,18 +254,10 @@ void initSweepSlots(const VertexOrder& ord, std::size_t n, SweepSlot* slots) {
 const std::array<bool, 1 << 14>& plRegularTable() {
   static const std::array<bool, 1 << 14> table = [] {
     auto components = [](unsigned mask) {
-      std::array<int, 14> root{};
-      for (int q = 0; q < 14; ++q) root[q] = q;
-      auto find = [&](int x) {
-        while (root[x] != x) x = root[x] = root[root[x]];
-        return x;
-      };
+      UnionFind uf(14);
       int count = std::popcount(mask);
       for (const auto& e : kLink.edges)
-        if ((mask >> e[0] & 1) && (mask >> e[1] & 1)) {
-          const int x = find(e[0]), y = find(e[1]);
-          if (x != y) root[x] = y, --count;
-        }
+        if ((mask >> e[0] & 1) && (mask >> e[1] & 1)) count -= uf.unite(e[0], e[1]);
       return count;
     };
     const auto& chi = linkEulerTable();
@@ -308,18 +302,18 @@ std::uint32_t skipRemoved(MergeVertex* m, std::uint32_t x) {
 // (a transient 3x its size on noisy maps, where most vertices pass through the queue). The
 // initial leaves are gathered per chunk in parallel, in index order (deterministic).
 std::size_t initialLeaves(std::size_t n, const MergeVertex* m, std::uint32_t* queue) {
-  const std::size_t chunks = 64, size = (n + chunks - 1) / chunks;
-  std::vector<std::size_t> count(chunks + 1, 0);
-  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-    for (std::size_t v = c * size, e = std::min(n, v + size); v < e; ++v) count[c + 1] += isLeaf(m[v]);
-  });
-  for (std::size_t c = 0; c < chunks; ++c) count[c + 1] += count[c];
-  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-    std::size_t at = count[c];
-    for (std::size_t v = c * size, e = std::min(n, v + size); v < e; ++v)
-      if (isLeaf(m[v])) queue[at++] = std::uint32_t(v);
-  });
-  return count[chunks];
+  return scatterInBlocks(
+      n, std::max<std::size_t>(1, (n + 63) / 64),
+      [&](std::size_t lo, std::size_t hi) {
+        std::size_t count = 0;
+        for (std::size_t v = lo; v < hi; ++v) count += isLeaf(m[v]);
+        return count;
+      },
+      [](std::size_t) {},
+      [&](std::size_t lo, std::size_t hi, std::size_t at) {
+        for (std::size_t v = lo; v < hi; ++v)
+          if (isLeaf(m[v])) queue[at++] = std::uint32_t(v);
+      });
 }
 
 // Carr–Snoeyink–Axen merge of the augmented join and split trees: repeatedly remove a leaf of
@@ -577,7 +571,7 @@ Buffer<MergeVertex> mergeRecords(const CriticalSweeps& sw, bool genusNodes, std:
   });
   for (std::size_t c = 0; c < firstPad; ++c) {
     MergeVertex& m = merge[c];
-    if (m.up != 1 || m.down != 1 || (genusNodes && m.linkEuler != 1)) {
+    if (isContourNode(m.up, m.down, m.linkEuler, genusNodes)) {
       m.flags |= kNode;
       m.id = std::uint32_t(nodeVertices.size());
       nodeVertices.push_back(sw.join[c].vertex);
@@ -654,30 +648,28 @@ struct RankTrees {
 // receives their vertices.
 Buffer<MergeVertex> rankRecords(const VertexOrder& ord, std::size_t n, const RankTrees& t, bool genusNodes,
                                 std::vector<std::uint32_t>& nodeVertices) {
-  const std::size_t chunks = 64, size = (n + chunks - 1) / chunks;
   auto isNode = [&](std::size_t r) {
-    return r >= ord.numPad && (t.up[r] != 1 || t.down[r] != 1 || (genusNodes && t.linkEuler[r] != 1));
+    return r >= ord.numPad && isContourNode(t.up[r], t.down[r], t.linkEuler[r], genusNodes);
   };
-  // Chunk c covers ranks [n - (c + 1) size, n - c size): the chunks go down the ranks.
-  auto range = [&](std::size_t c) { return std::pair{n - std::min(n, (c + 1) * size), n - std::min(n, c * size)}; };
-  std::vector<std::size_t> count(chunks + 1, 0);
-  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-    const auto [lo, hi] = range(c);
-    for (std::size_t r = lo; r < hi; ++r) count[c + 1] += isNode(r);
-  });
-  for (std::size_t c = 0; c < chunks; ++c) count[c + 1] += count[c];
-  nodeVertices.resize(count[chunks]);
   auto m = makeBuffer<MergeVertex>(n);
-  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-    const auto [lo, hi] = range(c);
-    std::size_t id = count[c];
-    for (std::size_t r = hi; r-- > lo;) {
-      const bool node = isNode(r);
-      m[r] = {t.jParent[r], t.sParent[r], node ? std::uint32_t(id) : kNone, t.up[r], t.down[r],
-              std::uint8_t((r < ord.numPad ? kPad : 0) | (node ? kNode : 0)), t.linkEuler[r]};
-      if (node) nodeVertices[id++] = ord.order[r];
-    }
-  });
+  // Block index i stands for rank n - 1 - i: the blocks go down the ranks, as the node ids do.
+  scatterInBlocks(
+      n, std::max<std::size_t>(1, (n + 63) / 64),
+      [&](std::size_t lo, std::size_t hi) {
+        std::size_t count = 0;
+        for (std::size_t i = lo; i < hi; ++i) count += isNode(n - 1 - i);
+        return count;
+      },
+      [&](std::size_t nodes) { nodeVertices.resize(nodes); },
+      [&](std::size_t lo, std::size_t hi, std::size_t id) {
+        for (std::size_t i = lo; i < hi; ++i) {
+          const std::size_t r = n - 1 - i;
+          const bool node = isNode(r);
+          m[r] = {t.jParent[r], t.sParent[r], node ? std::uint32_t(id) : kNone, t.up[r], t.down[r],
+                  std::uint8_t((r < ord.numPad ? kPad : 0) | (node ? kNode : 0)), t.linkEuler[r]};
+          if (node) nodeVertices[id++] = ord.order[r];
+        }
+      });
   return m;
 }
 
@@ -745,10 +737,7 @@ std::vector<std::uint32_t> rawLabels(const PaddedGrid& g, const VertexOrder& ord
   const VolumeIndexer toVolume(g);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(ord.numPad, g.n), [&](const auto& range) {
     for (std::size_t r = range.begin(); r != range.end(); ++r) {
-      const MergeVertex& mv = m[r];
-      label[toVolume(ord.order[r])] = (mv.flags & kNode) ? (ContourTree::kNodeLabel | mv.id)
-                                                         : mv.id == joined.dropped ? joined.kept
-                                                                                   : mv.id;
+      label[toVolume(ord.order[r])] = mergeLabel(m[r], joined);
     }
   });
   return label;

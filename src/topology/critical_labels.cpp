@@ -74,6 +74,8 @@ RootedTree rootTree(const PaddedGrid& g, const std::vector<std::uint32_t>& nodeV
     t.node[q].key = simulationKey(g.value(p[0], p[1], p[2]), nodeVertices[q]);
   }
   for (auto& nd : t.node) nd.parent = nd.jump = outside;
+  // Each node's incident arcs by arc id (a counting sort by node, serial like the search after
+  // it: a bucket per node, not the in-order compaction of scatterInBlocks).
   std::vector<std::uint32_t> first(nn + 1, 0);
   for (const RawArc& r : raw)
     if (!r.dropped) ++first[r.start + 1], ++first[r.end + 1];
@@ -131,7 +133,6 @@ struct TreePlace {
   std::uint32_t id;
   bool node;
 };
-constexpr std::uint32_t kPlaceNode = 0x80000000u;
 
 // The raw arc holding a PL-regular vertex v of order key `vKey`, given its heads: a below v, b
 // above, such that the tree path from a to b crosses v's level once, at v (see labelRegularSamples:
@@ -198,19 +199,18 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
   const Volume& volume = *g.volume;
   const std::uint32_t nc = sw.numCritical;
   const RootedTree tree = rootTree(g, nodeVertices, raw);
-  // Per C' vertex, where it sits: kPlaceNode | node id, or its raw arc (4 bytes instead of a
-  // 16-byte merge record on every look-up).
+  // Per C' vertex, where it sits, as its label: kNodeLabel | node id, or its raw arc (4 bytes
+  // instead of a 16-byte merge record on every look-up).
   std::vector<std::uint32_t> placeOf(nc);
   tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, nc), [&](const auto& range) {
     for (std::uint32_t c = range.begin(); c != range.end(); ++c) {
       const MergeVertex& mv = sw.merge[c];
-      placeOf[c] = (mv.flags & kPad)    ? kPlaceNode | outside
-                   : (mv.flags & kNode) ? kPlaceNode | mv.id
-                   : mv.id == joined.dropped ? joined.kept
-                                             : mv.id;
+      placeOf[c] = (mv.flags & kPad) ? ContourTree::kNodeLabel | outside : mergeLabel(mv, joined);
     }
   });
-  auto place = [&](std::uint32_t c) -> TreePlace { return {placeOf[c] & ~kPlaceNode, bool(placeOf[c] & kPlaceNode)}; };
+  auto place = [&](std::uint32_t c) -> TreePlace {
+    return {placeOf[c] & ~ContourTree::kNodeLabel, bool(placeOf[c] & ContourTree::kNodeLabel)};
+  };
   struct PairEntry {
     std::uint64_t pair = ~std::uint64_t(0);
     std::uint32_t label = 0, count = 0;
@@ -239,8 +239,7 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
           if (i + 8 < volume.dims[0] && (sw.join[p + 8].rank & kHead)) __builtin_prefetch(&table[slot(pairOf(p + 8))]);
           const std::uint32_t h = sw.join[p].rank;
           if (!(h & kHead)) {
-            const TreePlace at = place(h & kHeadIndex);
-            label[q] = at.node ? (ContourTree::kNodeLabel | at.id) : at.id;
+            label[q] = placeOf[h & kHeadIndex];  // a C' vertex: its own place
             continue;
           }
           const std::uint64_t pair = pairOf(p);

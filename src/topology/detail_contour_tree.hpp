@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "topology/detail_grid.hpp"
+#include "topology/topology.hpp"
 
 namespace isocurate::detail {
 
@@ -99,6 +100,19 @@ struct RawArc {
 struct LastJoin {
   std::uint32_t dropped = kNone, kept = kNone;
 };
+
+/// A merge vertex of the minimal tree's node set: critical in the join tree (up-degree != 1) or
+/// the split tree (down-degree != 1), or, with genus nodes, where the contour's genus changes.
+inline bool isContourNode(std::uint8_t up, std::uint8_t down, std::int8_t linkEuler, bool genusNodes) {
+  return up != 1 || down != 1 || (genusNodes && linkEuler != 1);
+}
+
+/// The label of a data vertex's merge record: kNodeLabel | node id for a node, else the raw arc
+/// holding it (the dropped arc of the last vertex is the kept one).
+inline std::uint32_t mergeLabel(const MergeVertex& m, const LastJoin& joined) {
+  if (m.flags & kNode) return ContourTree::kNodeLabel | m.id;
+  return m.id == joined.dropped ? joined.kept : m.id;
+}
 
 /// The sweeps on C' leave each vertex's head in its slot's rank field: kSwept | its own C' index
 /// (in that sweep's numbering), or kSwept | kHead | the extreme C' vertex of the one component a
