@@ -730,14 +730,14 @@ class VolumeIndexer {
   std::uint64_t invX_, invY_;
 };
 
-// Per sample: kNodeLabel | node id, or the raw id of the arc holding it (records by rank).
-std::vector<std::uint32_t> rawLabels(const PaddedGrid& g, const VertexOrder& ord, const MergeVertex* m,
-                                     const LastJoin& joined) {
+// Per sample: kNodeLabel | node id, or the final id of the arc holding it (records by rank).
+std::vector<std::uint32_t> sampleLabels(const PaddedGrid& g, const VertexOrder& ord, const MergeVertex* m,
+                                        const LastJoin& joined, const std::vector<std::uint32_t>& newId) {
   std::vector<std::uint32_t> label(g.volume->size());
   const VolumeIndexer toVolume(g);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(ord.numPad, g.n), [&](const auto& range) {
     for (std::size_t r = range.begin(); r != range.end(); ++r) {
-      label[toVolume(ord.order[r])] = mergeLabel(m[r], joined);
+      label[toVolume(ord.order[r])] = renumbered(mergeLabel(m[r], joined), newId.data());
     }
   });
   return label;
@@ -842,39 +842,50 @@ T fetchAdd(T& x) {
   return std::atomic_ref<T>(x).fetch_add(1, std::memory_order_relaxed);
 }
 
-// The arcs in (upper, lower) order (counting sort by upper node, then each node's few
-// down-arcs), with their Euler characteristics checked. Returns the new id of each raw arc.
-// Counts and scatter in parallel with atomic counters; the order within a node's range is then
-// fixed by the sort (by lower node, then raw id: deterministic).
-std::vector<std::uint32_t> sortArcs(const std::vector<RawArc>& raw, std::size_t numNodes,
-                                    std::vector<ContourTreeArc>& arcs) {
-  std::vector<std::uint32_t> start(numNodes + 1, 0);
+// The final id of each raw arc (kNone for a dropped one): the kept arcs in (upper, lower) order,
+// a counting sort by upper node, then each node's few down-arcs by (lower node, raw id). Counts
+// and scatter in parallel with atomic counters; the sort fixes the order within a node
+// (deterministic). It runs before the labels, while the merge records are alive (the peak of
+// the merge over every sample), so its temporaries are one array per arc and one per node: the
+// scatter's cursors are the prefix sums themselves, which end as the next node's start.
+std::vector<std::uint32_t> arcOrder(const std::vector<RawArc>& raw, std::size_t numNodes) {
+  std::vector<std::uint32_t> newId(raw.size(), kNone);
+  std::vector<std::uint32_t> next(numNodes + 1, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
     for (std::size_t a = range.begin(); a != range.end(); ++a)
-      if (!raw[a].dropped) fetchAdd(start[raw[a].start]);
+      if (!raw[a].dropped) fetchAdd(next[raw[a].start]);
   });
-  const std::size_t kept = exclusiveScan(start);
+  const std::size_t kept = exclusiveScan(next);
   if (kept + 1 != numNodes)
     throw std::logic_error("contour tree: " + std::to_string(kept) + " arcs for " +
                            std::to_string(numNodes) + " nodes");
-  std::vector<std::uint32_t> sorted(kept), newId(raw.size(), kNone), fill(numNodes, 0);
+  std::vector<std::uint32_t> sorted(kept);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
     for (std::size_t a = range.begin(); a != range.end(); ++a)
-      if (!raw[a].dropped) sorted[start[raw[a].start] + fetchAdd(fill[raw[a].start])] = std::uint32_t(a);
+      if (!raw[a].dropped) sorted[fetchAdd(next[raw[a].start])] = std::uint32_t(a);
   });
+  // Node q's down-arcs are now [next[q - 1], next[q]).
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, numNodes), [&](const auto& range) {
     for (std::size_t q = range.begin(); q != range.end(); ++q)
-      std::sort(sorted.begin() + start[q], sorted.begin() + start[q + 1], [&](std::uint32_t x, std::uint32_t y) {
-        return raw[x].end != raw[y].end ? raw[x].end < raw[y].end : x < y;
-      });
+      std::sort(sorted.begin() + (q == 0 ? 0 : next[q - 1]), sorted.begin() + next[q],
+                [&](std::uint32_t x, std::uint32_t y) { return raw[x].end != raw[y].end ? raw[x].end < raw[y].end : x < y; });
   });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, kept), [&](const auto& range) {
+    for (std::size_t q = range.begin(); q != range.end(); ++q) newId[sorted[q]] = std::uint32_t(q);
+  });
+  return newId;
+}
+
+// The arcs by final id, with their Euler characteristics checked.
+void buildArcs(const std::vector<RawArc>& raw, const std::vector<std::uint32_t>& newId, std::size_t kept,
+               std::vector<ContourTreeArc>& arcs) {
   arcs.resize(kept);
   std::atomic<bool> impossible = false;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, kept), [&](const auto& range) {
-    for (std::size_t q = range.begin(); q != range.end(); ++q) {
-      const RawArc& r = raw[sorted[q]];
-      newId[sorted[q]] = std::uint32_t(q);
-      ContourTreeArc& arc = arcs[q];
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
+    for (std::size_t a = range.begin(); a != range.end(); ++a) {
+      const RawArc& r = raw[a];
+      if (r.dropped) continue;
+      ContourTreeArc& arc = arcs[newId[a]];
       arc.upper = int(r.start);
       arc.lower = int(r.end);
       arc.vertices = r.vertices;
@@ -889,7 +900,6 @@ std::vector<std::uint32_t> sortArcs(const std::vector<RawArc>& raw, std::size_t 
       if (arcs[q].euler > 2 || (arcs[q].euler & 1))
         throw std::logic_error("contour tree: arc " + std::to_string(q) +
                                " has an impossible Euler characteristic " + std::to_string(arcs[q].euler));
-  return newId;
 }
 
 NodeKind kindOf(int up, int down) {
@@ -1000,30 +1010,26 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   t.maxValue = stats.max;
   t.outside = int(nodeVertices.size());
   // From here on an arc's ends are node ids, upper (smaller id) first: looked up once, not in
-  // every comparison of the sort. The labels take the raw arc ids while the merge records are
-  // alive and are renumbered once the arcs are sorted.
+  // every comparison of the sort. The arcs are ordered first, so that the labels, which need
+  // the merge records, are written once with the final arc ids.
   resolveArcEnds(merge.get(), std::uint32_t(t.outside), raw);
+  std::vector<std::uint32_t> newId = arcOrder(raw, nodeVertices.size() + 1);
   if (onCritical) {
     // Also when labels are not asked for: the PL-regular samples' arc counts come from them.
     t.vertexLabel.resize(volume.size());
     labelRegularSamples(g, {sweeps.joinSlots.get(), sweeps.splitSlots.get(), sweeps.numCritical, merge.get()},
-                        nodeVertices, joined, std::uint32_t(t.outside), raw, t.vertexLabel.data());
+                        nodeVertices, joined, std::uint32_t(t.outside), newId, raw, t.vertexLabel.data());
     sweeps = {};
     if (!opt.labelVertices) std::vector<std::uint32_t>().swap(t.vertexLabel);
   } else if (opt.labelVertices) {
-    t.vertexLabel = rawLabels(g, order, merge.get(), joined);
+    t.vertexLabel = sampleLabels(g, order, merge.get(), joined, newId);
   }
   merge.reset();
   order = {};
   report(opt.progress, "contour tree", 0.8);
-  const std::vector<std::uint32_t> newId = sortArcs(raw, nodeVertices.size() + 1, t.arcs);
+  buildArcs(raw, newId, nodeVertices.size(), t.arcs);
   std::vector<RawArc>().swap(raw);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, t.vertexLabel.size()), [&](const auto& range) {
-    for (std::size_t q = range.begin(); q != range.end(); ++q) {
-      std::uint32_t& l = t.vertexLabel[q];
-      if (!(l & ContourTree::kNodeLabel)) l = newId[l];
-    }
-  });
+  std::vector<std::uint32_t>().swap(newId);
   report(opt.progress, "contour tree", 0.9);
 
   t.nodes.resize(nodeVertices.size() + 1);

@@ -195,7 +195,8 @@ std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, 
 // also count their samples: one increment in the line just read instead of a scattered one per
 // sample. The table slot of the sample eight ahead in the row is prefetched.
 void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std::vector<std::uint32_t>& nodeVertices,
-                         const LastJoin& joined, std::uint32_t outside, std::vector<RawArc>& raw, std::uint32_t* label) {
+                         const LastJoin& joined, std::uint32_t outside, const std::vector<std::uint32_t>& newId,
+                         std::vector<RawArc>& raw, std::uint32_t* label) {
   const Volume& volume = *g.volume;
   const std::uint32_t nc = sw.numCritical;
   const RootedTree tree = rootTree(g, nodeVertices, raw);
@@ -239,7 +240,7 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
           if (i + 8 < volume.dims[0] && (sw.join[p + 8].rank & kHead)) __builtin_prefetch(&table[slot(pairOf(p + 8))]);
           const std::uint32_t h = sw.join[p].rank;
           if (!(h & kHead)) {
-            label[q] = placeOf[h & kHeadIndex];  // a C' vertex: its own place
+            label[q] = renumbered(placeOf[h & kHeadIndex], newId.data());  // a C' vertex: its own place
             continue;
           }
           const std::uint64_t pair = pairOf(p);
@@ -248,7 +249,8 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
             if (e.pair != pair) {
               if (e.count != 0) local.count[e.label] += e.count;
               const std::uint64_t vKey = simulationKey(volume.values[q], p);
-              e = {pair, arcOfRegularVertex(tree, place(std::uint32_t(pair >> 32)), place(std::uint32_t(pair)), vKey), 0};
+              const std::uint32_t a = arcOfRegularVertex(tree, place(std::uint32_t(pair >> 32)), place(std::uint32_t(pair)), vKey);
+              e = {pair, newId[a], 0};
             }
             last = &e;
           }
@@ -260,7 +262,8 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
   for (Local& local : locals) {
     for (const PairEntry& e : local.table)
       if (e.count != 0) local.count[e.label] += e.count;
-    for (std::size_t a = 0; a < raw.size(); ++a) raw[a].vertices += local.count[a];
+    for (std::size_t a = 0; a < raw.size(); ++a)
+      if (newId[a] != kNone) raw[a].vertices += local.count[newId[a]];
   }
 }
 

@@ -114,6 +114,12 @@ inline std::uint32_t mergeLabel(const MergeVertex& m, const LastJoin& joined) {
   return m.id == joined.dropped ? joined.kept : m.id;
 }
 
+/// A label with its raw arc id replaced by the arc's final id (the arcs are ordered before the
+/// labels are written, so that they are written once).
+inline std::uint32_t renumbered(std::uint32_t label, const std::uint32_t* newId) {
+  return (label & ContourTree::kNodeLabel) ? label : newId[label];
+}
+
 /// The sweeps on C' leave each vertex's head in its slot's rank field: kSwept | its own C' index
 /// (in that sweep's numbering), or kSwept | kHead | the extreme C' vertex of the one component a
 /// PL-regular vertex joins. C' indices must fit in kHeadIndex (the merge on C' needs n < 2^30).
@@ -129,11 +135,12 @@ struct CriticalHeads {
   const MergeVertex* merge = nullptr;
 };
 
-/// Labels every sample (kNodeLabel | node id, or the raw arc holding it) and adds the PL-regular
-/// samples to their arcs' vertex counts. `raw`: arc ends resolved to node ids; `nodeVertices`:
-/// the nodes' padded vertices; `outside`: the Outside node's id.
+/// Labels every sample (kNodeLabel | node id, or the final id newId[a] of the raw arc a holding
+/// it) and adds the PL-regular samples to their arcs' vertex counts. `raw`: arc ends resolved to
+/// node ids; `nodeVertices`: the nodes' padded vertices; `outside`: the Outside node's id.
 void labelRegularSamples(const PaddedGrid& grid, const CriticalHeads& heads,
                          const std::vector<std::uint32_t>& nodeVertices, const LastJoin& joined,
-                         std::uint32_t outside, std::vector<RawArc>& raw, std::uint32_t* label);
+                         std::uint32_t outside, const std::vector<std::uint32_t>& newId, std::vector<RawArc>& raw,
+                         std::uint32_t* label);
 
 }  // namespace isocurate::detail
