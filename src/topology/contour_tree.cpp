@@ -333,12 +333,12 @@ std::size_t initialLeaves(std::size_t n, const MergeVertex* m, std::uint32_t* qu
 //   Σ χ(contours just below) = Σ χ(contours just above) + δ(v),  δ(v) = 2 (1 - χ(UL(v))).
 // The padding is one Outside node whose only arc carries the sphere around the whole box
 // (χ = 2), so its boundary links (not spheres) never enter.
-std::vector<RawArc> mergeTrees(std::size_t n, MergeVertex* m, std::vector<NodeSums>& sums,
+std::vector<RawArc> mergeTrees(std::size_t n, MergeVertex* m, std::size_t numNodes, NodeSums* sums,
                                std::uint32_t& last) {
   const auto queue = makeBuffer<std::uint32_t>(n);
   std::size_t tail = initialLeaves(n, m, queue.get());
   std::vector<RawArc> arcs;
-  arcs.reserve(sums.size() + 2);  // one arc per node opened, one from the padding: no regrowth
+  arcs.reserve(numNodes + 2);  // one arc per node opened, one from the padding: no regrowth
   std::size_t head = 0, remaining = n;
   // The FIFO's consumed front is handed back as the head advances (the queue's pages are
   // mmapped): only the window of waiting leaves stays resident, not 4 bytes per sample.
@@ -732,12 +732,12 @@ class VolumeIndexer {
 
 // Per sample: kNodeLabel | node id, or the final id of the arc holding it (records by rank).
 std::vector<std::uint32_t> sampleLabels(const PaddedGrid& g, const VertexOrder& ord, const MergeVertex* m,
-                                        const LastJoin& joined, const std::vector<std::uint32_t>& newId) {
+                                        const LastJoin& joined, const std::uint32_t* newId) {
   std::vector<std::uint32_t> label(g.volume->size());
   const VolumeIndexer toVolume(g);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(ord.numPad, g.n), [&](const auto& range) {
     for (std::size_t r = range.begin(); r != range.end(); ++r) {
-      label[toVolume(ord.order[r])] = renumbered(mergeLabel(m[r], joined), newId.data());
+      label[toVolume(ord.order[r])] = renumbered(mergeLabel(m[r], joined), newId);
     }
   });
   return label;
@@ -775,7 +775,7 @@ double estimateCriticalFraction(const PaddedGrid& g) {
 
 // Checks the equation left over at the last vertex (Σ of every δ), and if the last vertex is
 // regular, joins the two arcs that met there.
-LastJoin closeLastVertex(MergeVertex* m, std::uint32_t last, const std::vector<NodeSums>& sums,
+LastJoin closeLastVertex(MergeVertex* m, std::uint32_t last, const NodeSums* sums,
                          std::vector<RawArc>& raw) {
   if (last == kNone || (m[last].flags & kPad)) return {};
   MergeVertex& ml = m[last];
@@ -819,8 +819,8 @@ void resolveArcEnds(const MergeVertex* m, std::uint32_t outside, std::vector<Raw
 
 // In-place exclusive prefix sum of a (a[i] = Σ a[0..i)), in parallel chunks; returns the total.
 template <class T>
-T exclusiveScan(std::vector<T>& a) {
-  const std::size_t n = a.size(), chunks = n < (std::size_t(1) << 16) ? 1 : 64, size = (n + chunks - 1) / chunks;
+T exclusiveScan(T* a, std::size_t n) {
+  const std::size_t chunks = n < (std::size_t(1) << 16) ? 1 : 64, size = (n + chunks - 1) / chunks;
   std::vector<T> sum(chunks + 1, 0);
   tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
     for (std::size_t i = c * size, e = std::min(n, i + size); i < e; ++i) sum[c + 1] += a[i];
@@ -836,6 +836,10 @@ T exclusiveScan(std::vector<T>& a) {
   });
   return sum[chunks];
 }
+template <class T>
+T exclusiveScan(std::vector<T>& a) {
+  return exclusiveScan(a.data(), a.size());
+}
 
 template <class T>
 T fetchAdd(T& x) {
@@ -846,28 +850,30 @@ T fetchAdd(T& x) {
 // a counting sort by upper node, then each node's few down-arcs by (lower node, raw id). Counts
 // and scatter in parallel with atomic counters; the sort fixes the order within a node
 // (deterministic). It runs before the labels, while the merge records are alive (the peak of
-// the merge over every sample), so its temporaries are one array per arc and one per node: the
-// scatter's cursors are the prefix sums themselves, which end as the next node's start.
-std::vector<std::uint32_t> arcOrder(const std::vector<RawArc>& raw, std::size_t numNodes) {
-  std::vector<std::uint32_t> newId(raw.size(), kNone);
-  std::vector<std::uint32_t> next(numNodes + 1, 0);
+// the merge over every sample), so its temporaries are one array per arc and one per node (the
+// scatter's cursors are the prefix sums themselves, which end as the next node's start), mapped
+// pages that are handed back when freed (from the heap, they stayed resident at 128³: +3.7 B/voxel).
+Buffer<std::uint32_t> arcOrder(const std::vector<RawArc>& raw, std::size_t numNodes) {
+  auto newId = makeBuffer<std::uint32_t>(raw.size());
+  auto next = makeBuffer<std::uint32_t>(numNodes + 1);  // zero
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
     for (std::size_t a = range.begin(); a != range.end(); ++a)
       if (!raw[a].dropped) fetchAdd(next[raw[a].start]);
   });
-  const std::size_t kept = exclusiveScan(next);
+  const std::size_t kept = exclusiveScan(next.get(), numNodes + 1);
   if (kept + 1 != numNodes)
     throw std::logic_error("contour tree: " + std::to_string(kept) + " arcs for " +
                            std::to_string(numNodes) + " nodes");
-  std::vector<std::uint32_t> sorted(kept);
+  auto sorted = makeBuffer<std::uint32_t>(kept);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
     for (std::size_t a = range.begin(); a != range.end(); ++a)
-      if (!raw[a].dropped) sorted[fetchAdd(next[raw[a].start])] = std::uint32_t(a);
+      if (raw[a].dropped) newId[a] = kNone;
+      else sorted[fetchAdd(next[raw[a].start])] = std::uint32_t(a);
   });
   // Node q's down-arcs are now [next[q - 1], next[q]).
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, numNodes), [&](const auto& range) {
     for (std::size_t q = range.begin(); q != range.end(); ++q)
-      std::sort(sorted.begin() + (q == 0 ? 0 : next[q - 1]), sorted.begin() + next[q],
+      std::sort(sorted.get() + (q == 0 ? 0 : next[q - 1]), sorted.get() + next[q],
                 [&](std::uint32_t x, std::uint32_t y) { return raw[x].end != raw[y].end ? raw[x].end < raw[y].end : x < y; });
   });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, kept), [&](const auto& range) {
@@ -877,7 +883,7 @@ std::vector<std::uint32_t> arcOrder(const std::vector<RawArc>& raw, std::size_t 
 }
 
 // The arcs by final id, with their Euler characteristics checked.
-void buildArcs(const std::vector<RawArc>& raw, const std::vector<std::uint32_t>& newId, std::size_t kept,
+void buildArcs(const std::vector<RawArc>& raw, const std::uint32_t* newId, std::size_t kept,
                std::vector<ContourTreeArc>& arcs) {
   arcs.resize(kept);
   std::atomic<bool> impossible = false;
@@ -995,11 +1001,13 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   }
   report(opt.progress, "contour tree", 0.6);
 
-  std::vector<NodeSums> sums(nodeVertices.size());
+  // Mapped (zero: no sums yet), so that its pages are handed back after the merge: from the
+  // heap, they stayed resident under the labels at 128³ (peak +5 B/voxel).
+  Buffer<NodeSums> sums = makeBuffer<NodeSums>(nodeVertices.size());
   std::uint32_t last = kNone;
-  std::vector<RawArc> raw = mergeTrees(merged, merge.get(), sums, last);
-  const LastJoin joined = closeLastVertex(merge.get(), last, sums, raw);
-  std::vector<NodeSums>().swap(sums);
+  std::vector<RawArc> raw = mergeTrees(merged, merge.get(), nodeVertices.size(), sums.get(), last);
+  const LastJoin joined = closeLastVertex(merge.get(), last, sums.get(), raw);
+  sums.reset();
   report(opt.progress, "contour tree", 0.7);
 
   ContourTree t;
@@ -1013,23 +1021,23 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   // every comparison of the sort. The arcs are ordered first, so that the labels, which need
   // the merge records, are written once with the final arc ids.
   resolveArcEnds(merge.get(), std::uint32_t(t.outside), raw);
-  std::vector<std::uint32_t> newId = arcOrder(raw, nodeVertices.size() + 1);
+  Buffer<std::uint32_t> newId = arcOrder(raw, nodeVertices.size() + 1);
   if (onCritical) {
     // Also when labels are not asked for: the PL-regular samples' arc counts come from them.
     t.vertexLabel.resize(volume.size());
     labelRegularSamples(g, {sweeps.joinSlots.get(), sweeps.splitSlots.get(), sweeps.numCritical, merge.get()},
-                        nodeVertices, joined, std::uint32_t(t.outside), newId, raw, t.vertexLabel.data());
+                        nodeVertices, joined, std::uint32_t(t.outside), newId.get(), raw, t.vertexLabel.data());
     sweeps = {};
     if (!opt.labelVertices) std::vector<std::uint32_t>().swap(t.vertexLabel);
   } else if (opt.labelVertices) {
-    t.vertexLabel = sampleLabels(g, order, merge.get(), joined, newId);
+    t.vertexLabel = sampleLabels(g, order, merge.get(), joined, newId.get());
   }
   merge.reset();
   order = {};
   report(opt.progress, "contour tree", 0.8);
-  buildArcs(raw, newId, nodeVertices.size(), t.arcs);
+  buildArcs(raw, newId.get(), nodeVertices.size(), t.arcs);
   std::vector<RawArc>().swap(raw);
-  std::vector<std::uint32_t>().swap(newId);
+  newId.reset();
   report(opt.progress, "contour tree", 0.9);
 
   t.nodes.resize(nodeVertices.size() + 1);

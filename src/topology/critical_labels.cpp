@@ -195,7 +195,7 @@ std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, 
 // also count their samples: one increment in the line just read instead of a scattered one per
 // sample. The table slot of the sample eight ahead in the row is prefetched.
 void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std::vector<std::uint32_t>& nodeVertices,
-                         const LastJoin& joined, std::uint32_t outside, const std::vector<std::uint32_t>& newId,
+                         const LastJoin& joined, std::uint32_t outside, const std::uint32_t* newId,
                          std::vector<RawArc>& raw, std::uint32_t* label) {
   const Volume& volume = *g.volume;
   const std::uint32_t nc = sw.numCritical;
@@ -240,7 +240,7 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
           if (i + 8 < volume.dims[0] && (sw.join[p + 8].rank & kHead)) __builtin_prefetch(&table[slot(pairOf(p + 8))]);
           const std::uint32_t h = sw.join[p].rank;
           if (!(h & kHead)) {
-            label[q] = renumbered(placeOf[h & kHeadIndex], newId.data());  // a C' vertex: its own place
+            label[q] = renumbered(placeOf[h & kHeadIndex], newId);  // a C' vertex: its own place
             continue;
           }
           const std::uint64_t pair = pairOf(p);

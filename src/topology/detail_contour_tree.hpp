@@ -140,7 +140,7 @@ struct CriticalHeads {
 /// node ids; `nodeVertices`: the nodes' padded vertices; `outside`: the Outside node's id.
 void labelRegularSamples(const PaddedGrid& grid, const CriticalHeads& heads,
                          const std::vector<std::uint32_t>& nodeVertices, const LastJoin& joined,
-                         std::uint32_t outside, const std::vector<std::uint32_t>& newId, std::vector<RawArc>& raw,
+                         std::uint32_t outside, const std::uint32_t* newId, std::vector<RawArc>& raw,
                          std::uint32_t* label);
 
 }  // namespace isocurate::detail
