@@ -852,7 +852,8 @@ T fetchAdd(T& x) {
 // (deterministic). It runs before the labels, while the merge records are alive (the peak of
 // the merge over every sample), so its temporaries are one array per arc and one per node (the
 // scatter's cursors are the prefix sums themselves, which end as the next node's start), mapped
-// pages that are handed back when freed (from the heap, they stayed resident at 128³: +3.7 B/voxel).
+// pages handed back when freed, like the node sums' (heap blocks freed around here stayed
+// resident under the labels: noisy GroEL 128³ peaked at 42.8-44 B/voxel, 39.2 with both mapped).
 Buffer<std::uint32_t> arcOrder(const std::vector<RawArc>& raw, std::size_t numNodes) {
   auto newId = makeBuffer<std::uint32_t>(raw.size());
   auto next = makeBuffer<std::uint32_t>(numNodes + 1);  // zero
