@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/scatter.hpp"
+#include "common/union_find.hpp"
 #include "topology/detail_contour_tree.hpp"
 #include "topology/topology.hpp"
 
@@ -252,18 +254,10 @@ void initSweepSlots(const VertexOrder& ord, std::size_t n, SweepSlot* slots) {
 const std::array<bool, 1 << 14>& plRegularTable() {
   static const std::array<bool, 1 << 14> table = [] {
     auto components = [](unsigned mask) {
-      std::array<int, 14> root{};
-      for (int q = 0; q < 14; ++q) root[q] = q;
-      auto find = [&](int x) {
-        while (root[x] != x) x = root[x] = root[root[x]];
-        return x;
-      };
+      UnionFind uf(14);
       int count = std::popcount(mask);
       for (const auto& e : kLink.edges)
-        if ((mask >> e[0] & 1) && (mask >> e[1] & 1)) {
-          const int x = find(e[0]), y = find(e[1]);
-          if (x != y) root[x] = y, --count;
-        }
+        if ((mask >> e[0] & 1) && (mask >> e[1] & 1)) count -= uf.unite(e[0], e[1]);
       return count;
     };
     const auto& chi = linkEulerTable();
@@ -308,18 +302,18 @@ std::uint32_t skipRemoved(MergeVertex* m, std::uint32_t x) {
 // (a transient 3x its size on noisy maps, where most vertices pass through the queue). The
 // initial leaves are gathered per chunk in parallel, in index order (deterministic).
 std::size_t initialLeaves(std::size_t n, const MergeVertex* m, std::uint32_t* queue) {
-  const std::size_t chunks = 64, size = (n + chunks - 1) / chunks;
-  std::vector<std::size_t> count(chunks + 1, 0);
-  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-    for (std::size_t v = c * size, e = std::min(n, v + size); v < e; ++v) count[c + 1] += isLeaf(m[v]);
-  });
-  for (std::size_t c = 0; c < chunks; ++c) count[c + 1] += count[c];
-  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-    std::size_t at = count[c];
-    for (std::size_t v = c * size, e = std::min(n, v + size); v < e; ++v)
-      if (isLeaf(m[v])) queue[at++] = std::uint32_t(v);
-  });
-  return count[chunks];
+  return scatterInBlocks(
+      n, std::max<std::size_t>(1, (n + 63) / 64),
+      [&](std::size_t lo, std::size_t hi) {
+        std::size_t count = 0;
+        for (std::size_t v = lo; v < hi; ++v) count += isLeaf(m[v]);
+        return count;
+      },
+      [](std::size_t) {},
+      [&](std::size_t lo, std::size_t hi, std::size_t at) {
+        for (std::size_t v = lo; v < hi; ++v)
+          if (isLeaf(m[v])) queue[at++] = std::uint32_t(v);
+      });
 }
 
 // Carr–Snoeyink–Axen merge of the augmented join and split trees: repeatedly remove a leaf of
@@ -339,12 +333,12 @@ std::size_t initialLeaves(std::size_t n, const MergeVertex* m, std::uint32_t* qu
 //   Σ χ(contours just below) = Σ χ(contours just above) + δ(v),  δ(v) = 2 (1 - χ(UL(v))).
 // The padding is one Outside node whose only arc carries the sphere around the whole box
 // (χ = 2), so its boundary links (not spheres) never enter.
-std::vector<RawArc> mergeTrees(std::size_t n, MergeVertex* m, std::vector<NodeSums>& sums,
+std::vector<RawArc> mergeTrees(std::size_t n, MergeVertex* m, std::size_t numNodes, NodeSums* sums,
                                std::uint32_t& last) {
   const auto queue = makeBuffer<std::uint32_t>(n);
   std::size_t tail = initialLeaves(n, m, queue.get());
   std::vector<RawArc> arcs;
-  arcs.reserve(sums.size() + 2);  // one arc per node opened, one from the padding: no regrowth
+  arcs.reserve(numNodes + 2);  // one arc per node opened, one from the padding: no regrowth
   std::size_t head = 0, remaining = n;
   // The FIFO's consumed front is handed back as the head advances (the queue's pages are
   // mmapped): only the window of waiting leaves stays resident, not 4 bytes per sample.
@@ -577,7 +571,7 @@ Buffer<MergeVertex> mergeRecords(const CriticalSweeps& sw, bool genusNodes, std:
   });
   for (std::size_t c = 0; c < firstPad; ++c) {
     MergeVertex& m = merge[c];
-    if (m.up != 1 || m.down != 1 || (genusNodes && m.linkEuler != 1)) {
+    if (isContourNode(m.up, m.down, m.linkEuler, genusNodes)) {
       m.flags |= kNode;
       m.id = std::uint32_t(nodeVertices.size());
       nodeVertices.push_back(sw.join[c].vertex);
@@ -654,30 +648,28 @@ struct RankTrees {
 // receives their vertices.
 Buffer<MergeVertex> rankRecords(const VertexOrder& ord, std::size_t n, const RankTrees& t, bool genusNodes,
                                 std::vector<std::uint32_t>& nodeVertices) {
-  const std::size_t chunks = 64, size = (n + chunks - 1) / chunks;
   auto isNode = [&](std::size_t r) {
-    return r >= ord.numPad && (t.up[r] != 1 || t.down[r] != 1 || (genusNodes && t.linkEuler[r] != 1));
+    return r >= ord.numPad && isContourNode(t.up[r], t.down[r], t.linkEuler[r], genusNodes);
   };
-  // Chunk c covers ranks [n - (c + 1) size, n - c size): the chunks go down the ranks.
-  auto range = [&](std::size_t c) { return std::pair{n - std::min(n, (c + 1) * size), n - std::min(n, c * size)}; };
-  std::vector<std::size_t> count(chunks + 1, 0);
-  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-    const auto [lo, hi] = range(c);
-    for (std::size_t r = lo; r < hi; ++r) count[c + 1] += isNode(r);
-  });
-  for (std::size_t c = 0; c < chunks; ++c) count[c + 1] += count[c];
-  nodeVertices.resize(count[chunks]);
   auto m = makeBuffer<MergeVertex>(n);
-  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-    const auto [lo, hi] = range(c);
-    std::size_t id = count[c];
-    for (std::size_t r = hi; r-- > lo;) {
-      const bool node = isNode(r);
-      m[r] = {t.jParent[r], t.sParent[r], node ? std::uint32_t(id) : kNone, t.up[r], t.down[r],
-              std::uint8_t((r < ord.numPad ? kPad : 0) | (node ? kNode : 0)), t.linkEuler[r]};
-      if (node) nodeVertices[id++] = ord.order[r];
-    }
-  });
+  // Block index i stands for rank n - 1 - i: the blocks go down the ranks, as the node ids do.
+  scatterInBlocks(
+      n, std::max<std::size_t>(1, (n + 63) / 64),
+      [&](std::size_t lo, std::size_t hi) {
+        std::size_t count = 0;
+        for (std::size_t i = lo; i < hi; ++i) count += isNode(n - 1 - i);
+        return count;
+      },
+      [&](std::size_t nodes) { nodeVertices.resize(nodes); },
+      [&](std::size_t lo, std::size_t hi, std::size_t id) {
+        for (std::size_t i = lo; i < hi; ++i) {
+          const std::size_t r = n - 1 - i;
+          const bool node = isNode(r);
+          m[r] = {t.jParent[r], t.sParent[r], node ? std::uint32_t(id) : kNone, t.up[r], t.down[r],
+                  std::uint8_t((r < ord.numPad ? kPad : 0) | (node ? kNode : 0)), t.linkEuler[r]};
+          if (node) nodeVertices[id++] = ord.order[r];
+        }
+      });
   return m;
 }
 
@@ -738,17 +730,14 @@ class VolumeIndexer {
   std::uint64_t invX_, invY_;
 };
 
-// Per sample: kNodeLabel | node id, or the raw id of the arc holding it (records by rank).
-std::vector<std::uint32_t> rawLabels(const PaddedGrid& g, const VertexOrder& ord, const MergeVertex* m,
-                                     const LastJoin& joined) {
+// Per sample: kNodeLabel | node id, or the final id of the arc holding it (records by rank).
+std::vector<std::uint32_t> sampleLabels(const PaddedGrid& g, const VertexOrder& ord, const MergeVertex* m,
+                                        const LastJoin& joined, const std::uint32_t* newId) {
   std::vector<std::uint32_t> label(g.volume->size());
   const VolumeIndexer toVolume(g);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(ord.numPad, g.n), [&](const auto& range) {
     for (std::size_t r = range.begin(); r != range.end(); ++r) {
-      const MergeVertex& mv = m[r];
-      label[toVolume(ord.order[r])] = (mv.flags & kNode) ? (ContourTree::kNodeLabel | mv.id)
-                                                         : mv.id == joined.dropped ? joined.kept
-                                                                                   : mv.id;
+      label[toVolume(ord.order[r])] = renumbered(mergeLabel(m[r], joined), newId);
     }
   });
   return label;
@@ -786,7 +775,7 @@ double estimateCriticalFraction(const PaddedGrid& g) {
 
 // Checks the equation left over at the last vertex (Σ of every δ), and if the last vertex is
 // regular, joins the two arcs that met there.
-LastJoin closeLastVertex(MergeVertex* m, std::uint32_t last, const std::vector<NodeSums>& sums,
+LastJoin closeLastVertex(MergeVertex* m, std::uint32_t last, const NodeSums* sums,
                          std::vector<RawArc>& raw) {
   if (last == kNone || (m[last].flags & kPad)) return {};
   MergeVertex& ml = m[last];
@@ -830,8 +819,8 @@ void resolveArcEnds(const MergeVertex* m, std::uint32_t outside, std::vector<Raw
 
 // In-place exclusive prefix sum of a (a[i] = Σ a[0..i)), in parallel chunks; returns the total.
 template <class T>
-T exclusiveScan(std::vector<T>& a) {
-  const std::size_t n = a.size(), chunks = n < (std::size_t(1) << 16) ? 1 : 64, size = (n + chunks - 1) / chunks;
+T exclusiveScan(T* a, std::size_t n) {
+  const std::size_t chunks = n < (std::size_t(1) << 16) ? 1 : 64, size = (n + chunks - 1) / chunks;
   std::vector<T> sum(chunks + 1, 0);
   tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
     for (std::size_t i = c * size, e = std::min(n, i + size); i < e; ++i) sum[c + 1] += a[i];
@@ -847,45 +836,63 @@ T exclusiveScan(std::vector<T>& a) {
   });
   return sum[chunks];
 }
+template <class T>
+T exclusiveScan(std::vector<T>& a) {
+  return exclusiveScan(a.data(), a.size());
+}
 
 template <class T>
 T fetchAdd(T& x) {
   return std::atomic_ref<T>(x).fetch_add(1, std::memory_order_relaxed);
 }
 
-// The arcs in (upper, lower) order (counting sort by upper node, then each node's few
-// down-arcs), with their Euler characteristics checked. Returns the new id of each raw arc.
-// Counts and scatter in parallel with atomic counters; the order within a node's range is then
-// fixed by the sort (by lower node, then raw id: deterministic).
-std::vector<std::uint32_t> sortArcs(const std::vector<RawArc>& raw, std::size_t numNodes,
-                                    std::vector<ContourTreeArc>& arcs) {
-  std::vector<std::uint32_t> start(numNodes + 1, 0);
+// The final id of each raw arc (kNone for a dropped one): the kept arcs in (upper, lower) order,
+// a counting sort by upper node, then each node's few down-arcs by (lower node, raw id). Counts
+// and scatter in parallel with atomic counters; the sort fixes the order within a node
+// (deterministic). It runs before the labels, while the merge records are alive (the peak of
+// the merge over every sample), so its temporaries are one array per arc and one per node (the
+// scatter's cursors are the prefix sums themselves, which end as the next node's start), mapped
+// pages handed back when freed, like the node sums' (heap blocks freed around here stayed
+// resident under the labels: noisy GroEL 128³ peaked at 42.8-44 B/voxel, 39.2 with both mapped).
+Buffer<std::uint32_t> arcOrder(const std::vector<RawArc>& raw, std::size_t numNodes) {
+  auto newId = makeBuffer<std::uint32_t>(raw.size());
+  auto next = makeBuffer<std::uint32_t>(numNodes + 1);  // zero
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
     for (std::size_t a = range.begin(); a != range.end(); ++a)
-      if (!raw[a].dropped) fetchAdd(start[raw[a].start]);
+      if (!raw[a].dropped) fetchAdd(next[raw[a].start]);
   });
-  const std::size_t kept = exclusiveScan(start);
+  const std::size_t kept = exclusiveScan(next.get(), numNodes + 1);
   if (kept + 1 != numNodes)
     throw std::logic_error("contour tree: " + std::to_string(kept) + " arcs for " +
                            std::to_string(numNodes) + " nodes");
-  std::vector<std::uint32_t> sorted(kept), newId(raw.size(), kNone), fill(numNodes, 0);
+  auto sorted = makeBuffer<std::uint32_t>(kept);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
     for (std::size_t a = range.begin(); a != range.end(); ++a)
-      if (!raw[a].dropped) sorted[start[raw[a].start] + fetchAdd(fill[raw[a].start])] = std::uint32_t(a);
+      if (raw[a].dropped) newId[a] = kNone;
+      else sorted[fetchAdd(next[raw[a].start])] = std::uint32_t(a);
   });
+  // Node q's down-arcs are now [next[q - 1], next[q]).
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, numNodes), [&](const auto& range) {
     for (std::size_t q = range.begin(); q != range.end(); ++q)
-      std::sort(sorted.begin() + start[q], sorted.begin() + start[q + 1], [&](std::uint32_t x, std::uint32_t y) {
-        return raw[x].end != raw[y].end ? raw[x].end < raw[y].end : x < y;
-      });
+      std::sort(sorted.get() + (q == 0 ? 0 : next[q - 1]), sorted.get() + next[q],
+                [&](std::uint32_t x, std::uint32_t y) { return raw[x].end != raw[y].end ? raw[x].end < raw[y].end : x < y; });
   });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, kept), [&](const auto& range) {
+    for (std::size_t q = range.begin(); q != range.end(); ++q) newId[sorted[q]] = std::uint32_t(q);
+  });
+  return newId;
+}
+
+// The arcs by final id, with their Euler characteristics checked.
+void buildArcs(const std::vector<RawArc>& raw, const std::uint32_t* newId, std::size_t kept,
+               std::vector<ContourTreeArc>& arcs) {
   arcs.resize(kept);
   std::atomic<bool> impossible = false;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, kept), [&](const auto& range) {
-    for (std::size_t q = range.begin(); q != range.end(); ++q) {
-      const RawArc& r = raw[sorted[q]];
-      newId[sorted[q]] = std::uint32_t(q);
-      ContourTreeArc& arc = arcs[q];
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
+    for (std::size_t a = range.begin(); a != range.end(); ++a) {
+      const RawArc& r = raw[a];
+      if (r.dropped) continue;
+      ContourTreeArc& arc = arcs[newId[a]];
       arc.upper = int(r.start);
       arc.lower = int(r.end);
       arc.vertices = r.vertices;
@@ -900,7 +907,6 @@ std::vector<std::uint32_t> sortArcs(const std::vector<RawArc>& raw, std::size_t 
       if (arcs[q].euler > 2 || (arcs[q].euler & 1))
         throw std::logic_error("contour tree: arc " + std::to_string(q) +
                                " has an impossible Euler characteristic " + std::to_string(arcs[q].euler));
-  return newId;
 }
 
 NodeKind kindOf(int up, int down) {
@@ -996,11 +1002,13 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   }
   report(opt.progress, "contour tree", 0.6);
 
-  std::vector<NodeSums> sums(nodeVertices.size());
+  // Mapped (zero: no sums yet), so that its pages are handed back after the merge: from the
+  // heap, they stayed resident under the labels at 128³ (peak +5 B/voxel).
+  Buffer<NodeSums> sums = makeBuffer<NodeSums>(nodeVertices.size());
   std::uint32_t last = kNone;
-  std::vector<RawArc> raw = mergeTrees(merged, merge.get(), sums, last);
-  const LastJoin joined = closeLastVertex(merge.get(), last, sums, raw);
-  std::vector<NodeSums>().swap(sums);
+  std::vector<RawArc> raw = mergeTrees(merged, merge.get(), nodeVertices.size(), sums.get(), last);
+  const LastJoin joined = closeLastVertex(merge.get(), last, sums.get(), raw);
+  sums.reset();
   report(opt.progress, "contour tree", 0.7);
 
   ContourTree t;
@@ -1011,30 +1019,26 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   t.maxValue = stats.max;
   t.outside = int(nodeVertices.size());
   // From here on an arc's ends are node ids, upper (smaller id) first: looked up once, not in
-  // every comparison of the sort. The labels take the raw arc ids while the merge records are
-  // alive and are renumbered once the arcs are sorted.
+  // every comparison of the sort. The arcs are ordered first, so that the labels, which need
+  // the merge records, are written once with the final arc ids.
   resolveArcEnds(merge.get(), std::uint32_t(t.outside), raw);
+  Buffer<std::uint32_t> newId = arcOrder(raw, nodeVertices.size() + 1);
   if (onCritical) {
     // Also when labels are not asked for: the PL-regular samples' arc counts come from them.
     t.vertexLabel.resize(volume.size());
     labelRegularSamples(g, {sweeps.joinSlots.get(), sweeps.splitSlots.get(), sweeps.numCritical, merge.get()},
-                        nodeVertices, joined, std::uint32_t(t.outside), raw, t.vertexLabel.data());
+                        nodeVertices, joined, std::uint32_t(t.outside), newId.get(), raw, t.vertexLabel.data());
     sweeps = {};
     if (!opt.labelVertices) std::vector<std::uint32_t>().swap(t.vertexLabel);
   } else if (opt.labelVertices) {
-    t.vertexLabel = rawLabels(g, order, merge.get(), joined);
+    t.vertexLabel = sampleLabels(g, order, merge.get(), joined, newId.get());
   }
   merge.reset();
   order = {};
   report(opt.progress, "contour tree", 0.8);
-  const std::vector<std::uint32_t> newId = sortArcs(raw, nodeVertices.size() + 1, t.arcs);
+  buildArcs(raw, newId.get(), nodeVertices.size(), t.arcs);
   std::vector<RawArc>().swap(raw);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, t.vertexLabel.size()), [&](const auto& range) {
-    for (std::size_t q = range.begin(); q != range.end(); ++q) {
-      std::uint32_t& l = t.vertexLabel[q];
-      if (!(l & ContourTree::kNodeLabel)) l = newId[l];
-    }
-  });
+  newId.reset();
   report(opt.progress, "contour tree", 0.9);
 
   t.nodes.resize(nodeVertices.size() + 1);
