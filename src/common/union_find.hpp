@@ -3,6 +3,7 @@
 // derived from roots are deterministic and ordered by first occurrence (mesh components, wall
 // patches, cavities rely on it).
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <numeric>
 #include <vector>
@@ -22,6 +23,27 @@ struct UnionFind {
     if (a == b) return false;
     parent[std::max(a, b)] = std::min(a, b);
     return true;
+  }
+  /// find() and unite() for several threads at once. Parents only decrease (a root is linked
+  /// under a smaller root by compare-and-swap, halving stores an ancestor), so the partition, its
+  /// roots and the number of joins that return true do not depend on the threads' interleaving.
+  int findConcurrent(int x) {
+    for (;;) {
+      const int p = std::atomic_ref<int>(parent[x]).load(std::memory_order_relaxed);
+      if (p == x) return x;
+      const int g = std::atomic_ref<int>(parent[p]).load(std::memory_order_relaxed);
+      if (g != p) std::atomic_ref<int>(parent[x]).store(g, std::memory_order_relaxed);
+      x = g;
+    }
+  }
+  bool uniteConcurrent(int a, int b) {
+    for (;;) {
+      a = findConcurrent(a), b = findConcurrent(b);
+      if (a == b) return false;
+      if (a < b) std::swap(a, b);
+      int root = a;  // still a root when the swap succeeds
+      if (std::atomic_ref<int>(parent[a]).compare_exchange_weak(root, b, std::memory_order_acq_rel)) return true;
+    }
   }
 };
 
