@@ -10,6 +10,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "common/scatter.hpp"
 #include "features/detail_features.hpp"
 
 namespace isocurate::detail {
@@ -140,54 +141,55 @@ struct Step {
 };
 bool wider(const Step& x, const Step& y) { return x.w > y.w || (x.w == y.w && x.seq < y.seq); }
 
-/// Width of the step from region node u through facet i, and where the ball is narrowest.
-/// `node` maps a cell to its region node or -1.
+/// Width of the step from region node u through facet i, and where the ball is narrowest (in
+/// `at` unless null). `node` maps a cell to its region node or -1. An infinite cell's ball is
+/// infinite: the width is u's radius and the narrowest place u's centre.
 template <class NodeOf>
 double stepWidth(const Tetrahedralization& t, const FlowComplex& fc, const SaddleIndex& si, const Feature& f,
-                 const RegionBalls& balls, NodeOf node, int u, int i, Vec3& at) {
+                 const RegionBalls& balls, NodeOf node, int u, int i, Vec3* at) {
   const int c = f.cells[u];
   if (const int s = si.find(c, i); s >= 0) {
-    at = fc.saddles[s].position;
+    if (at) *at = fc.saddles[s].position;
     return fc.saddles[s].h;
   }
   const int n = t.neighbors[c][i];
-  if (t.isInfinite(n)) {
-    at = balls.center[u];
-    return balls.radius[u];
-  }
-  if (const int k = node(n); k >= 0) {
-    at = (balls.center[u] + balls.center[k]) * 0.5;
+  if (const int k = node(n); k >= 0) {  // radius[k] is infinite for an infinite cell
+    if (at) *at = t.isInfinite(n) ? balls.center[u] : (balls.center[u] + balls.center[k]) * 0.5;
     return std::min(balls.radius[u], balls.radius[k]);
   }
-  at = (balls.center[u] + circumcenter(t, n)) * 0.5;
+  if (t.isInfinite(n)) {
+    if (at) *at = balls.center[u];
+    return balls.radius[u];
+  }
+  if (at) *at = (balls.center[u] + circumcenter(t, n)) * 0.5;
   return std::min(balls.radius[u], circumradius(t, n));
 }
 
-/// The steps between region cells, each once (from the lower cell), in order of cell and facet:
-/// blocks of cells in parallel, concatenated in order; `room` more steps are reserved.
+/// The steps between region cells, each once (from the lower cell), in order of cell and facet,
+/// written in place by blocks of cells in parallel; `room` more steps are reserved.
 template <class NodeOf>
 std::vector<Step> regionSteps(const Tetrahedralization& t, const FlowComplex& fc, const SaddleIndex& si,
                               const Feature& f, const RegionBalls& balls, NodeOf node, std::size_t room) {
-  constexpr int kBlock = 1 << 14;
-  const int cells = int(f.cells.size());
-  std::vector<std::vector<Step>> blocks((cells + kBlock - 1) / kBlock);
-  tbb::parallel_for(0, int(blocks.size()), [&](int b) {
-    for (int u = b * kBlock; u < std::min(cells, (b + 1) * kBlock); ++u)
-      for (int i = 0; i < 4; ++i) {
-        const int n = t.neighbors[f.cells[u]][i];
-        // stepWidth between two region cells (an infinite one has an infinite radius).
-        if (const int v = node(n); v >= 0 && n > f.cells[u]) {
-          const int s = si.find(f.cells[u], i);
-          blocks[b].push_back({s >= 0 ? fc.saddles[s].h : std::min(balls.radius[u], balls.radius[v]), u, v, i, 0});
-        }
-      }
-  });
-  std::size_t total = 0;
-  for (const auto& b : blocks) total += b.size();
+  auto forSteps = [&](std::size_t lo, std::size_t hi, auto&& fn) {
+    for (std::size_t u = lo; u < hi; ++u)
+      for (int i = 0; i < 4; ++i)
+        if (const int n = t.neighbors[f.cells[u]][i]; n > f.cells[u] && node(n) >= 0) fn(int(u), i, node(n));
+  };
   std::vector<Step> steps;
-  steps.reserve(total + room);
-  for (const auto& b : blocks)
-    for (const Step& s : b) steps.push_back(s), steps.back().seq = int(steps.size()) - 1;
+  scatterInBlocks(
+      f.cells.size(), std::size_t(1) << 14,
+      [&](std::size_t lo, std::size_t hi) {
+        std::size_t k = 0;
+        forSteps(lo, hi, [&](int, int, int) { ++k; });
+        return k;
+      },
+      [&](std::size_t total) { steps.reserve(total + room), steps.resize(total); },
+      [&](std::size_t lo, std::size_t hi, std::size_t k) {
+        forSteps(lo, hi, [&](int u, int i, int v) {
+          steps[k] = {stepWidth(t, fc, si, f, balls, node, u, i, nullptr), u, v, i, int(k)};
+          ++k;
+        });
+      });
   return steps;
 }
 
@@ -257,11 +259,10 @@ PathResult widestPath(const RestrictedDelaunay& rd, const FlowComplex& fc, const
   std::size_t mouthSteps = 0;
   for (const Mouth& m : f.mouths) mouthSteps += m.triangles.size();
   std::vector<Step> steps = regionSteps(t, fc, si, f, balls, node, mouthSteps);
-  Vec3 at;
   for (int k = 0; k < int(f.mouths.size()); ++k)
     for (const auto& [c, i] : f.mouths[k].triangles) {
       const int u = node(c);
-      steps.push_back({stepWidth(t, fc, si, f, balls, node, u, i, at), u, firstMouth + k, i, int(steps.size())});
+      steps.push_back({stepWidth(t, fc, si, f, balls, node, u, i, nullptr), u, firstMouth + k, i, int(steps.size())});
     }
   StepsByWidth order(std::move(steps));
   UnionFind uf(nodes);
@@ -295,7 +296,7 @@ PathResult widestPath(const RestrictedDelaunay& rd, const FlowComplex& fc, const
       rev.push_back({0, balls.radius[v], balls.center[v]});
     }
     Vec3 narrowest;
-    stepWidth(t, fc, si, f, balls, node, e[0], e[2], narrowest);
+    stepWidth(t, fc, si, f, balls, node, e[0], e[2], &narrowest);
     rev.push_back({0, forestWidth[viaEdge[v]], narrowest});
   }
   r.profile.assign(rev.rbegin(), rev.rend());
