@@ -3,6 +3,7 @@
 #include "features/features.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -15,7 +16,11 @@
 namespace isocurate {
 namespace detail {
 
-SaddleIndex::SaddleIndex(const Tetrahedralization& t, const FlowComplex& fc) : byFacet_(4 * t.cells.size(), -1) {
+SaddleIndex::SaddleIndex(const Tetrahedralization& t, const FlowComplex& fc) : byFacet_(new int[4 * t.cells.size()]) {
+  // Filled in parallel: its first touch (4 ints a cell, ~300 MB on GroEL 256) is most of its cost.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, 4 * t.cells.size(), 1 << 16), [&](const auto& r) {
+    std::fill(byFacet_.get() + r.begin(), byFacet_.get() + r.end(), -1);
+  });
   for (int s = 0; s < int(fc.saddles.size()); ++s) {
     const IndexTwoSaddle& sd = fc.saddles[s];
     byFacet_[4 * std::size_t(sd.cell) + sd.facet] = s;
@@ -90,46 +95,42 @@ std::vector<std::vector<std::array<int, 2>>> edgeComponents(const Tetrahedraliza
   return out;
 }
 
-/// Components, through shared edges, of every feature's wall. Each Σ_P triangle is on at most
-/// one wall, so one table of the wall triangles at each sample serves all walls. Two triangles
-/// of the same wall sharing an edge are paired at the edge's lower end (samples in parallel, in
-/// blocks); the pairs are joined in order, and a wall has as many components as triangles less
-/// the joins that merged two of its sets.
-void countWallComponents(const RestrictedDelaunay& rd, std::vector<Feature>& features) {
-  const int n = int(rd.facets.size()), samples = int(rd.del.points.size());
-  std::vector<int> owner(n, -1);
-  for (int k = 0; k < int(features.size()); ++k)
-    for (int w : features[k].wall) owner[w] = k;
-  std::vector<std::array<int, 3>> corners(n);
-  std::vector<int> start(samples + 1, 0);
-  for (int w = 0; w < n; ++w)
-    if (owner[w] >= 0) {
-      corners[w] = detail::facetVertices(rd.del, rd.facets[w].cell, rd.facets[w].facet);
-      for (int v : corners[w]) ++start[v + 1];
-    }
+/// Components, through shared edges, of every feature's wall; owner[w] is the feature whose wall
+/// holds Σ_P triangle w, or -1. Each triangle is on at most one wall, so one table of the wall
+/// triangles at each surface vertex serves all walls. Two triangles of the same wall sharing an
+/// edge are joined at the edge's lower end (vertices in parallel); a wall has as many components
+/// as triangles less the joins that merged two of its sets, a count that does not depend on the
+/// order of the joins (nor, then, on the order of the table's rows).
+void countWallComponents(const RestrictedDelaunay& rd, const std::vector<int>& owner, std::vector<Feature>& features) {
+  const std::vector<std::array<int, 3>>& corners = rd.surface.triangles;
+  const int n = int(corners.size()), verts = int(rd.surface.vertices.size());
+  constexpr int kGrain = 1 << 14;
+  auto forWall = [&](auto&& fn) {
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, kGrain), [&](const tbb::blocked_range<int>& r) {
+      for (int w = r.begin(); w != r.end(); ++w)
+        if (owner[w] >= 0)
+          for (int v : corners[w]) fn(w, v);
+    });
+  };
+  std::vector<int> start(verts + 1, 0);
+  forWall([&](int, int v) { std::atomic_ref<int>(start[v + 1]).fetch_add(1, std::memory_order_relaxed); });
   std::partial_sum(start.begin(), start.end(), start.begin());
   std::vector<int> at(start.back()), fill(start.begin(), start.end() - 1);
-  for (int w = 0; w < n; ++w)
-    if (owner[w] >= 0)
-      for (int v : corners[w]) at[fill[v]++] = w;
-  constexpr int kBlock = 1 << 14;
-  std::vector<std::vector<std::array<int, 2>>> pairs((samples + kBlock - 1) / kBlock);
-  tbb::parallel_for(0, int(pairs.size()), [&](int b) {
-    for (int v = b * kBlock; v < std::min(samples, (b + 1) * kBlock); ++v)
+  forWall([&](int w, int v) { at[std::atomic_ref<int>(fill[v]).fetch_add(1, std::memory_order_relaxed)] = w; });
+  std::vector<int> merges(features.size(), 0);
+  UnionFind uf(n);
+  tbb::parallel_for(tbb::blocked_range<int>(0, verts, kGrain), [&](const tbb::blocked_range<int>& r) {
+    for (int v = r.begin(); v != r.end(); ++v)
       for (int j = start[v]; j < start[v + 1]; ++j)
         for (int l = j + 1; l < start[v + 1]; ++l) {
           const int w = at[j], o = at[l];
           if (owner[w] != owner[o]) continue;
           const auto& cw = corners[w];
           for (int u : corners[o])
-            if (u > v && (cw[0] == u || cw[1] == u || cw[2] == u)) pairs[b].push_back({w, o});
+            if (u > v && (cw[0] == u || cw[1] == u || cw[2] == u) && uf.uniteConcurrent(w, o))
+              std::atomic_ref<int>(merges[owner[w]]).fetch_add(1, std::memory_order_relaxed);
         }
   });
-  std::vector<int> merges(features.size(), 0);
-  UnionFind uf(n);
-  for (const auto& block : pairs)
-    for (const auto& [w, o] : block)
-      if (uf.unite(w, o)) ++merges[owner[w]];
   for (int k = 0; k < int(features.size()); ++k) features[k].wallComponents = int(features[k].wall.size()) - merges[k];
 }
 
@@ -169,12 +170,15 @@ std::vector<Feature> buildFeatures(const RestrictedDelaunay& rd, const FlowCompl
   std::vector<Feature> features(clusters.size());
   for (int c = 0; c < t.cellCount(); ++c)
     if (clusterOfCell[c] >= 0) features[clusterOfCell[c]].cells.push_back(c);
-  for (int w = 0; w < int(rd.facets.size()); ++w) {
-    const int outsideCell = t.neighbors[rd.facets[w].cell][rd.facets[w].facet];
-    if (clusterOfCell[outsideCell] >= 0) features[clusterOfCell[outsideCell]].wall.push_back(w);
-  }
+  std::vector<int> wallOwner(rd.facets.size());  // the feature on the outer side of each Σ_P triangle
+  tbb::parallel_for(tbb::blocked_range<int>(0, int(wallOwner.size()), 1 << 14), [&](const tbb::blocked_range<int>& r) {
+    for (int w = r.begin(); w != r.end(); ++w) wallOwner[w] = clusterOfCell[t.neighbors[rd.facets[w].cell][rd.facets[w].facet]];
+  });
+  for (int w = 0; w < int(wallOwner.size()); ++w)
+    if (wallOwner[w] >= 0) features[wallOwner[w]].wall.push_back(w);
   // Mouths and the walls' components are independent (each writes its own members).
-  tbb::parallel_invoke([&] { findMouths(t, fc, si, clusters, features); }, [&] { countWallComponents(rd, features); });
+  tbb::parallel_invoke([&] { findMouths(t, fc, si, clusters, features); },
+                       [&] { countWallComponents(rd, wallOwner, features); });
   for (int s = 0; s < int(fc.saddles.size()); ++s) {
     const IndexTwoSaddle& sd = fc.saddles[s];
     if (sd.location == Location::Interior) continue;
@@ -188,7 +192,9 @@ std::vector<Feature> buildFeatures(const RestrictedDelaunay& rd, const FlowCompl
 /// Cells of the background: m∞'s basin and the regions of noise features.
 std::vector<std::uint8_t> backgroundCells(const FlowComplex& fc, const std::vector<Feature>& features) {
   std::vector<std::uint8_t> bg(fc.basin.size());
-  for (std::size_t c = 0; c < bg.size(); ++c) bg[c] = fc.basin[c] == FlowComplex::kInfinityMaximum;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bg.size(), 1 << 16), [&](const auto& r) {
+    for (std::size_t c = r.begin(); c != r.end(); ++c) bg[c] = fc.basin[c] == FlowComplex::kInfinityMaximum;
+  });
   for (const Feature& f : features)
     if (f.noise)
       for (int c : f.cells) bg[c] = 1;
@@ -239,7 +245,9 @@ OutsideTopology outsideTopology(const RestrictedDelaunay& rd) {
   const SamplingReport& rep = rd.report;
   o.genus = rep.closedManifold ? rep.components - rep.euler / 2 : analyzeMesh(rd.surface).totalGenus();
   std::vector<std::uint8_t> outside(rd.inside.size());
-  for (std::size_t c = 0; c < outside.size(); ++c) outside[c] = !rd.inside[c];
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, outside.size(), 1 << 16), [&](const auto& r) {
+    for (std::size_t c = r.begin(); c != r.end(); ++c) outside[c] = !rd.inside[c];
+  });
   o.homology = cellSetHomology(t, outside, &o.vertexComponents);
   return o;
 }
@@ -288,8 +296,12 @@ int findFeatures(const RestrictedDelaunay& rd, const FlowComplex& fc, const Feat
   const detail::SaddleIndex si(rd.del, fc);
   set.features = buildFeatures(rd, fc, clusterMaxima(fc), si);
   std::vector<int> regionIndex(rd.del.cells.size(), -1);
-  for (const Feature& f : set.features)
-    for (int k = 0; k < int(f.cells.size()); ++k) regionIndex[f.cells[k]] = k;
+  tbb::parallel_for(std::size_t(0), set.features.size(), [&](std::size_t j) {  // regions are disjoint
+    const std::vector<int>& cells = set.features[j].cells;
+    tbb::parallel_for(tbb::blocked_range<int>(0, int(cells.size()), 1 << 14), [&](const auto& r) {
+      for (int k = r.begin(); k != r.end(); ++k) regionIndex[cells[k]] = k;
+    });
+  });
   // Features are measured independently, each writing only its own attributes.
   tbb::parallel_for(std::size_t(0), set.features.size(),
                     [&](std::size_t k) { detail::measureFeature(rd, fc, si, regionIndex, set.features[k]); });
