@@ -210,9 +210,10 @@ GramicidinCase gramicidin(double spacing) {
 /// Runs refinement rounds by hand (fixed bounds), comparing each with from-scratch evaluation;
 /// `healed`: whether a round repaired a vertex where Σ_P was not a disk. `wholeSurfaceAbove`:
 /// the tracker's threshold; 1.0 makes every round after the first use the star walks, the
-/// default is production's (the whole surface in the first round, then the hand-off to the walks).
+/// default is production's (the whole surface in the first round, then the hand-off to the walks
+/// once a round changes few cells). `starWalkRounds`: the rounds that used the walks.
 void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, double decimation, int minRounds,
-                                       bool& healed, double wholeSurfaceAbove) {
+                                       bool& healed, double wholeSurfaceAbove, int& starWalkRounds) {
   const Mesh mt = extractIsosurface(v, iso);
   SamplingOptions opt;
   opt.decimation = decimation;
@@ -227,6 +228,7 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
   std::vector<std::uint8_t> lastBad;
   healed = false;
   int rounds = 0;
+  starWalkRounds = 0;
   for (; rounds < 8; ++rounds) {
     if (rounds == 0) detail::buildSlots(dt, rd.del, changes);
     else detail::updateSlots(dt, inserted, rd.del, changes);
@@ -238,7 +240,13 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
     bool meshBuilt = false;
     const detail::ManifoldCheck tracked = surface.update(rd, changes, renamed, meshBuilt);
     if (wholeSurfaceAbove >= 1.0 && rounds > 0) EXPECT_FALSE(meshBuilt);  // the star walks are what is tested
-    if (wholeSurfaceAbove < 1.0 && rounds == 0) EXPECT_TRUE(meshBuilt);   // production's first round
+    if (wholeSurfaceAbove < 1.0) {
+      // Production's threshold: the whole surface in the first round (every cell is created) and
+      // whenever an update created more than that fraction of the cells, the star walks otherwise.
+      if (rounds == 0) EXPECT_TRUE(meshBuilt);
+      EXPECT_EQ(meshBuilt, double(changes.created.size()) > wholeSurfaceAbove * double(rd.del.cells.size()));
+    }
+    starWalkRounds += !meshBuilt;
     const std::vector<RestrictedFacet> trackedFacets = rd.facets;
     extractRestrictedSurface(rd);
     const detail::ManifoldCheck check = detail::checkManifold(rd);
@@ -282,7 +290,8 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
     detail::SlotChanges all;
     detail::buildSlots(dt, slotsScratch.del, all);  // also sets the infos back to slots
     detail::CellCenters fresh;
-    detail::updateCenters(slotsScratch.del, all, fresh);
+    detail::relabelSlots(slotsScratch.del, all, fresh, v, iso, slotsScratch.inside);
+    EXPECT_EQ(slotsScratch.inside, rd.inside);  // every cell labelled again: what the rounds kept
     // The bound halves every other round: carried settled searches and fresh ones both occur.
     const double bound = 1.5 * h * std::pow(0.5, rounds / 2);
     // The tracked check lists the cells near trouble, so settled facets elsewhere are skipped
@@ -328,10 +337,14 @@ TEST(RestrictedDelaunay, IncrementalRoundsMatchFromScratch) {
   for (const double wholeSurfaceAbove : {1.0, detail::SurfaceTracker::kDefaultWholeSurfaceAbove}) {
     SCOPED_TRACE("whole surface above " + std::to_string(wholeSurfaceAbove));
     bool torusHealed = false, healed = false;  // the torus's Σ_P may be a manifold from the start
-    incrementalRoundsMatchFromScratch(torus, 0.0, h, 3, 4, torusHealed, wholeSurfaceAbove);
+    int torusWalks = 0, walks = 0;
+    incrementalRoundsMatchFromScratch(torus, 0.0, h, 3, 4, torusHealed, wholeSurfaceAbove, torusWalks);
     incrementalRoundsMatchFromScratch(g.padded, effectiveIsovalue(g.padded, g.iso()), 1.0, 0, 2, healed,
-                                      wholeSurfaceAbove);
+                                      wholeSurfaceAbove, walks);
     EXPECT_TRUE(healed);  // gramicidin's is not
+    // Gramicidin's later rounds change a few percent of the cells: production's threshold hands
+    // them to the star walks (the torus's halved bounds remake most of its few cells every round).
+    EXPECT_GT(walks, 0);
   }
 }
 

@@ -60,12 +60,6 @@ void updateSlots(Delaunay& dt, const std::vector<InsertedVertex>& inserted, Tetr
                  SlotChanges& changes);
 /// Slot -> index among the live slots (−1 for free ones): the numbering of exportTriangulation.
 UninitializedVector<int> denseIndex(const SlotChanges& changes);
-struct CellCenters;  // detail_sampling.hpp
-/// updateCenters, and in the same pass the labels of the cells the last update created from
-/// those circumcenters (each computed once per cell, kept for the crossing searches); a
-/// survivor keeps its label (same vertices, same circumcenter), a free slot is outside.
-void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc, const Volume& padded,
-                  double iso, std::vector<std::uint8_t>& inside);
 /// rd.del, rd.inside and rd.facets from slots to exportTriangulation's numbering (facets keep
 /// their order, so Σ_P is unchanged).
 void compactSlots(RestrictedDelaunay& rd, const SlotChanges& changes);

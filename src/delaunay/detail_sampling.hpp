@@ -79,8 +79,12 @@ struct CellCenters {
   std::vector<std::uint8_t> infinite, settled;
   double settledBound = -1;
 };
-/// Brings cc up to date with the last updateSlots/buildSlots (relabelSlots does too, and labels).
-void updateCenters(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc);
+/// Brings cc up to date with the last updateSlots/buildSlots (circumcenters of the created
+/// cells, each computed once per cell and kept for the crossing searches), and in the same pass
+/// labels those cells from them; a survivor keeps its label (same vertices, same circumcenter),
+/// a free slot is outside.
+void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc, const Volume& padded,
+                  double iso, std::vector<std::uint8_t>& inside);
 
 /// Voronoi-edge/Σ crossings of the restricted facets that violate a criterion: surface
 /// Delaunay ball radius above sizeBound (a) or a vertex near where Σ_P is not a disk

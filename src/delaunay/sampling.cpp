@@ -602,15 +602,14 @@ void SurfaceTracker::findNearBadCells(const Tetrahedralization& t, ManifoldCheck
   check.nearBadCellsKnown = true;
 }
 
-namespace {
-
-/// updateCenters, calling label(c) for each created cell once its circumcenter is set.
-template <class Label>
-void updateCentersThen(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc, Label&& label) {
+void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc, const Volume& padded,
+                  double iso, std::vector<std::uint8_t>& inside) {
+  const Interpolant f(padded);
   growUninitialized(cc.center, t.cells.size());
   growTo(cc.infinite, t.cells.size(), std::uint8_t(1));
   growTo(cc.settled, t.cells.size(), std::uint8_t(0));
-  for (int s : changes.freed) cc.infinite[s] = 1, cc.settled[s] = 0;
+  growTo(inside, t.cells.size(), std::uint8_t(0));
+  for (int s : changes.freed) cc.infinite[s] = 1, cc.settled[s] = 0, inside[s] = 0;
   for (const auto& [s, i] : changes.rewired) cc.settled[s] &= std::uint8_t(~(1u << i));
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changes.created.size(), 4096), [&](const auto& r) {
     for (std::size_t k = r.begin(); k != r.end(); ++k) {
@@ -618,23 +617,9 @@ void updateCentersThen(const Tetrahedralization& t, const SlotChanges& changes, 
       cc.infinite[c] = t.isInfinite(c);
       cc.settled[c] = 0;
       if (!cc.infinite[c]) cc.center[c] = circumcenter(t, c);
-      label(c);
+      inside[c] = !cc.infinite[c] && f(cc.center[c]) >= iso ? 1 : 0;
     }
   });
-}
-
-}  // namespace
-
-void updateCenters(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc) {
-  updateCentersThen(t, changes, cc, [](int) {});
-}
-
-void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc, const Volume& padded,
-                  double iso, std::vector<std::uint8_t>& inside) {
-  const Interpolant f(padded);
-  growTo(inside, t.cells.size(), std::uint8_t(0));
-  for (int s : changes.freed) inside[s] = 0;
-  updateCentersThen(t, changes, cc, [&](int c) { inside[c] = !cc.infinite[c] && f(cc.center[c]) >= iso ? 1 : 0; });
 }
 
 std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc, const Volume& padded,
