@@ -71,16 +71,19 @@ void resizeSlots(const Delaunay& dt, Tetrahedralization& t, SlotChanges& changes
 void buildSlots(Delaunay& dt, Tetrahedralization& t, SlotChanges& changes) {
   Cells& cells = dt.tds().cells();
   changes = SlotChanges{};
-  t.cells.clear();
-  t.neighbors.clear();
+  // Every row is written below, so the rows already there (memory paged in ahead, see
+  // prefaultSlots) are kept rather than cleared and filled again.
+  const std::size_t n = cells.capacity();
+  if (t.cells.size() > n) t.cells.resize(n), t.neighbors.resize(n);
   resizeSlots(dt, t, changes);
   // A slot is its position in the container, so the infos are set by position in parallel (no
   // serial walk of the cells, no address lookups) before the rows read them.
-  const std::size_t n = cells.capacity();
   constexpr std::size_t kGrain = 1 << 14;
+  constexpr std::array<int, 4> kFree{-1, -1, -1, -1};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const auto& r) {
     for (std::size_t s = r.begin(); s != r.end(); ++s)
       if (cells.is_used(s)) cells[s].info().index = int(s), changes.alive[s] = 1;
+      else t.cells[s] = t.neighbors[s] = kFree;
   });
   changes.created.reserve(n);
   for (std::size_t s = 0; s < n; ++s)
