@@ -76,21 +76,25 @@ void buildSlots(Delaunay& dt, Tetrahedralization& t, SlotChanges& changes) {
   const std::size_t n = cells.capacity();
   if (t.cells.size() > n) t.cells.resize(n), t.neighbors.resize(n);
   resizeSlots(dt, t, changes);
-  // A slot is its position in the container, so the infos are set by position in parallel (no
-  // serial walk of the cells, no address lookups) before the rows read them.
-  constexpr std::size_t kGrain = 1 << 14;
+  // Two passes over the slots in blocks (scatterInBlocks): the first sets the infos by position
+  // (a slot is its position in the container: no serial walk, no address lookups), frees the
+  // other rows and counts the live cells; the second, every info set, lists them in order and
+  // writes their rows.
   constexpr std::array<int, 4> kFree{-1, -1, -1, -1};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const auto& r) {
-    for (std::size_t s = r.begin(); s != r.end(); ++s)
-      if (cells.is_used(s)) cells[s].info().index = int(s), changes.alive[s] = 1;
-      else t.cells[s] = t.neighbors[s] = kFree;
-  });
-  changes.created.reserve(n);
-  for (std::size_t s = 0; s < n; ++s)
-    if (changes.alive[s]) changes.created.push_back(int(s));
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changes.created.size(), 4096), [&](const auto& r) {
-    for (std::size_t k = r.begin(); k != r.end(); ++k) writeRow(dt, cells[changes.created[k]], t, changes.created[k]);
-  });
+  scatterInBlocks(
+      n, std::size_t(1) << 14,
+      [&](std::size_t lo, std::size_t hi) {
+        std::size_t live = 0;
+        for (std::size_t s = lo; s < hi; ++s)
+          if (cells.is_used(s)) cells[s].info().index = int(s), changes.alive[s] = 1, ++live;
+          else t.cells[s] = t.neighbors[s] = kFree;
+        return live;
+      },
+      [&](std::size_t total) { changes.created.resize(total); },
+      [&](std::size_t lo, std::size_t hi, std::size_t k) {
+        for (std::size_t s = lo; s < hi; ++s)
+          if (changes.alive[s]) changes.created[k++] = int(s), writeRow(dt, cells[s], t, int(s));
+      });
 }
 
 void updateSlots(Delaunay& dt, const std::vector<InsertedVertex>& inserted, Tetrahedralization& t,
