@@ -2,7 +2,6 @@
 // 2-manifold with the isosurface's components and Euler characteristic.
 #include <algorithm>
 #include <chrono>
-#include <future>
 #include <tuple>
 #include <type_traits>
 
@@ -46,23 +45,6 @@ std::pair<int, int> surfaceTopology(const Mesh& m, bool manifold) {
   return {components, int(m.vertices.size()) - int(m.triangles.size()) / 2};
 }
 
-/// Pages in the memory of round 0's per-slot rows and circumcenters for about `points` samples,
-/// meant to run beside CGAL's (serial) initial insertion: first touches cost ~0.65 s/GB and do
-/// not parallelize, so on the critical path they would serialize the export and the labels.
-/// A Delaunay triangulation of points on a surface has ~6.5 cells per point (1GRM 6.44, 1EVE
-/// 6.55, GroEL 6.6 slots): 6.25 are touched (a shortfall is filled at its use, an excess would
-/// stay resident unused), 8 reserved (address space only) so later rounds grow in place.
-void prefaultSlots(std::size_t points, Tetrahedralization& t, detail::CellCenters& cc) {
-  const std::size_t touched = points * 25 / 4, reserved = points * 8;
-  t.cells.reserve(reserved);
-  t.neighbors.reserve(reserved);
-  t.cells.resize(touched);
-  t.neighbors.resize(touched);
-  cc.center.reserve(reserved);
-  cc.center.resize(touched);
-  std::fill(cc.center.begin(), cc.center.end(), Vec3{});  // the allocator leaves them untouched
-}
-
 }  // namespace
 
 RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, const Mesh& isosurface,
@@ -84,19 +66,13 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
 
   Delaunay dt;
   report(opt.progress, "Delaunay triangulation", 0.0);
-  detail::CellCenters centers;
-  {
-    // Its own thread (not a TBB task, which may wait for the worker): CGAL's insertion leaves a
-    // core idle. get() rethrows an allocation failure here.
-    std::future<void> prefault = std::async(std::launch::async, [&] { prefaultSlots(points.size(), rd.del, centers); });
-    timed(time.triangulation, [&] { detail::insertPoints(dt, points, 0); });
-    prefault.get();
-  }
+  timed(time.triangulation, [&] { detail::insertPoints(dt, points, 0); });
   double sizeBound = opt.sizeBound * voxel;
   // During refinement rd.del is numbered by CGAL's cell slots, so a round rewrites only what
   // the last batch changed (compactSlots at the end gives exportTriangulation's numbering).
   std::vector<detail::InsertedVertex> inserted;
   detail::SlotChanges changes;
+  detail::CellCenters centers;
   detail::SurfaceTracker surface;
   rd.del.points = std::move(points);
   for (int round = 0;; ++round) {

@@ -71,23 +71,19 @@ void resizeSlots(const Delaunay& dt, Tetrahedralization& t, SlotChanges& changes
 void buildSlots(Delaunay& dt, Tetrahedralization& t, SlotChanges& changes) {
   Cells& cells = dt.tds().cells();
   changes = SlotChanges{};
-  // Every row is written below, so the rows already there (memory paged in ahead, see
-  // prefaultSlots) are kept rather than cleared and filled again.
+  t.cells.clear();
+  t.neighbors.clear();
+  resizeSlots(dt, t, changes);  // every row free
   const std::size_t n = cells.capacity();
-  if (t.cells.size() > n) t.cells.resize(n), t.neighbors.resize(n);
-  resizeSlots(dt, t, changes);
   // Two passes over the slots in blocks (scatterInBlocks): the first sets the infos by position
-  // (a slot is its position in the container: no serial walk, no address lookups), frees the
-  // other rows and counts the live cells; the second, every info set, lists them in order and
-  // writes their rows.
-  constexpr std::array<int, 4> kFree{-1, -1, -1, -1};
+  // (a slot is its position in the container: no serial walk, no address lookups) and counts
+  // the live cells; the second, every info set, lists them in order and writes their rows.
   scatterInBlocks(
       n, std::size_t(1) << 14,
       [&](std::size_t lo, std::size_t hi) {
         std::size_t live = 0;
         for (std::size_t s = lo; s < hi; ++s)
           if (cells.is_used(s)) cells[s].info().index = int(s), changes.alive[s] = 1, ++live;
-          else t.cells[s] = t.neighbors[s] = kFree;
         return live;
       },
       [&](std::size_t total) { changes.created.resize(total); },
