@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <bit>
 #include <cstddef>
 #include <vector>
 
@@ -27,6 +28,24 @@ std::size_t scatterInBlocks(std::size_t n, std::size_t block, Count&& count, Siz
     fill(b * block, std::min(n, (b + 1) * block), first[b]);
   });
   return first[blocks];
+}
+
+/// scatterInBlocks with one output per set bit of mask(i), in (index, bit) order: emit(i, bit, k)
+/// writes output k. The masks are read twice (count, then fill), so mask(i) should be cheap.
+template <class Mask, class Sized, class Emit>
+std::size_t scatterSetBits(std::size_t n, std::size_t block, Mask&& mask, Sized&& sized, Emit&& emit) {
+  return scatterInBlocks(
+      n, block,
+      [&](std::size_t lo, std::size_t hi) {
+        std::size_t count = 0;
+        for (std::size_t i = lo; i < hi; ++i) count += std::popcount(unsigned(mask(i)));
+        return count;
+      },
+      sized,
+      [&](std::size_t lo, std::size_t hi, std::size_t k) {
+        for (std::size_t i = lo; i < hi; ++i)
+          for (unsigned bits = unsigned(mask(i)); bits != 0; bits &= bits - 1) emit(i, std::countr_zero(bits), k++);
+      });
 }
 
 }  // namespace isocurate

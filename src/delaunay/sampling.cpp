@@ -432,19 +432,10 @@ void pushFacets(const std::vector<std::uint8_t>& mask, int c, std::vector<Restri
 /// counts its facets, then writes them at its prefix sum (one list, written once: per-block
 /// lists grown and concatenated page in and copy the facets twice more).
 void allFacets(const std::vector<std::uint8_t>& mask, std::vector<RestrictedFacet>& facets) {
-  scatterInBlocks(
-      mask.size(), std::size_t(1) << 16,
-      [&](std::size_t lo, std::size_t hi) {
-        std::size_t k = 0;
-        for (std::size_t c = lo; c < hi; ++c) k += std::popcount(unsigned(mask[c]));
-        return k;
-      },
+  scatterSetBits(
+      mask.size(), std::size_t(1) << 16, [&](std::size_t c) { return mask[c]; },
       [&](std::size_t total) { facets.resize(total); },
-      [&](std::size_t lo, std::size_t hi, std::size_t k) {
-        for (std::size_t c = lo; c < hi; ++c)
-          for (int i = 0; i < 4; ++i)
-            if (mask[c] >> i & 1) facets[k++] = {int(c), i};
-      });
+      [&](std::size_t c, int i, std::size_t k) { facets[k] = {int(c), i}; });
 }
 
 /// The indices of the set flags, in order, skipping clear flags 8 at a time.

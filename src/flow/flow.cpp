@@ -309,19 +309,9 @@ void flowDirections(const RestrictedDelaunay& rd, const std::vector<std::uint8_t
 void graphEdges(const std::vector<IndexTwoSaddle>& saddles, const std::vector<std::uint8_t>& edges, bool red,
                 std::vector<IncidenceGraph::Edge>& out) {
   auto mine = [&](std::size_t s) { return edges[s] & (red ? edges[s] >> 2 : ~edges[s] >> 2) & 3u; };
-  scatterInBlocks(
-      saddles.size(), 1 << 14,
-      [&](std::size_t lo, std::size_t hi) {
-        std::size_t n = 0;
-        for (std::size_t s = lo; s < hi; ++s) n += std::popcount(mine(s));
-        return n;
-      },
-      [&](std::size_t total) { out.resize(total); },
-      [&](std::size_t lo, std::size_t hi, std::size_t k) {
-        for (std::size_t s = lo; s < hi; ++s)
-          for (unsigned bits = mine(s); bits != 0; bits &= bits - 1)
-            out[k++] = {int(s), saddles[s].maxima[std::countr_zero(bits)]};
-      });
+  scatterSetBits(
+      saddles.size(), 1 << 14, mine, [&](std::size_t total) { out.resize(total); },
+      [&](std::size_t s, int side, std::size_t k) { out[k] = {int(s), saddles[s].maxima[side]}; });
 }
 
 }  // namespace
@@ -363,25 +353,16 @@ FlowComplex computeFlow(const RestrictedDelaunay& rd, const FlowOptions& opt) {
   fc.maxima.push_back(Maximum{-1, {}, std::numeric_limits<double>::infinity(), Location::Exterior, true, false});
   fc.basin.resize(n);
   auto isMaximum = [&](std::size_t c) { return !(beyond[c] & kInfiniteCell) && fc.flowTo[c] < 0; };
-  scatterInBlocks(
-      std::size_t(n), 4096,
-      [&](std::size_t lo, std::size_t hi) {
-        std::size_t count = 0;
-        for (std::size_t c = lo; c < hi; ++c) count += isMaximum(c);
-        return count;
-      },
-      [&](std::size_t total) { fc.maxima.resize(1 + total); },
-      [&](std::size_t lo, std::size_t hi, std::size_t k) {
-        for (std::size_t c = lo; c < hi; ++c) {
-          if (!isMaximum(c)) continue;
-          Maximum& m = fc.maxima[++k];  // number 1 + its rank: m∞ is 0
-          m.cell = int(c);
-          m.position = circumcenter(t, int(c));
-          m.h = std::sqrt(r2[c]);
-          m.location = rd.inside[c] ? Location::Interior : Location::Exterior;
-          m.cut = beyond[c] != 0;  // finite: no kInfiniteCell bit
-          fc.basin[c] = int(k);
-        }
+  scatterSetBits(
+      std::size_t(n), 4096, isMaximum, [&](std::size_t total) { fc.maxima.resize(1 + total); },
+      [&](std::size_t c, int, std::size_t k) {
+        Maximum& m = fc.maxima[1 + k];  // number 1 + its rank: m∞ is 0
+        m.cell = int(c);
+        m.position = circumcenter(t, int(c));
+        m.h = std::sqrt(r2[c]);
+        m.location = rd.inside[c] ? Location::Interior : Location::Exterior;
+        m.cut = beyond[c] != 0;  // finite: no kInfiniteCell bit
+        fc.basin[c] = int(1 + k);
       });
   tbb::parallel_for(0, n, [&](int c) {
     if (end[c] != c) fc.basin[c] = end[c] < 0 ? FlowComplex::kInfinityMaximum : fc.basin[end[c]];

@@ -413,25 +413,15 @@ std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd, st
   // The saddles in (cell, edge) order.
   auto edges = [&](std::size_t c) { return unsigned(found[c] | found[c] >> 8) & 63u; };
   std::vector<IndexOneSaddle> all;
-  scatterInBlocks(
-      t.cells.size(), kBlock,
-      [&](std::size_t lo, std::size_t hi) {
-        std::size_t n = 0;
-        for (std::size_t c = lo; c < hi; ++c) n += std::popcount(edges(c));
-        return n;
-      },
-      [&](std::size_t total) { all.resize(total); },
-      [&](std::size_t lo, std::size_t hi, std::size_t k) {
-        for (std::size_t c = lo; c < hi; ++c)
-          for (unsigned bits = edges(c); bits != 0; bits &= bits - 1) {
-            const int e = std::countr_zero(bits);
-            const int a = t.cells[c][kEdges[e][0]], b = t.cells[c][kEdges[e][1]];
-            const bool in = found[c] >> e & 1, out = found[c] >> (8 + e) & 1;
-            IndexOneSaddle& s = all[k++];
-            s.vertices = {std::min(a, b), std::max(a, b)};
-            s.h = 0.5 * distance(t.points[a], t.points[b]);
-            s.location = in && out ? Location::Straddling : (in ? Location::Interior : Location::Exterior);
-          }
+  scatterSetBits(
+      t.cells.size(), kBlock, edges, [&](std::size_t total) { all.resize(total); },
+      [&](std::size_t c, int e, std::size_t k) {
+        const int a = t.cells[c][kEdges[e][0]], b = t.cells[c][kEdges[e][1]];
+        const bool in = found[c] >> e & 1, out = found[c] >> (8 + e) & 1;
+        IndexOneSaddle& s = all[k];
+        s.vertices = {std::min(a, b), std::max(a, b)};
+        s.h = 0.5 * distance(t.points[a], t.points[b]);
+        s.location = in && out ? Location::Straddling : (in ? Location::Interior : Location::Exterior);
       });
   return all;
 }
