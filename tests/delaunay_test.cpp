@@ -290,6 +290,7 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
     detail::SlotChanges all;
     detail::buildSlots(dt, slotsScratch.del, all);  // also sets the infos back to slots
     detail::CellCenters fresh;
+    slotsScratch.inside.clear();  // the copy's labels would pass without any relabelling
     detail::relabelSlots(slotsScratch.del, all, fresh, v, iso, slotsScratch.inside);
     EXPECT_EQ(slotsScratch.inside, rd.inside);  // every cell labelled again: what the rounds kept
     // The bound halves every other round: carried settled searches and fresh ones both occur.
@@ -337,7 +338,7 @@ TEST(RestrictedDelaunay, IncrementalRoundsMatchFromScratch) {
   for (const double wholeSurfaceAbove : {1.0, detail::SurfaceTracker::kDefaultWholeSurfaceAbove}) {
     SCOPED_TRACE("whole surface above " + std::to_string(wholeSurfaceAbove));
     bool torusHealed = false, healed = false;  // the torus's Σ_P may be a manifold from the start
-    int torusWalks = 0, walks = 0;
+    int torusWalks = 0, walks = 0;  // torusWalks not asserted: see below
     incrementalRoundsMatchFromScratch(torus, 0.0, h, 3, 4, torusHealed, wholeSurfaceAbove, torusWalks);
     incrementalRoundsMatchFromScratch(g.padded, effectiveIsovalue(g.padded, g.iso()), 1.0, 0, 2, healed,
                                       wholeSurfaceAbove, walks);

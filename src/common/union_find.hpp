@@ -24,9 +24,11 @@ struct UnionFind {
     parent[std::max(a, b)] = std::min(a, b);
     return true;
   }
-  /// find() and unite() for several threads at once. Parents only decrease (a root is linked
-  /// under a smaller root by compare-and-swap, halving stores an ancestor), so the partition, its
-  /// roots and the number of joins that return true do not depend on the threads' interleaving.
+  /// find() and unite() for several threads at once. A parent is always an ancestor (halving
+  /// stores one; racing halvings may store different ones) and a root changes only by a
+  /// compare-and-swap that links it under a smaller root, so the partition, its roots (each set's
+  /// smallest element) and the number of joins that return true do not depend on the threads'
+  /// interleaving.
   int findConcurrent(int x) {
     for (;;) {
       const int p = std::atomic_ref<int>(parent[x]).load(std::memory_order_relaxed);

@@ -428,9 +428,8 @@ void pushFacets(const std::vector<std::uint8_t>& mask, int c, std::vector<Restri
     if (mask[c] >> i & 1) out.push_back({c, i});
 }
 
-/// Σ_P in slot order from the facet masks of every slot, by blocks in parallel: each block
-/// counts its facets, then writes them at its prefix sum (one list, written once: per-block
-/// lists grown and concatenated page in and copy the facets twice more).
+/// Σ_P in slot order from the facet masks of every slot, written once in place (per-block lists
+/// grown and concatenated page in and copy the facets twice more).
 void allFacets(const std::vector<std::uint8_t>& mask, std::vector<RestrictedFacet>& facets) {
   scatterSetBits(
       mask.size(), std::size_t(1) << 16, [&](std::size_t c) { return mask[c]; },

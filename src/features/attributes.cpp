@@ -153,13 +153,13 @@ double stepWidth(const Tetrahedralization& t, const FlowComplex& fc, const Saddl
     return fc.saddles[s].h;
   }
   const int n = t.neighbors[c][i];
-  if (const int k = node(n); k >= 0) {  // radius[k] is infinite for an infinite cell
-    if (at) *at = t.isInfinite(n) ? balls.center[u] : (balls.center[u] + balls.center[k]) * 0.5;
-    return std::min(balls.radius[u], balls.radius[k]);
-  }
-  if (t.isInfinite(n)) {
+  if (t.isInfinite(n)) {  // in the region or not: its ball is infinite
     if (at) *at = balls.center[u];
     return balls.radius[u];
+  }
+  if (const int k = node(n); k >= 0) {
+    if (at) *at = (balls.center[u] + balls.center[k]) * 0.5;
+    return std::min(balls.radius[u], balls.radius[k]);
   }
   if (at) *at = (balls.center[u] + circumcenter(t, n)) * 0.5;
   return std::min(balls.radius[u], circumradius(t, n));
@@ -173,7 +173,8 @@ std::vector<Step> regionSteps(const Tetrahedralization& t, const FlowComplex& fc
   auto forSteps = [&](std::size_t lo, std::size_t hi, auto&& fn) {
     for (std::size_t u = lo; u < hi; ++u)
       for (int i = 0; i < 4; ++i)
-        if (const int n = t.neighbors[f.cells[u]][i]; n > f.cells[u] && node(n) >= 0) fn(int(u), i, node(n));
+        if (const int n = t.neighbors[f.cells[u]][i]; n > f.cells[u])
+          if (const int v = node(n); v >= 0) fn(int(u), i, v);
   };
   std::vector<Step> steps;
   scatterInBlocks(

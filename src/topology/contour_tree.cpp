@@ -296,24 +296,18 @@ std::uint32_t skipRemoved(MergeVertex* m, std::uint32_t x) {
   return r;
 }
 
+// The block size of the passes over every merge record: 64 blocks.
+std::size_t sixtyFourth(std::size_t n) { return std::max<std::size_t>(1, (n + 63) / 64); }
+
 // The FIFO of leaves is a plain array of n entries: a vertex enters it at most once, when it
 // becomes a leaf (its degrees only decrease, and a leaf's next decrement leaves it with none).
 // Its pages become resident only as it fills, and a growing std::vector would copy itself
 // (a transient 3x its size on noisy maps, where most vertices pass through the queue). The
 // initial leaves are gathered per chunk in parallel, in index order (deterministic).
 std::size_t initialLeaves(std::size_t n, const MergeVertex* m, std::uint32_t* queue) {
-  return scatterInBlocks(
-      n, std::max<std::size_t>(1, (n + 63) / 64),
-      [&](std::size_t lo, std::size_t hi) {
-        std::size_t count = 0;
-        for (std::size_t v = lo; v < hi; ++v) count += isLeaf(m[v]);
-        return count;
-      },
-      [](std::size_t) {},
-      [&](std::size_t lo, std::size_t hi, std::size_t at) {
-        for (std::size_t v = lo; v < hi; ++v)
-          if (isLeaf(m[v])) queue[at++] = std::uint32_t(v);
-      });
+  return scatterSetBits(
+      n, sixtyFourth(n), [&](std::size_t v) { return isLeaf(m[v]); }, [](std::size_t) {},
+      [&](std::size_t v, int, std::size_t at) { queue[at] = std::uint32_t(v); });
 }
 
 // Carr–Snoeyink–Axen merge of the augmented join and split trees: repeatedly remove a leaf of
@@ -654,7 +648,7 @@ Buffer<MergeVertex> rankRecords(const VertexOrder& ord, std::size_t n, const Ran
   auto m = makeBuffer<MergeVertex>(n);
   // Block index i stands for rank n - 1 - i: the blocks go down the ranks, as the node ids do.
   scatterInBlocks(
-      n, std::max<std::size_t>(1, (n + 63) / 64),
+      n, sixtyFourth(n),
       [&](std::size_t lo, std::size_t hi) {
         std::size_t count = 0;
         for (std::size_t i = lo; i < hi; ++i) count += isNode(n - 1 - i);

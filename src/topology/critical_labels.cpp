@@ -180,7 +180,7 @@ std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, 
 
 }  // namespace
 
-// Per sample: kNodeLabel | node id, or the raw id of the arc holding it; the PL-regular samples
+// Per sample: kNodeLabel | node id, or the (final) id of the arc holding it; the PL-regular samples
 // are added to their arcs' vertex counts (the merge counted the regular C' vertices).
 //
 // A PL-regular sample's heads are the extremes of C' in its two components at its level: J, the
@@ -223,7 +223,7 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
   };
   struct Local {
     std::vector<PairEntry> table;
-    std::vector<std::uint32_t> count;
+    std::vector<std::uint32_t> count;  // by final arc id (fewer than the raw arcs)
   };
   tbb::enumerable_thread_specific<Local> locals([&] {
     return Local{std::vector<PairEntry>(std::size_t(1) << bits), std::vector<std::uint32_t>(raw.size(), 0)};
