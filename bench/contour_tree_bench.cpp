@@ -15,14 +15,17 @@
 // sweep is the contour tree's own sweep of the merge over every sample (rank-indexed tree,
 // without the links' χ): the old grid-indexed join sweep had become 10-25% slower than that
 // (GroEL 256³ 0.90-1.10 vs 0.73-0.83 s, noisy 2.3-3.9 vs 2.1-2.6 s) and flattered the ratio.
-// Idle, min of 3 alternating runs (noisy 128³ also alone, twice):
-//   input             floor_s  ct_s   ratio  sort  sweeps  merge  labels  output  B/voxel
-//   GroEL 128³        0.122    0.173  1.41   0.054 0.085   0.003  0.036   0.003   29.5
-//   GroEL 256³        1.06     1.33   1.25   0.44  0.68    0.008  0.24    0.013   24.6
-//   betaGal 128³      0.177    0.243  1.37   0.062 0.107   0.009  0.071   0.008   32.1
-//   betaGal 256³      1.54     1.89   1.23   0.45  1.07    0.013  0.38    0.015   24.6
-//   noisy GroEL 128³  0.195    0.39   1.98-2.31  0.061 0.29  0.074  0.022   0.071   39.0 (42.7 once, run after the 256³ cases)
-//   noisy GroEL 256³  2.26     4.22   1.87   0.50  2.28    0.65   0.22    0.80    38.7
+// Idle, min of 3 alternating runs, three runs (ranges; a noisy day: the floor itself varied up to
+// 1.6x between runs, e.g. noisy 256³ 2.24-3.54 s); phases of the last run:
+//   input             floor_s    ct_s       ratio      sort  sweeps merge  labels output B/voxel
+//   GroEL 128³        0.11-0.17  0.13-0.21  1.13-1.25  0.073 0.084  0.005  0.050  0.003  29.6
+//   GroEL 256³        0.94-1.36  1.12-1.56  1.05-1.37  0.52  0.80   0.009  0.28   0.004  24.6
+//   betaGal 128³      0.16-0.19  0.22-0.29  1.34-1.69  0.074 0.128  0.008  0.110  0.006  32.3
+//   betaGal 256³      1.49-2.29  1.84-2.74  1.12-1.23  0.54  1.17   0.012  0.47   0.007  24.6
+//   noisy GroEL 128³  0.20-0.25  0.42-0.56  2.12-2.26  0.072 0.30   0.076  0.042  0.059  39.2
+//   noisy GroEL 256³  2.24-3.54  4.17-5.55  1.57-1.92  0.68  3.13   0.78   0.42   0.61   39.0
+// (the previous stop's idle table, on a quieter day: 1.41 / 1.25 / 1.37 / 1.23 / 1.98-2.31 / 1.87,
+// see bench/HISTORY.md.)
 // Clean maps: C' (padding and non-PL-regular samples) is ~2% of the samples, the trees are built
 // and merged on it. Noisy maps (45% of the samples in C'): the merge over every sample, now on
 // rank-indexed trees (parents mostly a few ranks away: merge 1.97 -> 0.65 s at 256³) with parallel

@@ -27,13 +27,15 @@
 //
 // Figures: the latest idle run is in the table below; how each change moved them (every
 // measurement since the first version, with its load) is in bench/HISTORY.md.
-// Latest (main, idle, two runs, ranges; ratios to cgal_s of the same run; flow_s is the
-// pipeline's flow, without the stable-manifold patches; after_full with them):
-//   input      cgal_s       refine     flow (core s)             features   after      after_full  bytes/sample
-//   1GRM 1 Å   0.038-0.039  0.22       0.46-0.48 (0.012-0.013)   0.15-0.16  0.83-0.86  0.99-1.05   1203
-//   1EVE 1 Å   0.351-0.355  0.34-0.41  0.49-0.54 (0.13-0.16)     0.18-0.19  1.00-1.15  1.24-1.43   1196
-//   GroEL 256  11.8-11.9    0.38-0.40  0.52-0.56 (4.2-4.3)       0.26       1.15-1.22  1.54-1.55   1174
-// (before this session's changes, idle: 1.05-1.43 / 1.44 / 1.62, see bench/HISTORY.md.)
+// Latest (main, idle, 4-6 runs on a day when CGAL's own time varied up to 29% between runs; ratios
+// to cgal_s of the same run; flow_s is the pipeline's flow, without the stable-manifold patches;
+// after_full with them):
+//   input      cgal_s       refine_s     flow_s (core)             features_s   after      after_full
+//   1GRM 1 Å   0.036-0.047  0.009-0.011  0.019-0.024 (0.012-0.015) 0.006-0.008  0.74-1.09  1.10-1.23
+//   1EVE 1 Å   0.34-0.44    0.12-0.15    0.17-0.21 (0.10-0.13)     0.061-0.075  0.95-1.11  1.17-1.28
+//   GroEL 256  11.6-15.0    4.4-6.0      5.6-7.5 (3.7-4.6)         3.2-4.3      1.01-1.38  1.48-1.78
+// bytes/sample 1151-1197. A/B against the session's start in the same minutes (GroEL, two pairs):
+// after 1.19 / 1.26 -> 1.14 / 1.01 (16.5 / 15.5 -> 14.9 / 14.5 s); see bench/HISTORY.md.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
