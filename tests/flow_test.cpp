@@ -271,8 +271,7 @@ TEST(FlowComplex, BasinsPartitionTheCellsAndSaddlesJoinTheirBasins) {
     EXPECT_EQ(rd.inside[c] != 0, m.location == Location::Interior);
   }
   ASSERT_EQ(fc.patches.size(), int(fc.saddles.size()));
-  for (int k = 0; k < int(fc.saddles.size()); ++k) {
-    const IndexTwoSaddle& s = fc.saddles[k];
+  for (const IndexTwoSaddle& s : fc.saddles) {
     EXPECT_EQ(s.maxima[0], fc.basin[s.cell]);
     EXPECT_EQ(s.maxima[1], fc.basin[t.neighbors[s.cell][s.facet]]);
   }

@@ -7,7 +7,6 @@
 
 #include "common/geometry.hpp"
 #include "delaunay/delaunay.hpp"
-#include "delaunay/detail_memory.hpp"
 
 namespace isocurate::detail {
 
@@ -48,8 +47,8 @@ struct SlotChanges {
   std::vector<int> created;                 // slots whose rows were written (cells new to the rows)
   std::vector<int> freed;                   // slots whose cells were destroyed (some reused: created)
   std::vector<std::pair<int, int>> rewired; // (slot, i): a surviving cell whose neighbour i is new
-  /// updateSlots' per-slot scratch, clear between calls: fresh memory every round would cost
-  /// its page faults again.
+  /// Not a change record: updateSlots' per-slot scratch, clear between calls, kept here because
+  /// fresh memory every round would cost its page faults again.
   std::vector<std::uint8_t> seen;
 };
 /// All rows; `created` lists every cell. t.points is set by the caller.
@@ -58,8 +57,6 @@ void buildSlots(Delaunay& dt, Tetrahedralization& t, SlotChanges& changes);
 /// neighbours.
 void updateSlots(Delaunay& dt, const std::vector<InsertedVertex>& inserted, Tetrahedralization& t,
                  SlotChanges& changes);
-/// Slot -> index among the live slots (−1 for free ones): the numbering of exportTriangulation.
-UninitializedVector<int> denseIndex(const SlotChanges& changes);
 /// rd.del, rd.inside and rd.facets from slots to exportTriangulation's numbering (facets keep
 /// their order, so Σ_P is unchanged).
 void compactSlots(RestrictedDelaunay& rd, const SlotChanges& changes);

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "delaunay/delaunay.hpp"
-#include "delaunay/detail_memory.hpp"
+#include "common/uninitialized.hpp"
 
 namespace isocurate::detail {
 

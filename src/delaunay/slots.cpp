@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "common/scatter.hpp"
+#include "common/uninitialized.hpp"
 #include "delaunay/detail_cgal.hpp"
 
 namespace isocurate::detail {
@@ -64,6 +65,22 @@ void resizeSlots(const Delaunay& dt, Tetrahedralization& t, SlotChanges& changes
   growTo(t.cells, n, kFree);
   growTo(t.neighbors, n, kFree);
   growTo(changes.alive, n, std::uint8_t(0));
+}
+
+/// Slot -> index among the live slots (−1 for free ones): the numbering of exportTriangulation.
+UninitializedVector<int> denseIndex(const SlotChanges& changes) {
+  // The live slots numbered in order, the dead ones -1.
+  UninitializedVector<int> dense;
+  scatterInBlocks(
+      changes.alive.size(), std::size_t(1) << 16,
+      [&](std::size_t lo, std::size_t hi) {
+        return std::size_t(std::count(changes.alive.begin() + lo, changes.alive.begin() + hi, 1));
+      },
+      [&](std::size_t) { dense.resize(changes.alive.size()); },
+      [&](std::size_t lo, std::size_t hi, std::size_t k) {
+        for (std::size_t s = lo; s < hi; ++s) dense[s] = changes.alive[s] ? int(k++) : -1;
+      });
+  return dense;
 }
 
 }  // namespace
@@ -154,21 +171,6 @@ void updateSlots(Delaunay& dt, const std::vector<InsertedVertex>& inserted, Tetr
   });
   for (std::size_t k = 0; k < faces.size(); ++k)
     t.neighbors[changes.rewired[k].first][changes.rewired[k].second] = faces[k].first->info().index;
-}
-
-UninitializedVector<int> denseIndex(const SlotChanges& changes) {
-  // The live slots numbered in order, the dead ones -1.
-  UninitializedVector<int> dense;
-  scatterInBlocks(
-      changes.alive.size(), std::size_t(1) << 16,
-      [&](std::size_t lo, std::size_t hi) {
-        return std::size_t(std::count(changes.alive.begin() + lo, changes.alive.begin() + hi, 1));
-      },
-      [&](std::size_t) { growUninitialized(dense, changes.alive.size()); },
-      [&](std::size_t lo, std::size_t hi, std::size_t k) {
-        for (std::size_t s = lo; s < hi; ++s) dense[s] = changes.alive[s] ? int(k++) : -1;
-      });
-  return dense;
 }
 
 void compactSlots(RestrictedDelaunay& rd, const SlotChanges& changes) {

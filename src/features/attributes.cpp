@@ -43,8 +43,9 @@ void measureMouths(const RestrictedDelaunay& rd, const FlowComplex& fc, Feature&
   }
 }
 
-/// Volume, centroid, axis and wall area; returns the cells' volumes. The per-cell and per-triangle terms are evaluated in
-/// parallel; the sums run in the order of the cells, so they do not depend on the threads.
+/// Volume, centroid, axis and wall area; returns the cells' volumes. The per-cell and
+/// per-triangle terms are evaluated in parallel; the sums run in the order of the cells, so they
+/// do not depend on the threads.
 std::vector<double> measureShape(const RestrictedDelaunay& rd, Feature& f) {
   const Tetrahedralization& t = rd.del;
   const std::size_t n = f.cells.size();

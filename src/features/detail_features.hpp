@@ -1,9 +1,9 @@
 #pragma once
 // Internal steps of the features stage.
 #include <map>
-#include <memory>
 #include <numeric>
 
+#include "common/uninitialized.hpp"
 #include "common/union_find.hpp"
 #include "features/features.hpp"
 
@@ -16,7 +16,7 @@ class SaddleIndex {
   int find(int cell, int facet) const;  // -1 when the triangle is not a saddle
 
  private:
-  std::unique_ptr<int[]> byFacet_;  // 4 × cell + facet -> saddle or -1
+  UninitializedVector<int> byFacet_;  // 4 × cell + facet -> saddle or -1
 };
 
 /// Vertices of facet i of cell c, outward from c.

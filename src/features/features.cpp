@@ -16,10 +16,10 @@
 namespace isocurate {
 namespace detail {
 
-SaddleIndex::SaddleIndex(const Tetrahedralization& t, const FlowComplex& fc) : byFacet_(new int[4 * t.cells.size()]) {
+SaddleIndex::SaddleIndex(const Tetrahedralization& t, const FlowComplex& fc) : byFacet_(4 * t.cells.size()) {
   // Filled in parallel: its first touch (4 ints a cell, ~300 MB on GroEL 256) is most of its cost.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, 4 * t.cells.size(), 1 << 16), [&](const auto& r) {
-    std::fill(byFacet_.get() + r.begin(), byFacet_.get() + r.end(), -1);
+    std::fill(byFacet_.begin() + r.begin(), byFacet_.begin() + r.end(), -1);
   });
   for (int s = 0; s < int(fc.saddles.size()); ++s) {
     const IndexTwoSaddle& sd = fc.saddles[s];
@@ -172,7 +172,8 @@ std::vector<Feature> buildFeatures(const RestrictedDelaunay& rd, const FlowCompl
     if (clusterOfCell[c] >= 0) features[clusterOfCell[c]].cells.push_back(c);
   std::vector<int> wallOwner(rd.facets.size());  // the feature on the outer side of each Σ_P triangle
   tbb::parallel_for(tbb::blocked_range<int>(0, int(wallOwner.size()), 1 << 14), [&](const tbb::blocked_range<int>& r) {
-    for (int w = r.begin(); w != r.end(); ++w) wallOwner[w] = clusterOfCell[t.neighbors[rd.facets[w].cell][rd.facets[w].facet]];
+    for (int w = r.begin(); w != r.end(); ++w)
+      wallOwner[w] = clusterOfCell[t.neighbors[rd.facets[w].cell][rd.facets[w].facet]];
   });
   for (int w = 0; w < int(wallOwner.size()); ++w)
     if (wallOwner[w] >= 0) features[wallOwner[w]].wall.push_back(w);

@@ -5,10 +5,12 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <bit>
+#include <functional>
 #include <atomic>
-#include <numeric>
 #include <tuple>
 
+#include "common/rows.hpp"
 #include "common/union_find.hpp"
 #include "flow/detail_manifolds.hpp"
 
@@ -58,40 +60,27 @@ CellCounts scanCells(const Tetrahedralization& t, const std::vector<std::uint8_t
       });
 }
 
-/// The listed edges {lo, hi}, bucketed by lo (compressed rows), each row sorted.
-struct EdgeRows {
-  std::vector<int> start, hi;
-};
-
-EdgeRows listedEdges(const Tetrahedralization& t, const std::vector<std::uint8_t>& listed, int nVertices,
-                     auto&& vid) {
-  auto forEdges = [&](auto&& fn) {
-    for (int c = 0; c < t.cellCount(); ++c)
-      for (int e = 0; listed[c] >> e; ++e)
-        if (listed[c] >> e & 1) {
+/// The listed edges {lo, hi}: hi in the row of lo, each row sorted.
+Rows<int> listedEdges(const Tetrahedralization& t, const std::vector<std::uint8_t>& listed, int nVertices,
+                      auto&& vid) {
+  return buildRows<int>(
+      std::size_t(nVertices), t.cellCount(),
+      [&](int c, auto&& put) {
+        for (unsigned bits = listed[c]; bits != 0; bits &= bits - 1) {
+          const int e = std::countr_zero(bits);
           const int a = vid(t.cells[c][kEdges[e][0]]), b = vid(t.cells[c][kEdges[e][1]]);
-          fn(std::min(a, b), std::max(a, b));
+          put(std::min(a, b), std::max(a, b));
         }
-  };
-  EdgeRows rows;
-  rows.start.assign(nVertices + 1, 0);
-  forEdges([&](int lo, int) { ++rows.start[lo + 1]; });
-  std::partial_sum(rows.start.begin(), rows.start.end(), rows.start.begin());
-  rows.hi.resize(rows.start.back());
-  std::vector<int> fill(rows.start.begin(), rows.start.end() - 1);
-  forEdges([&](int lo, int hi) { rows.hi[fill[lo]++] = hi; });
-  tbb::parallel_for(tbb::blocked_range<int>(0, nVertices, 4096), [&](const tbb::blocked_range<int>& r) {
-    for (int v = r.begin(); v != r.end(); ++v) std::sort(rows.hi.begin() + rows.start[v], rows.hi.begin() + rows.start[v + 1]);
-  });
-  return rows;
+      },
+      std::less<>{});
 }
 
 /// Distinct edges of the rows; joins their ends in `uf` and returns (edges, merges).
-std::pair<long long, long long> distinctEdges(const EdgeRows& rows, UnionFind& uf) {
+std::pair<long long, long long> distinctEdges(const Rows<int>& rows, UnionFind& uf) {
   long long edges = 0, merges = 0;
   for (int v = 0; v + 1 < int(rows.start.size()); ++v)
     for (int k = rows.start[v]; k < rows.start[v + 1]; ++k)
-      if (k == rows.start[v] || rows.hi[k] != rows.hi[k - 1]) ++edges, merges += uf.unite(v, rows.hi[k]);
+      if (k == rows.start[v] || rows.entries[k] != rows.entries[k - 1]) ++edges, merges += uf.unite(v, rows.entries[k]);
   return {edges, merges};
 }
 

@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "common/concatenate.hpp"
+#include "common/rows.hpp"
 #include "common/scatter.hpp"
 #include "delaunay/detail_cgal.hpp"
 #include "flow/detail_manifolds.hpp"
@@ -39,36 +40,6 @@ std::vector<InterfaceTriangle> interfaceTriangles(const Tetrahedralization& t, c
       }
   });
   return concatenate(perBlock);
-}
-
-/// Compressed rows: row r is entries[start[r] .. start[r + 1]).
-template <class Entry>
-struct Rows {
-  std::vector<int> start;
-  std::vector<Entry> entries;
-};
-
-struct ItemOrder {};
-
-/// The rows of what items [0, n) emit, in item order, then each row sorted by `less` if given;
-/// emit(i, put) calls put(row, entry). Counted and filled in one thread: the writes scatter over
-/// the rows, and plain increments overlap their cache misses where atomic ones in parallel
-/// serialize on them.
-template <class Entry, class Emit, class Less = ItemOrder>
-Rows<Entry> buildRows(std::size_t rowCount, int n, const Emit& emit, const Less& less = {}) {
-  Rows<Entry> rows;
-  rows.start.assign(rowCount + 1, 0);
-  for (int i = 0; i < n; ++i) emit(i, [&](int r, const Entry&) { ++rows.start[r + 1]; });
-  for (std::size_t r = 0; r < rowCount; ++r) rows.start[r + 1] += rows.start[r];
-  rows.entries.resize(rows.start.back());
-  std::vector<int> fill(rows.start.begin(), rows.start.end() - 1);
-  for (int i = 0; i < n; ++i) emit(i, [&](int r, const Entry& e) { rows.entries[fill[r]++] = e; });
-  if constexpr (!std::is_same_v<Less, ItemOrder>)
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rowCount, 1024), [&](const auto& range) {
-      for (std::size_t r = range.begin(); r != range.end(); ++r)
-        std::sort(rows.entries.begin() + rows.start[r], rows.entries.begin() + rows.start[r + 1], less);
-    });
-  return rows;
 }
 
 /// An interface triangle's edge (a, b), a < b, in the row of a: (b << 32 | tri), the
@@ -180,7 +151,7 @@ constexpr int kEdgeOf[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 
 
 /// The walks' per-cell state is cellSaddleBits with bits 8-13 reused for the edges already
 /// walked (the facet bits there are cleared first).
-constexpr int kWalkedShift = 8;
+constexpr int kWalkedShift = kFacetCentreShift;
 
 /// Ring walks around the edges of a range of cells (see findIndexOneSaddles), kLanes at a time.
 /// A walk that goes round sets, in `found` of its lowest ring cell, bit e of that cell's edge e if

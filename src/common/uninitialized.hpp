@@ -1,11 +1,11 @@
 #pragma once
-// Memory helpers of the delaunay stage (internal).
+// Vectors whose elements a parallel loop writes: no serial fill first.
 #include <memory>
 #include <new>
 #include <utility>
 #include <vector>
 
-namespace isocurate::detail {
+namespace isocurate {
 
 /// std::allocator whose construction without a value leaves the memory as it is, for per-slot
 /// arrays that a parallel loop writes: resize then reserves without a serial fill, and the
@@ -29,11 +29,11 @@ struct UninitializedAllocator : std::allocator<T> {
 template <class T>
 using UninitializedVector = std::vector<T, UninitializedAllocator<T>>;
 
-/// growTo without a fill (new elements unset) for an UninitializedVector.
+/// Grows to n elements left unset, with the capped headroom of the delaunay stage's growTo.
 template <class T>
 void growUninitialized(UninitializedVector<T>& v, std::size_t n) {
   if (n > v.capacity()) v.reserve(n + n / 8);
   v.resize(n);
 }
 
-}  // namespace isocurate::detail
+}  // namespace isocurate
