@@ -106,7 +106,8 @@ void BM_ContourTree(benchmark::State& state, const std::string& name) {
   const Volume& v = input(name, n);
   double floorTotal = 0, ctTotal = 0, floorMin = 1e300, ctMin = 1e300, bytes = 0;
   // Phase split from the stage's own progress marks: 0.2 sorted, 0.6 swept, 0.7 merged, 0.8
-  // arc ends resolved and samples labelled (both merges), 1.0 done.
+  // arc ends resolved, arcs ordered and samples labelled (both merges: label_s includes the arc
+  // ordering), 1.0 done.
   std::map<double, double> phaseEnd;
   std::size_t nodes = 0;
   for (auto _ : state) {

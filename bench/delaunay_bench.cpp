@@ -158,7 +158,7 @@ void BM_Delaunay(benchmark::State& state, const std::string& name, double decima
     benchmark::DoNotOptimize(computeFlow(rd, core).maxima.size());
     c["flow_core_s"] += seconds(t0);
     t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(computeFlow(rd).patches.size());  // what `isocurate critical` computes
+    benchmark::DoNotOptimize(computeFlow(rd).patches.size());  // what `isocurate critical -o` computes
     c["flow_full_s"] += seconds(t0);
     double cgalPeak = 0;
     c["cgal_s"] += bareCgalSeconds(rd.del.points, cgalPeak);

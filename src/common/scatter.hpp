@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cstddef>
 #include <vector>
@@ -46,6 +47,36 @@ std::size_t scatterSetBits(std::size_t n, std::size_t block, Mask&& mask, Sized&
         for (std::size_t i = lo; i < hi; ++i)
           for (unsigned bits = unsigned(mask(i)); bits != 0; bits &= bits - 1) emit(i, std::countr_zero(bits), k++);
       });
+}
+
+/// In-place exclusive prefix sum of a (a[i] = Σ a[0..i)), in parallel chunks; returns the total.
+template <class T>
+T exclusiveScan(T* a, std::size_t n) {
+  const std::size_t chunks = n < (std::size_t(1) << 16) ? 1 : 64, size = (n + chunks - 1) / chunks;
+  std::vector<T> sum(chunks + 1, 0);
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    for (std::size_t i = c * size, e = std::min(n, i + size); i < e; ++i) sum[c + 1] += a[i];
+  });
+  for (std::size_t c = 0; c < chunks; ++c) sum[c + 1] += sum[c];
+  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+    T at = sum[c];
+    for (std::size_t i = c * size, e = std::min(n, i + size); i < e; ++i) {
+      const T k = a[i];
+      a[i] = at;
+      at += k;
+    }
+  });
+  return sum[chunks];
+}
+template <class T>
+T exclusiveScan(std::vector<T>& a) {
+  return exclusiveScan(a.data(), a.size());
+}
+
+/// Atomic post-increment of a counter (counting or filling buckets from several threads).
+template <class T>
+T fetchAdd(T& x) {
+  return std::atomic_ref<T>(x).fetch_add(1, std::memory_order_relaxed);
 }
 
 }  // namespace isocurate

@@ -11,6 +11,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
+#include "common/scatter.hpp"
 #include "features/detail_features.hpp"
 
 namespace isocurate {
@@ -113,10 +114,10 @@ void countWallComponents(const RestrictedDelaunay& rd, const std::vector<int>& o
     });
   };
   std::vector<int> start(verts + 1, 0);
-  forWall([&](int, int v) { std::atomic_ref<int>(start[v + 1]).fetch_add(1, std::memory_order_relaxed); });
+  forWall([&](int, int v) { fetchAdd(start[v + 1]); });
   std::partial_sum(start.begin(), start.end(), start.begin());
   std::vector<int> at(start.back()), fill(start.begin(), start.end() - 1);
-  forWall([&](int w, int v) { at[std::atomic_ref<int>(fill[v]).fetch_add(1, std::memory_order_relaxed)] = w; });
+  forWall([&](int w, int v) { at[fetchAdd(fill[v])] = w; });
   std::vector<int> merges(features.size(), 0);
   UnionFind uf(n);
   tbb::parallel_for(tbb::blocked_range<int>(0, verts, kGrain), [&](const tbb::blocked_range<int>& r) {

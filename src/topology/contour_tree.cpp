@@ -180,7 +180,8 @@ inline void forNeighbours(const PaddedGrid& g, std::uint32_t v, bool pad, Fn&& f
 // bound by the latency of these scattered loads (prefetching measured 1.3-2x faster). `order` is
 // passed as a raw pointer: read through the Buffer, the C' sweeps ran 1.7x slower. The sweep of
 // the merge over every sample (rankSweep, also the benchmark's floor) keeps its own inline copy
-// of this and of linkRoots: calling these from the plain sweep measured 1.45-1.7x slower.
+// of this and of linkRoots: calling these from the (since removed) grid-indexed sweep had
+// measured 1.45-1.7x slower; not re-measured on rankSweep.
 constexpr std::size_t kAhead = 12;
 
 template <bool kDescending>
@@ -310,6 +311,10 @@ std::size_t initialLeaves(std::size_t n, const MergeVertex* m, std::uint32_t* qu
       [&](std::size_t v, int, std::size_t at) { queue[at] = std::uint32_t(v); });
 }
 
+// The tree parent a leaf attaches to (before skipping removed vertices): down the join tree for
+// an upper leaf, up the split tree for a lower one.
+inline std::uint32_t attachParent(const MergeVertex& a) { return a.up == 0 ? a.jParent : a.sParent; }
+
 // Carr–Snoeyink–Axen merge of the augmented join and split trees: repeatedly remove a leaf of
 // the contour tree (an upper leaf: no join-tree children and one split-tree child; or the
 // mirror) and emit its edge. Deleted vertices are skipped lazily, union-find style, when a parent
@@ -346,13 +351,10 @@ std::vector<RawArc> mergeTrees(std::size_t n, MergeVertex* m, std::size_t numNod
     // sums' misses were a third of the merge, which this prefetch makes ~35% faster).
     if (head + 16 < tail) __builtin_prefetch(&m[queue[head + 16]]);
     if (head + 8 < tail) {
-      const MergeVertex& a = m[queue[head + 8]];
-      const std::uint32_t p = a.up == 0 ? a.jParent : a.sParent;
-      if (p != kNone) __builtin_prefetch(&m[p]);
+      if (const std::uint32_t p = attachParent(m[queue[head + 8]]); p != kNone) __builtin_prefetch(&m[p]);
     }
     if (head + 4 < tail) {
-      const MergeVertex& a = m[queue[head + 4]];
-      const std::uint32_t p = a.up == 0 ? a.jParent : a.sParent;
+      const std::uint32_t p = attachParent(m[queue[head + 4]]);
       if (p != kNone && (m[p].flags & kNode)) __builtin_prefetch(&sums[m[p].id]);
     }
     const std::uint32_t v = queue[head++];
@@ -809,35 +811,6 @@ void resolveArcEnds(const MergeVertex* m, std::uint32_t outside, std::vector<Raw
       r.end = std::max(s0, s1);
     }
   });
-}
-
-// In-place exclusive prefix sum of a (a[i] = Σ a[0..i)), in parallel chunks; returns the total.
-template <class T>
-T exclusiveScan(T* a, std::size_t n) {
-  const std::size_t chunks = n < (std::size_t(1) << 16) ? 1 : 64, size = (n + chunks - 1) / chunks;
-  std::vector<T> sum(chunks + 1, 0);
-  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-    for (std::size_t i = c * size, e = std::min(n, i + size); i < e; ++i) sum[c + 1] += a[i];
-  });
-  for (std::size_t c = 0; c < chunks; ++c) sum[c + 1] += sum[c];
-  tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-    T at = sum[c];
-    for (std::size_t i = c * size, e = std::min(n, i + size); i < e; ++i) {
-      const T k = a[i];
-      a[i] = at;
-      at += k;
-    }
-  });
-  return sum[chunks];
-}
-template <class T>
-T exclusiveScan(std::vector<T>& a) {
-  return exclusiveScan(a.data(), a.size());
-}
-
-template <class T>
-T fetchAdd(T& x) {
-  return std::atomic_ref<T>(x).fetch_add(1, std::memory_order_relaxed);
 }
 
 // The final id of each raw arc (kNone for a dropped one): the kept arcs in (upper, lower) order,

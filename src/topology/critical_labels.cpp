@@ -223,7 +223,7 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
   };
   struct Local {
     std::vector<PairEntry> table;
-    std::vector<std::uint32_t> count;  // by final arc id (fewer than the raw arcs)
+    std::vector<std::uint32_t> count;  // by final arc id (sized by the raw arcs, which are more)
   };
   tbb::enumerable_thread_specific<Local> locals([&] {
     return Local{std::vector<PairEntry>(std::size_t(1) << bits), std::vector<std::uint32_t>(raw.size(), 0)};

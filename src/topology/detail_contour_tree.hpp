@@ -73,7 +73,8 @@ const std::array<bool, 1 << 14>& plRegularTable();
 /// Per-vertex state of the merge in one 16-byte record, so that every test and update on a vertex
 /// touches one cache line (the merge is bound by the latency of scattered loads; four separate
 /// arrays cost four misses per vertex). `id`: the node id of a node; for a regular vertex the arc
-/// it continues, set when the arc reaches it and kept after its removal (its segmentation label).
+/// it continues, set when the arc reaches it and kept after its removal (the raw arc of its
+/// label, renumbered by the arcs' final order).
 struct alignas(16) MergeVertex {
   std::uint32_t jParent, sParent;  // augmented join / split tree parents (kNone at the roots)
   std::uint32_t id;
