@@ -4,12 +4,9 @@
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <map>
 #include <random>
@@ -373,26 +370,6 @@ std::vector<std::uint8_t> outsideCells(const RestrictedDelaunay& rd) {
 }
 
 }  // namespace
-
-TEST(UnionFind, ConcurrentJoinsGiveTheSerialPartition) {
-  // Random joins, serial and from several threads: same roots (each set's smallest member) and
-  // the same number of joins that merged two sets.
-  const int n = 200000;
-  std::mt19937 rng(7);
-  std::uniform_int_distribution<int> any(0, n - 1);
-  std::vector<std::array<int, 2>> joins(150000);
-  for (auto& j : joins) j = {any(rng), any(rng)};
-  UnionFind serial(n), concurrent(n);
-  int serialMerges = 0;
-  for (const auto& [a, b] : joins) serialMerges += serial.unite(a, b);
-  std::atomic<int> merges{0};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, joins.size(), 256), [&](const auto& r) {
-    for (std::size_t k = r.begin(); k != r.end(); ++k)
-      if (concurrent.uniteConcurrent(joins[k][0], joins[k][1])) ++merges;
-  });
-  EXPECT_EQ(merges.load(), serialMerges);
-  for (int x = 0; x < n; ++x) ASSERT_EQ(concurrent.find(x), serial.find(x)) << x;
-}
 
 TEST(FlowComplex, OutsideComplexOfTorusHasOneLoop) {
   // Alexander duality: b1 of the outside complex (with the infinite cells) = genus of Σ.

@@ -1,17 +1,14 @@
 #pragma once
-// CGAL types of the delaunay stage (internal). Epick: exact predicates, inexact constructions.
+// CGAL types of the delaunay stage (internal), on the kernel of common/cgal_kernel.hpp.
 #include <CGAL/Delaunay_triangulation_3.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
-#include "common/geometry.hpp"
+#include "common/cgal_kernel.hpp"
 #include "delaunay/delaunay.hpp"
 
 namespace isocurate::detail {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = Kernel::Point_3;
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<int, Kernel>;
 /// A cell's slot (see SlotChanges), −1 for a cell created since. CGAL leaves an int info
 /// uninitialized (and reuses freed cells' memory), so the default is set here: it is what lets
@@ -69,8 +66,5 @@ void growTo(std::vector<T>& v, std::size_t n, const T& fill) {
   if (n > v.capacity()) v.reserve(n + n / 8);
   v.resize(n, fill);
 }
-
-inline Point toPoint(const Vec3& v) { return Point(v.x, v.y, v.z); }
-inline Vec3 toVec(const Point& p) { return Vec3{p.x(), p.y(), p.z()}; }
 
 }  // namespace isocurate::detail

@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <cmath>
 
-#include "delaunay/detail_cgal.hpp"
+#include "common/cgal_kernel.hpp"
 
 namespace isocurate::detail {
 

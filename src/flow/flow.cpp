@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "common/scatter.hpp"
-#include "delaunay/detail_cgal.hpp"
+#include "common/cgal_kernel.hpp"
 #include "flow/detail_manifolds.hpp"
 #include "flow/detail_predicates.hpp"
 

@@ -12,7 +12,6 @@
 #include "common/concatenate.hpp"
 #include "common/rows.hpp"
 #include "common/scatter.hpp"
-#include "delaunay/detail_cgal.hpp"
 #include "flow/detail_manifolds.hpp"
 #include "flow/detail_predicates.hpp"
 
