@@ -4,7 +4,10 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <random>
+#include <vector>
 #include <fstream>
 #include <string>
 
@@ -28,6 +31,38 @@ inline Volume resampleCube(const Volume& src, int n) {
                                           std::min(k * scale.z, double(src.dims[2] - 1))}));
   });
   return out;
+}
+
+/// Adds Gaussian noise of standard deviation `amplitude` to every sample of v, smoothed by a
+/// Gaussian of `correlation` voxels (0: white noise). A map's noise is band-limited like its
+/// signal, so smoothed noise gives the critical-point density of a real noisy map (a few
+/// percent of the samples) where white noise makes ~40% of them critical.
+inline void addNoise(Volume& v, double amplitude, double correlation, unsigned seed) {
+  std::vector<float> w(v.size());
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> unit(0.0f, 1.0f);
+  for (float& x : w) x = unit(rng);
+  if (correlation > 0) {
+    const int r = int(std::ceil(3 * correlation));
+    std::vector<double> k(2 * r + 1);
+    double sum = 0, squares = 0;
+    for (int i = -r; i <= r; ++i) sum += k[i + r] = std::exp(-0.5 * i * i / (correlation * correlation));
+    for (double& x : k) x /= sum, squares += x * x;
+    for (int axis = 0; axis < 3; ++axis) {  // separable; clamped at the borders
+      const int d = v.dims[axis];
+      const std::size_t stride = axis == 0 ? 1 : axis == 1 ? std::size_t(v.dims[0]) : std::size_t(v.dims[0]) * v.dims[1];
+      std::vector<float> out(w.size());
+      tbb::parallel_for(std::size_t(0), w.size(), [&](std::size_t i) {
+        const int c = int(i / stride % std::size_t(d));
+        double acc = 0;
+        for (int j = -r; j <= r; ++j)
+          acc += k[j + r] * w[std::ptrdiff_t(i) + std::ptrdiff_t(std::clamp(c + j, 0, d - 1) - c) * std::ptrdiff_t(stride)];
+        out[i] = float(acc / std::sqrt(squares));  // unit variance again (away from the borders)
+      });
+      w.swap(out);
+    }
+  }
+  for (std::size_t i = 0; i < w.size(); ++i) v.values[i] += float(amplitude) * w[i];
 }
 
 /// A field of /proc/self/status in bytes ("VmRSS:", "VmHWM:"), 0 if absent.

@@ -7,9 +7,11 @@
 // (resident-set high-water mark above the level before the call; the input is not counted).
 //
 // Inputs, 128³ and 256³: GroEL (1OEL heptamer, shared/data) as a blurred density (4 Å) from the
-// density stage, resampled onto the cube; the same with Gaussian noise of 3% of its maximum
-// (a busy tree, like a noisy cryo-EM map); and the real betaGal cryo-EM map (100³) upsampled by
-// the PL interpolant.
+// density stage, resampled onto the cube; the same with Gaussian noise of 3% of its maximum,
+// white (groel_noisy: ~45% of the samples critical, a stress case) and smoothed over 1.25 voxels
+// like a real map's band-limited noise (groel_bandnoise: ~0.9M critical nodes at 256³, the
+// issue's noisy map with ~10⁶ critical points); and the real betaGal cryo-EM map (100³)
+// upsampled by the PL interpolant.
 //
 // Figures (earlier ones, with the old floor, in bench/HISTORY.md). Since f76329a the floor's
 // sweep is the contour tree's own sweep of the merge over every sample (rank-indexed tree,
@@ -42,7 +44,6 @@
 #include <fstream>
 #include <map>
 #include <memory>
-#include <random>
 #include <string>
 
 #include "density/density.hpp"
@@ -72,12 +73,10 @@ const Volume& input(const std::string& name, int n) {
     opt.resolution = 4.0;
     opt.spacing = 1.5;
     v = bench::resampleCube(synthesizeDensity(model, opt), n);
-    if (name == "groel_noisy") {
-      const ValueStats s = computeStats(v);
-      std::mt19937 rng(1);
-      std::normal_distribution<float> noise(0.0f, float(0.03 * s.max));
-      for (float& x : v.values) x += noise(rng);
-    }
+    // White noise makes ~45% of the samples critical; noise smoothed over 1.25 voxels makes
+    // 5-7% critical (~0.9M nodes at 256³), the "noisy map with ~10⁶ critical points".
+    if (name == "groel_noisy") bench::addNoise(v, 0.03 * computeStats(v).max, 0.0, 1);
+    if (name == "groel_bandnoise") bench::addNoise(v, 0.03 * computeStats(v).max, 1.25, 1);
   }
   return cache.emplace(key, std::move(v)).first->second;
 }
@@ -148,6 +147,7 @@ void BM_ContourTree(benchmark::State& state, const std::string& name) {
 
 BENCHMARK_CAPTURE(BM_ContourTree, groel, std::string("groel"))->Arg(128)->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_ContourTree, groel_noisy, std::string("groel_noisy"))->Arg(128)->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_ContourTree, groel_bandnoise, std::string("groel_bandnoise"))->Arg(128)->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_ContourTree, betaGal, std::string("betaGal"))->Arg(128)->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
 
 BENCHMARK_MAIN();
