@@ -9,6 +9,7 @@
 
 #include "common/geometry.hpp"
 #include "common/progress.hpp"
+#include "common/uninitialized.hpp"
 #include "isosurface/isosurface.hpp"
 #include "volume/volume.hpp"
 
@@ -17,12 +18,15 @@ namespace isocurate {
 /// Del(P) as arrays. The triangulation covers the 3-sphere: CGAL's infinite vertex is the
 /// vertex kInfinite, and the cells incident to it (one per convex-hull facet) are the
 /// "infinite cells". Cells are positively oriented (orientation(v0,v1,v2,v3) > 0 for finite
-/// cells); neighbors[c][i] is the cell across the facet opposite vertex i.
+/// cells); neighbors[c][i] is the cell across the facet opposite vertex i. The rows are
+/// vectors whose resize leaves new rows unset: the export writes every row in parallel, so
+/// those writes, not a serial fill before them, first touch the pages.
 struct Tetrahedralization {
   static constexpr int kInfinite = -1;
+  using Rows = UninitializedVector<std::array<int, 4>>;
   std::vector<Vec3> points;
-  std::vector<std::array<int, 4>> cells;
-  std::vector<std::array<int, 4>> neighbors;
+  Rows cells;
+  Rows neighbors;
 
   bool isInfinite(int c) const {
     const auto& v = cells[c];

@@ -40,8 +40,8 @@ Tetrahedralization exportTriangulation(Delaunay& dt, const std::vector<Vec3>& po
 /// only rewrites the rows of the cells it created (the stars of the inserted vertices) and of
 /// the survivors across their facets; every cell's info is its slot.
 struct SlotChanges {
-  std::vector<std::uint8_t> alive;          // per slot: holds a cell
-  std::vector<int> created;                 // slots whose rows were written (cells new to the rows)
+  UninitializedVector<std::uint8_t> alive;  // per slot: holds a cell
+  UninitializedVector<int> created;         // slots whose rows were written (cells new to the rows)
   std::vector<int> freed;                   // slots whose cells were destroyed (some reused: created)
   std::vector<std::pair<int, int>> rewired; // (slot, i): a surviving cell whose neighbour i is new
   /// Not a change record: updateSlots' per-slot scratch, clear between calls, kept here because
@@ -61,8 +61,8 @@ void compactSlots(RestrictedDelaunay& rd, const SlotChanges& changes);
 /// resize(n, fill) with the headroom of a growth past the capacity capped at 1/8 (resize alone
 /// may double it): refinement adds a few percent of cells and points per round, so one
 /// reallocation still covers several rounds while every per-slot array holds at most 1/8 spare.
-template <class T>
-void growTo(std::vector<T>& v, std::size_t n, const T& fill) {
+template <class Vector>
+void growTo(Vector& v, std::size_t n, const typename Vector::value_type& fill) {
   if (n > v.capacity()) v.reserve(n + n / 8);
   v.resize(n, fill);
 }

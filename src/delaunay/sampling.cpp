@@ -591,6 +591,22 @@ void SurfaceTracker::findNearBadCells(const Tetrahedralization& t, ManifoldCheck
   check.nearBadCellsKnown = true;
 }
 
+namespace {
+
+/// Prefetches the grid lines the interpolant reads at grid point g (the 2 x 2 rows of its cube;
+/// nothing outside the grid).
+void prefetchCube(const Volume& v, Vec3 g) {
+  if (!(g.x >= 0 && g.y >= 0 && g.z >= 0 && g.x < v.dims[0] - 1 && g.y < v.dims[1] - 1 && g.z < v.dims[2] - 1)) return;
+  const float* p = v.values.data() + v.index(int(g.x), int(g.y), int(g.z));
+  const std::size_t row = std::size_t(v.dims[0]), slice = row * std::size_t(v.dims[1]);
+  for (const float* q : {p, p + row, p + slice, p + slice + row}) {
+    __builtin_prefetch(q);
+    __builtin_prefetch(q + 1);
+  }
+}
+
+}  // namespace
+
 void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc, const Volume& padded,
                   double iso, std::vector<std::uint8_t>& inside) {
   const Interpolant f(padded);
@@ -600,12 +616,30 @@ void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, CellC
   growTo(inside, t.cells.size(), std::uint8_t(0));
   for (int s : changes.freed) cc.infinite[s] = 1, cc.settled[s] = 0, inside[s] = 0;
   for (const auto& [s, i] : changes.rewired) cc.settled[s] &= std::uint8_t(~(1u << i));
+  // Three stages kAhead cells apart: a cell's points are prefetched, then its circumcenter is
+  // computed and the grid lines its label reads prefetched, then it is labelled. The reads are
+  // scattered (points, grid) and each stage's misses overlap the others' work.
+  constexpr std::size_t kAhead = 8;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changes.created.size(), 4096), [&](const auto& r) {
-    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+    auto fetchPoints = [&](std::size_t k) {
+      for (int v : t.cells[changes.created[k]])
+        if (v >= 0) __builtin_prefetch(&t.points[v]);
+    };
+    auto centre = [&](std::size_t k) {
       const int c = changes.created[k];
       cc.infinite[c] = t.isInfinite(c);
       cc.settled[c] = 0;
-      if (!cc.infinite[c]) cc.center[c] = circumcenter(t, c);
+      if (cc.infinite[c]) return;
+      cc.center[c] = circumcenter(t, c);
+      prefetchCube(padded, f.toGrid(cc.center[c]));
+    };
+    const std::size_t end = r.end();
+    for (std::size_t k = r.begin(); k < std::min(end, r.begin() + 2 * kAhead); ++k) fetchPoints(k);
+    for (std::size_t k = r.begin(); k < std::min(end, r.begin() + kAhead); ++k) centre(k);
+    for (std::size_t k = r.begin(); k != end; ++k) {
+      if (k + 2 * kAhead < end) fetchPoints(k + 2 * kAhead);
+      if (k + kAhead < end) centre(k + kAhead);
+      const int c = changes.created[k];
       inside[c] = !cc.infinite[c] && f(cc.center[c]) >= iso ? 1 : 0;
     }
   });

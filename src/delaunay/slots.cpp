@@ -59,9 +59,21 @@ void writeRow(const Delaunay& dt, const Cell& c, Tetrahedralization& t, int s) {
   }
 }
 
+constexpr std::array<int, 4> kFree{-1, -1, -1, -1};
+
+/// How many slots ahead buildSlots prefetches what a row reads: the infos of the cell's vertices
+/// and neighbours, scattered over CGAL's containers (the misses of one row would otherwise
+/// serialize with its writes).
+constexpr std::size_t kAhead = 8;
+void prefetchRow(const Cell& c) {
+  for (int i = 0; i < 4; ++i) {
+    __builtin_prefetch(&c.vertex(i)->info());
+    __builtin_prefetch(&c.neighbor(i)->info());
+  }
+}
+
 void resizeSlots(const Delaunay& dt, Tetrahedralization& t, SlotChanges& changes) {
   const std::size_t n = dt.tds().cells().capacity();
-  constexpr std::array<int, 4> kFree{-1, -1, -1, -1};
   growTo(t.cells, n, kFree);
   growTo(t.neighbors, n, kFree);
   growTo(changes.alive, n, std::uint8_t(0));
@@ -88,25 +100,36 @@ UninitializedVector<int> denseIndex(const SlotChanges& changes) {
 void buildSlots(Delaunay& dt, Tetrahedralization& t, SlotChanges& changes) {
   Cells& cells = dt.tds().cells();
   changes = SlotChanges{};
+  const std::size_t n = cells.capacity();
+  // Every row and flag is written below, in parallel: the arrays grow unset (a fill first would
+  // page them in serially).
   t.cells.clear();
   t.neighbors.clear();
-  resizeSlots(dt, t, changes);  // every row free
-  const std::size_t n = cells.capacity();
+  growUninitialized(t.cells, n);
+  growUninitialized(t.neighbors, n);
+  changes.alive.resize(n);
   // Two passes over the slots in blocks (scatterInBlocks): the first sets the infos by position
   // (a slot is its position in the container: no serial walk, no address lookups) and counts
-  // the live cells; the second, every info set, lists them in order and writes their rows.
+  // the live cells; the second, every info set, lists them in order and writes every row (free
+  // slots: kInfinite vertices, −1 neighbours).
   scatterInBlocks(
       n, std::size_t(1) << 14,
       [&](std::size_t lo, std::size_t hi) {
         std::size_t live = 0;
-        for (std::size_t s = lo; s < hi; ++s)
-          if (cells.is_used(s)) cells[s].info().index = int(s), changes.alive[s] = 1, ++live;
+        for (std::size_t s = lo; s < hi; ++s) {
+          const bool used = cells.is_used(s);
+          changes.alive[s] = used;
+          if (used) cells[s].info().index = int(s), ++live;
+        }
         return live;
       },
       [&](std::size_t total) { changes.created.resize(total); },
       [&](std::size_t lo, std::size_t hi, std::size_t k) {
-        for (std::size_t s = lo; s < hi; ++s)
+        for (std::size_t s = lo; s < hi; ++s) {
+          if (s + kAhead < hi && changes.alive[s + kAhead]) prefetchRow(cells[s + kAhead]);
           if (changes.alive[s]) changes.created[k++] = int(s), writeRow(dt, cells[s], t, int(s));
+          else t.cells[s] = t.neighbors[s] = kFree;
+        }
       });
 }
 
