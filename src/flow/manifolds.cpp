@@ -12,6 +12,7 @@
 #include "common/concatenate.hpp"
 #include "common/rows.hpp"
 #include "common/scatter.hpp"
+#include "common/uninitialized.hpp"
 #include "flow/detail_manifolds.hpp"
 #include "flow/detail_predicates.hpp"
 
@@ -152,13 +153,20 @@ constexpr int kEdgeOf[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 
 /// walked (the facet bits there are cleared first).
 constexpr int kWalkedShift = kFacetCentreShift;
 
+/// A cell's vertices and neighbours side by side: a walk step reads both, so one cache line
+/// (and one page) per step instead of two.
+struct alignas(32) WalkRow {
+  std::array<int, 4> v, n;
+};
+
 /// Ring walks around the edges of a range of cells (see findIndexOneSaddles), kLanes at a time.
 /// A walk that goes round sets, in `found` of its lowest ring cell, bit e of that cell's edge e if
 /// the ring holds an inside cell and bit 8 + e if it holds an outside one.
 class RingWalks {
  public:
-  RingWalks(const Tetrahedralization& t, std::vector<std::uint16_t>& state, std::vector<std::uint16_t>& found)
-      : t_(t), state_(state), found_(found) {}
+  RingWalks(const UninitializedVector<WalkRow>& rows, std::vector<std::uint16_t>& state,
+            std::vector<std::uint16_t>& found)
+      : rows_(rows), state_(state), found_(found) {}
 
   void run(int lo, int hi) {
     cell_ = lo, hi_ = hi;
@@ -192,7 +200,7 @@ class RingWalks {
       if (todo_ == 0) continue;
       const int ei = std::countr_zero(unsigned(todo_));
       todo_ &= todo_ - 1;
-      const auto& cv = t_.cells[cell_];
+      const auto& cv = rows_[cell_].v;
       w = Walk{cell_, cv[kEdges[ei][0]], cv[kEdges[ei][1]], cell_, cv[kOffEdge[ei][0]], 0, false, false,
                std::numeric_limits<int>::max(), 0};
       return true;
@@ -204,8 +212,9 @@ class RingWalks {
   /// shared with the previous cell); false when the walk is over (recorded if it went round).
   bool step(Walk& w) {
     int local = -1, keep = -1, ia = -1, ib = -1;
+    const WalkRow& row = rows_[w.cur];
     for (int k = 0; k < 4; ++k) {
-      const int v = t_.cells[w.cur][k];
+      const int v = row.v[k];
       if (v == w.a) ia = k;
       else if (v == w.b) ib = k;
       else if (v == w.cross) local = k;
@@ -213,19 +222,19 @@ class RingWalks {
     }
     const int ex = kEdgeOf[ia][ib];
     // The walked mark is a hint (a lost one costs a second walk of the same result), so a
-    // relaxed load and store suffice: the other bits of the word never change.
+    // relaxed load and store suffice: the other bits of the word never change. A cell without
+    // the edge's Gabriel bit never starts its walk: no mark (no dirty line).
     const unsigned st = load(w.cur);
-    if (!(st >> (kWalkedShift + ex) & 1))
+    if ((st >> ex & 1) && !(st >> (kWalkedShift + ex) & 1))
       std::atomic_ref<std::uint16_t>(state_[w.cur]).store(std::uint16_t(st | 1u << (kWalkedShift + ex)),
                                                           std::memory_order_relaxed);
     (st >> kInsideBit & 1 ? w.anyIn : w.anyOut) = true;
     if (w.cur < w.low) w.low = w.cur, w.lowEdge = ex;
     if (!(st >> ex & 1)) return false;  // a link vertex inside the ball
     w.cross = keep;
-    w.cur = t_.neighbors[w.cur][local];
+    w.cur = row.n[local];
     if (w.cur == w.c || ++w.steps == 10000) return record(w), false;
-    __builtin_prefetch(&t_.cells[w.cur]);
-    __builtin_prefetch(&t_.neighbors[w.cur]);
+    __builtin_prefetch(&rows_[w.cur]);
     __builtin_prefetch(&state_[w.cur]);
     return true;
   }
@@ -235,7 +244,7 @@ class RingWalks {
     std::atomic_ref<std::uint16_t>(found_[w.low]).fetch_or(std::uint16_t(bits), std::memory_order_relaxed);
   }
 
-  const Tetrahedralization& t_;
+  const UninitializedVector<WalkRow>& rows_;
   std::vector<std::uint16_t>& state_;
   std::vector<std::uint16_t>& found_;
   Walk lane_[kLanes];
@@ -363,8 +372,12 @@ std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd, st
   // its diametral ball. The edge is Gabriel (no sample strictly inside) iff the bit is set in
   // every cell of its ring; most edges fail in their first cell, without a walk.
   std::vector<std::uint16_t> found(t.cells.size(), 0);
+  UninitializedVector<WalkRow> rows(t.cells.size());
   tbb::parallel_for(tbb::blocked_range<int>(0, t.cellCount(), 1 << 16), [&](const tbb::blocked_range<int>& r) {
-    for (int c = r.begin(); c != r.end(); ++c) state[c] &= (1u << kWalkedShift) - 1;
+    for (int c = r.begin(); c != r.end(); ++c) {
+      state[c] &= (1u << kWalkedShift) - 1;
+      rows[c] = {t.cells[c], t.neighbors[c]};
+    }
   });
   // Each ring is walked about once: a walk marks the edge in the cells it visits and the cells
   // skip marked edges. That is safe: a walk stops early only at a cell without the Gabriel bit,
@@ -378,7 +391,7 @@ std::vector<IndexOneSaddle> findIndexOneSaddles(const RestrictedDelaunay& rd, st
   constexpr int kBlock = 4096;
   const int blocks = (t.cellCount() + kBlock - 1) / kBlock;
   tbb::parallel_for(0, blocks, [&](int blk) {
-    RingWalks(t, state, found).run(blk * kBlock, std::min(t.cellCount(), (blk + 1) * kBlock));
+    RingWalks(rows, state, found).run(blk * kBlock, std::min(t.cellCount(), (blk + 1) * kBlock));
   });
   // The saddles in (cell, edge) order.
   auto edges = [&](std::size_t c) { return unsigned(found[c] | found[c] >> 8) & 63u; };
