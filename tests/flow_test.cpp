@@ -429,6 +429,42 @@ TEST(FlowComplex, HollowBallCavityCannotReachInfinity) {
   EXPECT_NEAR(best, 5.0, 0.3);
 }
 
+TEST(FlowComplex, SubsetHomologyExtendsTheOutsideComplement) {
+  // Subsets of the outside of a hollow ball: their complement's components, extended from the
+  // outside's (the inside cells joined once), give the homology computed afresh.
+  const Volume v = padVolume(sampleField([](Vec3 p) { return std::min(10.0 - norm(p), norm(p) - 5.0); },
+                                         {-11, -11, -11}, {11, 11, 11}, 0.5));
+  std::vector<Vec3> pts = sphereSamples(10, {}, 3000);
+  const std::vector<Vec3> inner = sphereSamples(5, {}, 800);
+  pts.insert(pts.end(), inner.begin(), inner.end());
+  const RestrictedDelaunay rd = triangulateAndLabel(v, 0.0, pts);
+  const std::vector<std::uint8_t> outside = outsideCells(rd);
+  ComplementComponents insideParts;
+  cellSetHomology(rd.del, outside, nullptr, &insideParts);
+  auto radius = [&](int c) { return rd.del.isInfinite(c) ? 1e9 : norm(circumcenter(rd.del, c)); };
+  auto subset = [&](auto&& keep) {
+    std::vector<std::uint8_t> s(outside.size(), 0);
+    for (int c = 0; c < rd.del.cellCount(); ++c) s[c] = outside[c] && keep(c);
+    return s;
+  };
+  const std::vector<std::uint8_t> noCavity = subset([&](int c) { return radius(c) > 7.5; });
+  const std::vector<std::uint8_t> half = subset([&](int c) { return (std::uint32_t(c) * 2654435761u) >> 31; });
+  const std::vector<std::uint8_t> most = subset([&](int c) { return (std::uint32_t(c) * 2246822519u) >> 29 != 0; });
+  for (const std::vector<std::uint8_t>* s : {&noCavity, &half, &most}) {
+    ComplementComponents parts = insideParts;  // an extension changes the record
+    const CellSetHomology extended = cellSetHomology(rd.del, *s, nullptr, &parts, &rd.inside);
+    const CellSetHomology fresh = cellSetHomology(rd.del, *s);
+    EXPECT_EQ(extended.b0, fresh.b0);
+    EXPECT_EQ(extended.b1, fresh.b1);
+    EXPECT_EQ(extended.b2, fresh.b2);
+    EXPECT_EQ(extended.euler, fresh.euler);
+  }
+  // Without the cavity the complement is the shell and the cavity, one ball: no enclosed void.
+  EXPECT_EQ(cellSetHomology(rd.del, noCavity).b2, 0);
+  // Scattered cells enclose voids (single complement cells), which the extension must count.
+  EXPECT_GT(cellSetHomology(rd.del, most).b2, 0);
+}
+
 TEST(FlowComplex, SphereHasNoSignificantExteriorMaximum) {
   const Volume v = padVolume(sampleField([](Vec3 p) { return 10.0 - norm(p); }, {-11, -11, -11}, {11, 11, 11}, 0.5));
   const RestrictedDelaunay rd = triangulateAndLabel(v, 0.0, sphereSamples(10, {}, 3000));

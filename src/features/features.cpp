@@ -96,41 +96,54 @@ std::vector<std::vector<std::array<int, 2>>> edgeComponents(const Tetrahedraliza
   return out;
 }
 
+/// A wall triangle at one of its corners v: the triangle, its feature, and its corners above v
+/// (-1 for none).
+struct WallCorner {
+  int w, owner;
+  std::array<int, 2> up;
+};
+
 /// Components, through shared edges, of every feature's wall; owner[w] is the feature whose wall
 /// holds Σ_P triangle w, or -1. Each triangle is on at most one wall, so one table of the wall
 /// triangles at each surface vertex serves all walls. Two triangles of the same wall sharing an
-/// edge are joined at the edge's lower end (vertices in parallel); a wall has as many components
-/// as triangles less the joins that merged two of its sets, a count that does not depend on the
-/// order of the joins (nor, then, on the order of the table's rows).
+/// edge are joined at the edge's lower end (vertices in parallel), so a triangle is listed only at
+/// its two lower corners, with what the joins read (read there, not at random through `owner` and
+/// the corners). A wall has as many components as triangles less the joins that merged two of its
+/// sets, a count that does not depend on the order of the joins (nor, then, on the table's order).
 void countWallComponents(const RestrictedDelaunay& rd, const std::vector<int>& owner, std::vector<Feature>& features) {
   const std::vector<std::array<int, 3>>& corners = rd.surface.triangles;
   const int n = int(corners.size()), verts = int(rd.surface.vertices.size());
   constexpr int kGrain = 1 << 14;
-  auto forWall = [&](auto&& fn) {
+  auto forWall = [&](auto&& fn) {  // fn(v, corner): the triangle's two lower corners
     tbb::parallel_for(tbb::blocked_range<int>(0, n, kGrain), [&](const tbb::blocked_range<int>& r) {
       for (int w = r.begin(); w != r.end(); ++w)
-        if (owner[w] >= 0)
-          for (int v : corners[w]) fn(w, v);
+        if (owner[w] >= 0) {
+          std::array<int, 3> c = corners[w];
+          std::sort(c.begin(), c.end());
+          fn(c[0], WallCorner{w, owner[w], {c[1], c[2]}});
+          fn(c[1], WallCorner{w, owner[w], {c[2], -1}});
+        }
     });
   };
   std::vector<int> start(verts + 1, 0);
-  forWall([&](int, int v) { fetchAdd(start[v + 1]); });
+  forWall([&](int v, const WallCorner&) { fetchAdd(start[v + 1]); });
   std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<int> at(start.back()), fill(start.begin(), start.end() - 1);
-  forWall([&](int w, int v) { at[fetchAdd(fill[v])] = w; });
+  UninitializedVector<WallCorner> at(start.back());
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  forWall([&](int v, const WallCorner& e) { at[fetchAdd(fill[v])] = e; });
+  auto shareUp = [](const WallCorner& a, const WallCorner& b) {
+    for (int u : a.up)
+      if (u >= 0 && (u == b.up[0] || u == b.up[1])) return true;
+    return false;
+  };
   std::vector<int> merges(features.size(), 0);
   UnionFind uf(n);
   tbb::parallel_for(tbb::blocked_range<int>(0, verts, kGrain), [&](const tbb::blocked_range<int>& r) {
     for (int v = r.begin(); v != r.end(); ++v)
       for (int j = start[v]; j < start[v + 1]; ++j)
-        for (int l = j + 1; l < start[v + 1]; ++l) {
-          const int w = at[j], o = at[l];
-          if (owner[w] != owner[o]) continue;
-          const auto& cw = corners[w];
-          for (int u : corners[o])
-            if (u > v && (cw[0] == u || cw[1] == u || cw[2] == u) && uf.uniteConcurrent(w, o))
-              std::atomic_ref<int>(merges[owner[w]]).fetch_add(1, std::memory_order_relaxed);
-        }
+        for (int l = j + 1; l < start[v + 1]; ++l)
+          if (at[j].owner == at[l].owner && shareUp(at[j], at[l]) && uf.uniteConcurrent(at[j].w, at[l].w))
+            std::atomic_ref<int>(merges[at[j].owner]).fetch_add(1, std::memory_order_relaxed);
   });
   for (int k = 0; k < int(features.size()); ++k) features[k].wallComponents = int(features[k].wall.size()) - merges[k];
 }
@@ -191,15 +204,24 @@ std::vector<Feature> buildFeatures(const RestrictedDelaunay& rd, const FlowCompl
   return features;
 }
 
-/// Cells of the background: m∞'s basin and the regions of noise features.
-std::vector<std::uint8_t> backgroundCells(const FlowComplex& fc, const std::vector<Feature>& features) {
+/// Cells of the background: m∞'s basin and the regions of noise features; `outsideOnly` tells
+/// whether they are all outside cells (noise regions are; m∞'s basin is when the flow is cut at Σ).
+std::vector<std::uint8_t> backgroundCells(const RestrictedDelaunay& rd, const FlowComplex& fc,
+                                          const std::vector<Feature>& features, bool& outsideOnly) {
   std::vector<std::uint8_t> bg(fc.basin.size());
+  std::atomic<bool> crosses{false};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bg.size(), 1 << 16), [&](const auto& r) {
-    for (std::size_t c = r.begin(); c != r.end(); ++c) bg[c] = fc.basin[c] == FlowComplex::kInfinityMaximum;
+    bool in = false;
+    for (std::size_t c = r.begin(); c != r.end(); ++c) {
+      bg[c] = fc.basin[c] == FlowComplex::kInfinityMaximum;
+      in |= bg[c] && rd.inside[c];
+    }
+    if (in) crosses.store(true, std::memory_order_relaxed);
   });
   for (const Feature& f : features)
     if (f.noise)
       for (int c : f.cells) bg[c] = 1;
+  outsideOnly = !crosses.load();
   return bg;
 }
 
@@ -237,6 +259,7 @@ struct OutsideTopology {
   int genus = 0;
   CellSetHomology homology;
   UnionFind vertexComponents{0};
+  ComplementComponents inside;  // the inside cells' components, for the background's b2
 };
 
 OutsideTopology outsideTopology(const RestrictedDelaunay& rd) {
@@ -250,7 +273,7 @@ OutsideTopology outsideTopology(const RestrictedDelaunay& rd) {
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, outside.size(), 1 << 16), [&](const auto& r) {
     for (std::size_t c = r.begin(); c != r.end(); ++c) outside[c] = !rd.inside[c];
   });
-  o.homology = cellSetHomology(t, outside, &o.vertexComponents);
+  o.homology = cellSetHomology(t, outside, &o.vertexComponents, &o.inside);
   return o;
 }
 
@@ -293,8 +316,9 @@ TopologyCheck checkTopology(const RestrictedDelaunay& rd, const std::vector<Feat
   return ck;
 }
 
-/// Features, measured and ranked, and the chamberless tunnels; returns the background's loops.
-int findFeatures(const RestrictedDelaunay& rd, const FlowComplex& fc, const FeatureOptions& opt, FeatureSet& set) {
+/// Features, measured and ranked; returns the background's cells.
+std::vector<std::uint8_t> findFeatures(const RestrictedDelaunay& rd, const FlowComplex& fc, const FeatureOptions& opt,
+                                       FeatureSet& set, bool& outsideOnly) {
   const detail::SaddleIndex si(rd.del, fc);
   set.features = buildFeatures(rd, fc, clusterMaxima(fc), si);
   std::vector<int> regionIndex(rd.del.cells.size(), -1);
@@ -308,10 +332,7 @@ int findFeatures(const RestrictedDelaunay& rd, const FlowComplex& fc, const Feat
   tbb::parallel_for(std::size_t(0), set.features.size(),
                     [&](std::size_t k) { detail::measureFeature(rd, fc, si, regionIndex, set.features[k]); });
   detail::rankFeatures(set, opt);
-  const std::vector<std::uint8_t> background = backgroundCells(fc, set.features);
-  const int loops = std::max(0, cellSetHomology(rd.del, background).b1);
-  set.chamberless = chamberlessTunnels(rd, fc, background, loops);
-  return loops;
+  return backgroundCells(rd, fc, set.features, outsideOnly);
 }
 
 }  // namespace
@@ -328,8 +349,16 @@ const char* featureTypeName(FeatureType t) {
 FeatureSet detectFeatures(const RestrictedDelaunay& rd, const FlowComplex& fc, const FeatureOptions& opt) {
   FeatureSet set;
   OutsideTopology outside;
-  int loops = 0;
-  tbb::parallel_invoke([&] { outside = outsideTopology(rd); }, [&] { loops = findFeatures(rd, fc, opt, set); });
+  std::vector<std::uint8_t> background;
+  bool outsideOnly = false;
+  tbb::parallel_invoke([&] { outside = outsideTopology(rd); },
+                       [&] { background = findFeatures(rd, fc, opt, set, outsideOnly); });
+  // A background within the outside extends the components of the outside's complement (the
+  // inside cells, joined once) instead of joining the inside cells again.
+  const CellSetHomology bg = outsideOnly ? cellSetHomology(rd.del, background, nullptr, &outside.inside, &rd.inside)
+                                         : cellSetHomology(rd.del, background);
+  const int loops = std::max(0, bg.b1);
+  set.chamberless = chamberlessTunnels(rd, fc, background, loops);
   set.check = checkTopology(rd, set.features, loops, outside);
   return set;
 }

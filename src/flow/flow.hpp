@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "common/geometry.hpp"
+#include "common/union_find.hpp"
 #include "delaunay/delaunay.hpp"
 
 namespace isocurate {
@@ -149,10 +150,19 @@ struct CellSetHomology {
   int b0 = 0, b1 = 0, b2 = 0;
   long long euler = 0;
 };
-struct UnionFind;
+/// The cells outside a set, joined through shared facets (their components give b2), kept to be
+/// extended to the complement of a subset instead of joined again.
+struct ComplementComponents {
+  UnionFind uf{0};
+  long long merges = 0;  // joins that merged two components
+};
 /// `components`, when given, receives the partition of the vertices (the infinite vertex as
 /// t.points.size()) into the components of the set's 1-skeleton, other vertices alone.
+/// `complement`, when given, receives the complement's components; with `joined`, it holds
+/// those of the cells `joined` marks, the complement of a superset of inSet, and is extended to
+/// inSet's complement (only the cells newly outside the set are visited).
 CellSetHomology cellSetHomology(const Tetrahedralization& t, const std::vector<std::uint8_t>& inSet,
-                                UnionFind* components = nullptr);
+                                UnionFind* components = nullptr, ComplementComponents* complement = nullptr,
+                                const std::vector<std::uint8_t>* joined = nullptr);
 
 }  // namespace isocurate

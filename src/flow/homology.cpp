@@ -84,15 +84,18 @@ std::pair<long long, long long> distinctEdges(const Rows<int>& rows, UnionFind& 
   return {edges, merges};
 }
 
-/// Merges of the complement's cells through their shared facets.
-long long complementMerges(const Tetrahedralization& t, const std::vector<std::uint8_t>& inSet) {
-  UnionFind uf(t.cellCount());
+/// Joins in `uf` the complement's cells through their shared facets; returns the merges. With
+/// `joined` (cells already joined: the complement of a superset), only the other cells are visited
+/// and joined to every neighbour in the complement: a joined neighbour is not visited, so its
+/// pair is joined from this side whatever the order.
+long long complementMerges(const Tetrahedralization& t, const std::vector<std::uint8_t>& inSet, UnionFind& uf,
+                           const std::vector<std::uint8_t>* joined) {
   long long merges = 0;
   for (int c = 0; c < t.cellCount(); ++c) {
-    if (inSet[c]) continue;
+    if (inSet[c] || (joined && (*joined)[c])) continue;
     for (int i = 0; i < 4; ++i) {
       const int n = t.neighbors[c][i];
-      if (!inSet[n] && n < c) merges += uf.unite(c, n);
+      if (!inSet[n] && (n < c || (joined && (*joined)[n]))) merges += uf.unite(c, n);
     }
   }
   return merges;
@@ -101,27 +104,35 @@ long long complementMerges(const Tetrahedralization& t, const std::vector<std::u
 }  // namespace
 
 CellSetHomology cellSetHomology(const Tetrahedralization& t, const std::vector<std::uint8_t>& inSet,
-                                UnionFind* components) {
+                                UnionFind* components, ComplementComponents* complement,
+                                const std::vector<std::uint8_t>* joined) {
   const int nPoints = int(t.points.size());
   const int infinite = nPoints;  // the infinite vertex as an ordinary vertex of S³
   auto vid = [&](int v) { return v < 0 ? infinite : v; };
   std::vector<std::uint8_t> vertexUsed(nPoints + 1, 0), listed(t.cells.size(), 0);
   const CellCounts counts = scanCells(t, inSet, vid, vertexUsed, listed);
   UnionFind uf(nPoints + 1);
+  ComplementComponents local;
+  ComplementComponents& outer = complement ? *complement : local;
+  if (!joined) outer = ComplementComponents{};
   CellSetHomology h;
+  // The 1-skeleton and the complement's components are independent.
+  long long ne = 0, merges = 0;
+  tbb::parallel_invoke(
+      [&] { if (counts.cells > 0) std::tie(ne, merges) = distinctEdges(listedEdges(t, listed, nPoints + 1, vid), uf); },
+      [&] {
+        if (counts.complement == 0 || (counts.cells == 0 && !complement)) return;
+        if (outer.uf.parent.empty()) outer.uf = UnionFind(t.cells.size());
+        outer.merges += complementMerges(t, inSet, outer.uf, joined);
+      });
   if (counts.cells > 0) {
-    // The 1-skeleton and the complement's components are independent.
-    long long ne = 0, merges = 0, complementParts = 0;
-    tbb::parallel_invoke(
-        [&] { std::tie(ne, merges) = distinctEdges(listedEdges(t, listed, nPoints + 1, vid), uf); },
-        [&] { if (counts.complement > 0) complementParts = counts.complement - complementMerges(t, inSet); });
     const long long nv = std::count(vertexUsed.begin(), vertexUsed.end(), 1);
     h.euler = nv - ne + counts.triangles - counts.cells;
     h.b0 = int(nv - merges);
     if (counts.complement == 0) {  // the whole 3-sphere: b3 = 1, χ = 0
       h.b1 = h.b2 = 0;
     } else {
-      h.b2 = int(complementParts) - 1;
+      h.b2 = int(counts.complement - outer.merges) - 1;
       h.b1 = int(h.b0 + h.b2 - h.euler);
     }
   }
