@@ -80,9 +80,16 @@ const std::array<std::int8_t, 1 << 14>& linkEulerTable() {
   return table;
 }
 
+// Arrays of this size and up ask for transparent huge pages (the system's THP mode is madvise):
+// the sweeps, the merge and the labels access them at random, and with 4 KiB pages nearly every
+// access also missed the TLB (noisy GroEL 256³ under load: the two sweeps 8.5-8.8 -> 4.9-5.0 CPU
+// s, the merge 0.90 -> 0.62-0.72). Released ranges (releasePages) split the huge pages.
+constexpr std::size_t kHugeFrom = std::size_t(4) << 20;
+
 void* mapPages(std::size_t bytes) {
   void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (p == MAP_FAILED) throw std::bad_alloc();
+  if (bytes >= kHugeFrom) madvise(p, bytes, MADV_HUGEPAGE);
   return p;
 }
 void unmapPages(void* p, std::size_t bytes) {

@@ -16,6 +16,7 @@ namespace isocurate::detail {
 /// returns its pages at once. Through malloc, arrays of a 128³ grid (8-17 MB) land on the heap
 /// once glibc's dynamic mmap threshold has risen, and freed ones then stay resident: the peak
 /// was 100 bytes/sample there against 64 on 256³ (measured with the contour tree benchmark).
+/// Arrays of 4 MiB and more ask for transparent huge pages (madvise).
 void* mapPages(std::size_t bytes);  // throws std::bad_alloc
 void unmapPages(void* p, std::size_t bytes);
 void releasePages(void* p, std::size_t bytes);  // drops the whole pages of [p, p + bytes); they read as 0
