@@ -89,10 +89,8 @@ double floorSeconds(const Volume& v) {
   const ValueStats s = computeStats(v);
   const auto t0 = std::chrono::steady_clock::now();
   const detail::PaddedGrid g(v, detail::defaultPadValue(s.min, s.max));
-  detail::VertexOrder ord = detail::sortVertices(g);
-  auto slots = detail::makeBuffer<detail::SweepSlot>(g.n);
-  detail::initSweepSlots(ord, g.n, slots.get());
-  ord.rank.reset();
+  const detail::VertexOrder ord = detail::sortVertices(g, false);
+  auto slots = detail::makeBuffer<detail::RankSlot>(g.n);  // kUnswept
   auto parent = detail::makeBuffer<std::uint32_t>(g.n);
   auto degree = detail::makeBuffer<std::uint8_t>(g.n);
   detail::floorJoinSweep(g, ord, slots.get(), parent.get(), degree.get());

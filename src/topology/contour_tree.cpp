@@ -166,6 +166,18 @@ inline std::uint32_t findRoot(SweepSlot* s, std::uint32_t x) {
   }
 }
 
+// findRoot on RankSlots (a non-root holds its parent + 1).
+inline std::uint32_t findRankRoot(RankSlot* s, std::uint32_t x) {
+  for (;;) {
+    const std::uint32_t p = s[x];
+    if (p & kRoot) return x;
+    const std::uint32_t pp = s[p - 1];
+    if (pp & kRoot) return p - 1;
+    s[x] = pp;
+    x = pp - 1;
+  }
+}
+
 // Calls fn(neighbour, slot) for the in-grid Freudenthal neighbours of padded vertex v. Data
 // vertices have all 14; only the padding layer needs bounds checks.
 template <class Fn>
@@ -213,11 +225,10 @@ inline std::uint32_t linkRoots(SweepSlot* s, std::uint32_t ru, std::uint32_t rv)
 
 }  // namespace
 
-VertexOrder sortVertices(const PaddedGrid& g) {
+VertexOrder sortVertices(const PaddedGrid& g, bool withRank) {
   const Volume& vol = *g.volume;
   VertexOrder out;
   out.order = makeBuffer<std::uint32_t>(g.n);
-  out.rank = makeBuffer<std::uint32_t>(g.n);
   // Padding first, by index: it is below every sample.
   std::size_t r = 0;
   for (int k = 0; k < g.nz; ++k)
@@ -246,17 +257,12 @@ VertexOrder sortVertices(const PaddedGrid& g) {
       out.order[out.numPad + q] = std::uint32_t(keys[q]);
     });
   }
+  if (!withRank) return out;
+  out.rank = makeBuffer<std::uint32_t>(g.n);
   tbb::parallel_for(std::size_t(0), g.n, [&](std::size_t q) {
     out.rank[out.order[q]] = std::uint32_t(q);
   });
   return out;
-}
-
-void initSweepSlots(const VertexOrder& ord, std::size_t n, SweepSlot* slots) {
-  const std::uint32_t* rank = ord.rank.get();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
-    for (std::size_t v = range.begin(); v != range.end(); ++v) slots[v].rank = rank[v];
-  });
 }
 
 const std::array<bool, 1 << 14>& plRegularTable() {
@@ -593,12 +599,13 @@ Buffer<MergeVertex> mergeRecords(const CriticalSweeps& sw, bool genusNodes, std:
 
 // One sweep over every vertex (descending = the join sweep), its tree indexed by rank:
 // parent[r] = the rank of the vertex below (join) / above (split) in the augmented tree,
-// degree[r] = components merged, linkEuler[r] (join only) = χ of the upper link. Union-find
-// roots carry kRoot | the extreme RANK of their component. Separate compact arrays, not the
-// merge records: two sweeps filling one record array each paid the write-allocate of every
-// 16-byte record (measured ~25% slower sweeps). kLinkEuler false: the benchmark's floor.
+// degree[r] = components merged, linkEuler[r] (join only) = χ of the upper link. s: one
+// RankSlot per vertex, kUnswept before the sweep; union-find roots carry kRoot | the extreme
+// RANK of their component. Separate compact arrays, not the merge records: two sweeps filling
+// one record array each paid the write-allocate of every 16-byte record (measured ~25% slower
+// sweeps). kLinkEuler false: the benchmark's floor.
 template <bool kDescending, bool kLinkEuler = kDescending>
-void rankSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, std::uint32_t* parent,
+void rankSweep(const PaddedGrid& g, const VertexOrder& ord, RankSlot* s, std::uint32_t* parent,
                std::uint8_t* degree, std::int8_t* linkEuler) {
   const auto& chi = linkEulerTable();
   const std::uint32_t* order = ord.order.get();
@@ -613,24 +620,24 @@ void rankSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, std::u
       }
     }
     const std::uint32_t v = order[r];
-    s[v].uf = kRoot | std::uint32_t(r);
+    s[v] = kRoot | std::uint32_t(r);
     parent[r] = kNone;
     std::uint32_t rv = v;  // root of v's component
     unsigned count = 0, mask = 0;
     forNeighbours(g, v, r < ord.numPad, [&](std::uint32_t u, int q) {
-      if (kDescending ? s[u].rank <= r : s[u].rank >= r) return;
+      if (s[u] == kUnswept) return;
       mask |= 1u << q;
-      const std::uint32_t ru = findRoot(s, u);
+      const std::uint32_t ru = findRankRoot(s, u);
       if (ru == rv) return;
-      parent[s[ru].uf & ~kRoot] = std::uint32_t(r);
+      parent[s[ru] & ~kRoot] = std::uint32_t(r);
       ++count;
       if (linkPriority(ru) > linkPriority(rv)) {
-        s[rv].uf = ru;
+        s[rv] = ru + 1;
         rv = ru;
       } else {
-        s[ru].uf = rv;
+        s[ru] = rv + 1;
       }
-      s[rv].uf = kRoot | std::uint32_t(r);
+      s[rv] = kRoot | std::uint32_t(r);
     });
     degree[r] = std::uint8_t(count);
     if constexpr (kLinkEuler) linkEuler[r] = chi[mask];
@@ -678,7 +685,7 @@ Buffer<MergeVertex> rankRecords(const VertexOrder& ord, std::size_t n, const Ran
 
 }  // namespace
 
-void floorJoinSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* slots, std::uint32_t* parent,
+void floorJoinSweep(const PaddedGrid& g, const VertexOrder& ord, RankSlot* slots, std::uint32_t* parent,
                     std::uint8_t* upDegree) {
   rankSweep<true, false>(g, ord, slots, parent, upDegree, nullptr);
 }
@@ -687,16 +694,13 @@ namespace {
 
 // Sorts the vertices, runs the join and split sweeps (one per core) and returns the rank-indexed
 // merge records. `ord` keeps the order (the labels need it). Peak memory is the sweeps' state:
-// order, two sweep slots and the trees (31 bytes/sample), then trees, order and records.
+// order, two sweeps' RankSlots and the trees (23 bytes/sample), then trees, order and records.
 Buffer<MergeVertex> sweepAllSamples(const PaddedGrid& g, bool genusNodes, const ProgressFn& progress,
                                     VertexOrder& ord, std::vector<std::uint32_t>& nodeVertices) {
   const std::size_t n = g.n;
-  ord = sortVertices(g);
-  auto slotsJ = makeBuffer<SweepSlot>(n);
-  auto slotsS = makeBuffer<SweepSlot>(n);
-  initSweepSlots(ord, n, slotsJ.get());
-  initSweepSlots(ord, n, slotsS.get());
-  ord.rank.reset();
+  ord = sortVertices(g, false);
+  auto slotsJ = makeBuffer<RankSlot>(n);  // kUnswept
+  auto slotsS = makeBuffer<RankSlot>(n);
   report(progress, "contour tree", 0.2);
 
   RankTrees t{makeBuffer<std::uint32_t>(n), makeBuffer<std::uint32_t>(n), makeBuffer<std::uint8_t>(n),

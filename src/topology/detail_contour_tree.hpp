@@ -35,18 +35,18 @@ Buffer<T> makeBuffer(std::size_t n) {
 }
 
 /// The simulation-of-simplicity order of the padded grid's vertices: padding first (by index),
-/// then the data by (value, index). order[r] = vertex of rank r; rank[order[r]] = r.
+/// then the data by (value, index). order[r] = vertex of rank r; rank[order[r]] = r (only
+/// withRank: the sweeps of the merge over every sample need no rank).
 struct VertexOrder {
   Buffer<std::uint32_t> order, rank;
   std::size_t numPad = 0;
 };
-VertexOrder sortVertices(const PaddedGrid& grid);
+VertexOrder sortVertices(const PaddedGrid& grid, bool withRank = true);
 
 /// Per-vertex state of a sweep, interleaved so that the rank test and the union-find step on a
 /// neighbour touch one cache line. `uf` holds the parent of a non-root, or kRoot | the extreme of
-/// the component (lowest for the join sweep, highest for the split sweep) at a root, in the
-/// sweep's own numbering: a rank (rankSweep) or a C' index (criticalSweep, whose comment says
-/// what `rank` holds there).
+/// the component (lowest for the join sweep, highest for the split sweep) at a root, as a C'
+/// index (criticalSweep, whose comment says what `rank` holds there).
 struct SweepSlot {
   std::uint32_t rank, uf;
 };
@@ -54,12 +54,17 @@ inline constexpr std::uint32_t kRoot = 0x80000000u;
 /// Largest padded grid the sweeps handle (31-bit vertex ids).
 inline constexpr std::size_t kMaxSweepVertices = std::size_t(kRoot) - 2;
 
-/// Fills slots[v].rank from the order (the union-find part is set by the sweep).
-void initSweepSlots(const VertexOrder& order, std::size_t n, SweepSlot* slots);
+/// The union-find state of a vertex in the sweeps of the merge over every sample (rankSweep), in
+/// 4 bytes: kUnswept before the vertex is swept (they visit the vertices in rank order, so "swept"
+/// needs no rank: half the bytes of a SweepSlot per neighbour test), then kRoot | the extreme rank
+/// of its component at a root, else its parent + 1.
+using RankSlot = std::uint32_t;
+inline constexpr RankSlot kUnswept = 0;
 
 /// The benchmark's floor: the join sweep of the merge over every sample (the tree indexed by
-/// rank: parent[r] = the rank below, upDegree[r]) without the upper links' χ.
-void floorJoinSweep(const PaddedGrid& grid, const VertexOrder& order, SweepSlot* slots, std::uint32_t* parent,
+/// rank: parent[r] = the rank below, upDegree[r]) without the upper links' χ. slots: n RankSlots,
+/// kUnswept (a fresh Buffer).
+void floorJoinSweep(const PaddedGrid& grid, const VertexOrder& order, RankSlot* slots, std::uint32_t* parent,
                     std::uint8_t* upDegree);
 
 /// PL-regular vertices: the 14-bit mask of a data vertex's upper neighbours leaves both its upper
