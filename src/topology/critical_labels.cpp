@@ -14,30 +14,39 @@
 namespace isocurate::detail {
 namespace {
 
-// The minimal tree rooted at Outside, for the labelling's searches: each node's parent (node and
-// arc), preorder interval (ancestor tests in O(1)), order key, one jump pointer (Myers'
-// skew-binary scheme: reaching the last ancestor with a property that holds on a prefix of the
-// root path takes O(log depth) steps, with one extra word per node), and its arcs as Links that
-// carry what choosing the way towards a target needs, so that a step reads one node record and
-// one run of links instead of chasing arc and node records.
+// The minimal tree rooted at Outside, for the labelling's searches, in final arc ids. Per node,
+// in one 32-byte record, what a search step out of it towards the parent needs (its key, its
+// parent's key and arc, its preorder interval: ancestor tests in O(1)); the child arcs as Links
+// carrying their far end's key and preorder interval, so that choosing the way towards a target
+// reads the node record and, when the target is below, one run of links. The parents and Myers'
+// skew-binary jump pointers (reaching the last ancestor with a property that holds on a prefix of
+// the root path in O(log depth) steps) sit apart: only the rare long searches climb.
 struct RootedTree {
   struct alignas(32) Node {
-    std::uint64_t key = 0;  // (value, padded index); Outside is below everything
-    std::uint32_t tin = 0, tout = 0, parent = 0, jump = 0, parentArc = kNone;
-    std::uint32_t link = 0;  // its links: [link, next node's link)
+    std::uint64_t key = 0;        // (value, padded index); Outside is below everything
+    std::uint64_t parentKey = 0;  // Outside's: 0 (it has no parent arc)
+    std::uint32_t tin = 0, tout = 0, parentArc = kNone;
+    std::uint32_t link = 0;  // its child links: [link, next node's link)
   };
-  // An arc at a node: the far end's key and the preorder interval of the far side (for the arc
-  // to the parent, the node's own interval: the far side is everything outside it).
   struct Link {
     std::uint64_t farKey;
-    std::uint32_t tin, tout, arc, toParent;
+    std::uint32_t tin, tout, arc;
+  };
+  struct Climb {
+    std::uint32_t parent, jump;
   };
   struct ArcEnds {
     std::uint32_t child, parent;
   };
+  // The way out of a node towards a target: the arc and the key at its far end.
+  struct Way {
+    std::uint64_t farKey;
+    std::uint32_t arc;
+  };
   std::vector<Node> node;  // one per node, and a sentinel closing the last node's links
   std::vector<Link> link;
-  std::vector<ArcEnds> arc;  // per raw arc
+  std::vector<Climb> climb;
+  std::vector<ArcEnds> arc;  // per final arc
   bool isAncestor(std::uint32_t u, std::uint32_t w) const {
     return node[u].tin <= node[w].tin && node[w].tin <= node[u].tout;
   }
@@ -45,35 +54,35 @@ struct RootedTree {
   template <class Property>
   std::uint32_t lastWith(std::uint32_t x, Property&& has) const {
     for (;;) {
-      if (has(node[x].jump)) x = node[x].jump;
-      else if (has(node[x].parent)) x = node[x].parent;
+      if (has(climb[x].jump)) x = climb[x].jump;
+      else if (has(climb[x].parent)) x = climb[x].parent;
       else return x;
     }
   }
-  // The link out of `from` on the way to the node with preorder number `targetTin` (!= from).
-  const Link* towards(std::uint32_t from, std::uint32_t targetTin) const {
+  // The way out of `from` towards the node with preorder number `targetTin` (!= from).
+  Way towards(std::uint32_t from, std::uint32_t targetTin) const {
     const Node& f = node[from];
-    const bool below = f.tin <= targetTin && targetTin <= f.tout;
+    if (targetTin < f.tin || targetTin > f.tout) return {f.parentKey, f.parentArc};
     for (std::uint32_t q = f.link; q < node[from + 1].link; ++q) {
       const Link& l = link[q];
-      if (l.toParent ? !below : (l.tin <= targetTin && targetTin <= l.tout)) return &l;
+      if (l.tin <= targetTin && targetTin <= l.tout) return {l.farKey, l.arc};
     }
-    return nullptr;
+    return {0, kNone};
   }
 };
 
-// `raw`: arc ends are node ids, upper first (resolveArcEnds).
+// `raw`: arc ends are node ids, upper first (resolveArcEnds); newId: final arc ids.
 RootedTree rootTree(const PaddedGrid& g, const std::vector<std::uint32_t>& nodeVertices,
-                    const std::vector<RawArc>& raw) {
+                    const std::vector<RawArc>& raw, const std::uint32_t* newId) {
   const std::size_t nn = nodeVertices.size() + 1;
   const std::uint32_t outside = std::uint32_t(nn - 1);
   RootedTree t;
   t.node.resize(nn + 1);
+  t.climb.assign(nn, {outside, outside});
   for (std::size_t q = 0; q < nodeVertices.size(); ++q) {
     const auto p = g.coords(nodeVertices[q]);
     t.node[q].key = simulationKey(g.value(p[0], p[1], p[2]), nodeVertices[q]);
   }
-  for (auto& nd : t.node) nd.parent = nd.jump = outside;
   // Each node's incident arcs by arc id (a counting sort by node, serial like the search after
   // it: a bucket per node, not the in-order compaction of scatterInBlocks).
   std::vector<std::uint32_t> first(nn + 1, 0);
@@ -89,7 +98,7 @@ RootedTree rootTree(const PaddedGrid& g, const std::vector<std::uint32_t>& nodeV
     }
   // Iterative depth-first search from Outside: a node is numbered, and gets its jump pointer,
   // when first reached (its parent's is set by then); tout when its last arc is done.
-  std::vector<std::uint32_t> depth(nn, 0);
+  std::vector<std::uint32_t> depth(nn, 0), parentRaw(nn, kNone);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{outside, first[outside]}};
   std::uint32_t clock = 0;
   t.node[outside].tin = clock++;
@@ -101,40 +110,43 @@ RootedTree rootTree(const PaddedGrid& g, const std::vector<std::uint32_t>& nodeV
       continue;
     }
     const std::uint32_t a = incident[at++];
-    if (a == t.node[u].parentArc) continue;
+    if (a == parentRaw[u]) continue;
     const std::uint32_t w = raw[a].start == u ? raw[a].end : raw[a].start;
-    RootedTree::Node& nw = t.node[w];
-    const std::uint32_t j = t.node[u].jump;
-    nw.parent = u;
-    nw.parentArc = a;
+    const std::uint32_t j = t.climb[u].jump;
+    parentRaw[w] = a;
     depth[w] = depth[u] + 1;
-    nw.jump = depth[u] - depth[j] == depth[j] - depth[t.node[j].jump] ? t.node[j].jump : u;
-    nw.tin = clock++;
+    t.climb[w] = {u, depth[u] - depth[j] == depth[j] - depth[t.climb[j].jump] ? t.climb[j].jump : u};
+    t.node[w].tin = clock++;
     stack.emplace_back(w, first[w]);
   }
   t.arc.assign(raw.size(), {kNone, kNone});
-  t.link.resize(first[nn]);
+  t.link.reserve(first[nn] / 2);  // the child links: one per arc
   for (std::uint32_t u = 0; u < nn; ++u) {
-    t.node[u].link = first[u];
+    RootedTree::Node& nu = t.node[u];
+    nu.link = std::uint32_t(t.link.size());
+    if (parentRaw[u] != kNone) {
+      nu.parentKey = t.node[t.climb[u].parent].key;
+      nu.parentArc = newId[parentRaw[u]];
+      t.arc[nu.parentArc] = {u, t.climb[u].parent};
+    }
     for (std::uint32_t q = first[u]; q < first[u + 1]; ++q) {
       const std::uint32_t a = incident[q], w = raw[a].start == u ? raw[a].end : raw[a].start;
-      const bool toParent = a == t.node[u].parentArc;
-      const RootedTree::Node& side = toParent ? t.node[u] : t.node[w];
-      t.link[q] = {t.node[w].key, side.tin, side.tout, a, toParent};
-      if (!toParent) t.arc[a] = {w, u};
+      if (a != parentRaw[u]) t.link.push_back({t.node[w].key, t.node[w].tin, t.node[w].tout, newId[a]});
     }
   }
-  t.node[nn].link = first[nn];
+  t.node[nn].link = std::uint32_t(t.link.size());
   return t;
 }
 
-// Where a C' vertex sits in the minimal tree: a node, or inside a raw arc.
+// Where a C' vertex sits in the minimal tree: a node, or inside a final arc; `tin`: the preorder
+// number of the node, or of the arc's child end (the way towards it from outside the arc).
 struct TreePlace {
   std::uint32_t id;
   bool node;
+  std::uint32_t tin;
 };
 
-// The raw arc holding a PL-regular vertex v of order key `vKey`, given its heads: a below v, b
+// The final arc holding a PL-regular vertex v of order key `vKey`, given its heads: a below v, b
 // above, such that the tree path from a to b crosses v's level once, at v (see labelRegularSamples:
 // the path from a stays below v's level until v, the path on to b above it). v's arc is the one
 // edge of that path that spans v's level. The path may cross much of the tree (on a noisy map
@@ -144,36 +156,35 @@ struct TreePlace {
 // holds on a prefix, found with the jump pointers.
 std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, std::uint64_t vKey) {
   if (!a.node && !b.node && a.id == b.id) return a.id;
-  // A head inside a raw arc: the path leaves that arc by the end on the other head's side; v is
-  // on the arc itself when that end lies beyond v's level.
-  auto tinOf = [&](TreePlace p) { return t.node[p.node ? p.id : t.arc[p.id].child].tin; };
-  auto exitTowards = [&](std::uint32_t e, TreePlace to) {
+  // A head inside an arc: the path leaves that arc by the end on the other head's side; v is on
+  // the arc itself when that end lies beyond v's level.
+  auto exitTowards = [&](std::uint32_t e, std::uint32_t target) {
     const RootedTree::ArcEnds ends = t.arc[e];
     const RootedTree::Node& c = t.node[ends.child];
-    const std::uint32_t target = tinOf(to);
     return c.tin <= target && target <= c.tout ? ends.child : ends.parent;
   };
   if (!a.node) {
-    const std::uint32_t x = exitTowards(a.id, b);
+    const std::uint32_t x = exitTowards(a.id, b.tin);
     if (t.node[x].key > vKey) return a.id;
-    a = {x, true};
+    a = {x, true, t.node[x].tin};
   }
   if (!b.node) {
-    const std::uint32_t y = exitTowards(b.id, a);
+    const std::uint32_t y = exitTowards(b.id, a.tin);
     if (t.node[y].key < vKey) return b.id;
-    b = {y, true};
+    b = {y, true, t.node[y].tin};
   }
-  // Most often v's arc is incident to a head (measured: 99.8% of the samples of betaGal): the
-  // first arc of the path out of b, if it falls past v's level, or the last one into a.
-  if (const RootedTree::Link* l = t.towards(b.id, t.node[a.id].tin); l && l->farKey < vKey) return l->arc;
-  if (const RootedTree::Link* l = t.towards(a.id, t.node[b.id].tin); l && l->farKey > vKey) return l->arc;
+  // Most often v's arc is incident to a head (measured: 99.8% of the samples of betaGal, 99% of
+  // the searches of GroEL with band-limited noise): the first arc of the path out of b, if it
+  // falls past v's level, or the last one into a.
+  if (const RootedTree::Way w = t.towards(b.id, a.tin); w.arc != kNone && w.farKey < vKey) return w.arc;
+  if (const RootedTree::Way w = t.towards(a.id, b.tin); w.arc != kNone && w.farKey > vKey) return w.arc;
   if (!t.isAncestor(b.id, a.id)) {  // b's side of the lca: falling towards v
     const std::uint32_t x = t.lastWith(b.id, [&](std::uint32_t y) { return t.node[y].key > vKey && !t.isAncestor(y, a.id); });
-    if (t.node[t.node[x].parent].key < vKey) return t.node[x].parentArc;
+    if (t.node[x].parentKey < vKey) return t.node[x].parentArc;
   }
   if (!t.isAncestor(a.id, b.id)) {  // a's side: rising towards v
     const std::uint32_t x = t.lastWith(a.id, [&](std::uint32_t y) { return t.node[y].key < vKey && !t.isAncestor(y, b.id); });
-    if (t.node[t.node[x].parent].key > vKey) return t.node[x].parentArc;
+    if (t.node[x].parentKey > vKey) return t.node[x].parentArc;
   }
   throw std::logic_error("contour tree: no arc for a regular vertex");
 }
@@ -193,24 +204,36 @@ std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, 
 // along a row), then in a per-thread direct-mapped table of pairs sized to stay in L3 (betaGal
 // 256³: 16.6M regular samples, 1.3M searches with 2^20 entries, 8.2M with 2^14), whose entries
 // also count their samples: one increment in the line just read instead of a scattered one per
-// sample. The table slot of the sample eight ahead in the row is prefetched.
+// sample. The table slot and the two heads' places of the sample eight ahead in the row are
+// prefetched; four ahead, when its slot holds another pair, the evicted entry's count and the
+// upper head's node record (the first step of its search). (GroEL with band-limited noise, 128³: 2.0M regular samples, 0.70M searches with
+// 2^18 entries for 0.39M distinct pairs, 99% of them settled at a head; a row neighbour rarely
+// shares the pair, and the exact "neighbour's arc spans my level" rule settled only 10% of the
+// misses, for more than it saved.)
 void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std::vector<std::uint32_t>& nodeVertices,
                          const LastJoin& joined, std::uint32_t outside, const std::uint32_t* newId,
                          std::vector<RawArc>& raw, std::uint32_t* label) {
   const Volume& volume = *g.volume;
   const std::uint32_t nc = sw.numCritical;
-  const RootedTree tree = rootTree(g, nodeVertices, raw);
-  // Per C' vertex, where it sits, as its label: kNodeLabel | node id, or its raw arc (4 bytes
-  // instead of a 16-byte merge record on every look-up).
-  std::vector<std::uint32_t> placeOf(nc);
+  const RootedTree tree = rootTree(g, nodeVertices, raw, newId);
+  // Per C' vertex, its final label (kNodeLabel | node id, or its arc's final id) and the preorder
+  // number its searches start from: 8 bytes instead of a 16-byte merge record and a node record
+  // on every look-up.
+  struct Place {
+    std::uint32_t label, tin;
+  };
+  std::vector<Place> placeOf(nc);
   tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, nc), [&](const auto& range) {
     for (std::uint32_t c = range.begin(); c != range.end(); ++c) {
       const MergeVertex& mv = sw.merge[c];
-      placeOf[c] = (mv.flags & kPad) ? ContourTree::kNodeLabel | outside : mergeLabel(mv, joined);
+      const std::uint32_t l = (mv.flags & kPad) ? ContourTree::kNodeLabel | outside : renumbered(mergeLabel(mv, joined), newId);
+      const std::uint32_t from = (l & ContourTree::kNodeLabel) ? l & ~ContourTree::kNodeLabel : tree.arc[l].child;
+      placeOf[c] = {l, tree.node[from].tin};
     }
   });
   auto place = [&](std::uint32_t c) -> TreePlace {
-    return {placeOf[c] & ~ContourTree::kNodeLabel, bool(placeOf[c] & ContourTree::kNodeLabel)};
+    const Place pl = placeOf[c];
+    return {pl.label & ~ContourTree::kNodeLabel, bool(pl.label & ContourTree::kNodeLabel), pl.tin};
   };
   struct PairEntry {
     std::uint64_t pair = ~std::uint64_t(0);
@@ -237,10 +260,24 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
         const std::size_t base = volume.index(0, j, k), p0 = g.fromVolume(0, j, k);
         for (int i = 0; i < volume.dims[0]; ++i) {
           const std::size_t p = p0 + i, q = base + i;
-          if (i + 8 < volume.dims[0] && (sw.join[p + 8].rank & kHead)) __builtin_prefetch(&table[slot(pairOf(p + 8))]);
+          if (i + 8 < volume.dims[0] && (sw.join[p + 8].rank & kHead)) {
+            const std::uint64_t ahead = pairOf(p + 8);
+            __builtin_prefetch(&table[slot(ahead)]);
+            __builtin_prefetch(&placeOf[std::uint32_t(ahead >> 32)]);
+            __builtin_prefetch(&placeOf[std::uint32_t(ahead)]);
+          }
+          if (i + 4 < volume.dims[0] && (sw.join[p + 4].rank & kHead)) {
+            const std::uint64_t ahead = pairOf(p + 4);
+            const PairEntry& e = table[slot(ahead)];
+            if (e.pair != ahead) {
+              if (e.count != 0) __builtin_prefetch(&local.count[e.label]);
+              const Place pb = placeOf[std::uint32_t(ahead)];
+              if (pb.label & ContourTree::kNodeLabel) __builtin_prefetch(&tree.node[pb.label & ~ContourTree::kNodeLabel]);
+            }
+          }
           const std::uint32_t h = sw.join[p].rank;
           if (!(h & kHead)) {
-            label[q] = renumbered(placeOf[h & kHeadIndex], newId);  // a C' vertex: its own place
+            label[q] = placeOf[h & kHeadIndex].label;  // a C' vertex: its own place
             continue;
           }
           const std::uint64_t pair = pairOf(p);
@@ -250,7 +287,7 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
               if (e.count != 0) local.count[e.label] += e.count;
               const std::uint64_t vKey = simulationKey(volume.values[q], p);
               const std::uint32_t a = arcOfRegularVertex(tree, place(std::uint32_t(pair >> 32)), place(std::uint32_t(pair)), vKey);
-              e = {pair, newId[a], 0};
+              e = {pair, a, 0};
             }
             last = &e;
           }
