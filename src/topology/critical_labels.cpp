@@ -206,7 +206,8 @@ std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, 
 // also count their samples: one increment in the line just read instead of a scattered one per
 // sample. The table slot and the two heads' places of the sample eight ahead in the row are
 // prefetched; four ahead, when its slot holds another pair, the evicted entry's count and the
-// upper head's node record (the first step of its search). (GroEL with band-limited noise, 128³: 2.0M regular samples, 0.70M searches with
+// upper head's node record (the first step of its search). A head's pair is computed once, at
+// the first prefetch (GroEL 256³ label phase CPU 0.48-0.54 -> 0.39-0.44 s). (GroEL with band-limited noise, 128³: 2.0M regular samples, 0.70M searches with
 // 2^18 entries for 0.39M distinct pairs, 99% of them settled at a head; a row neighbour rarely
 // shares the pair, and the exact "neighbour's arc spans my level" rule settled only 10% of the
 // misses, for more than it saved.)
@@ -258,20 +259,24 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
     for (int k = range.begin(); k != range.end(); ++k)
       for (int j = 0; j < volume.dims[1]; ++j) {
         const std::size_t base = volume.index(0, j, k), p0 = g.fromVolume(0, j, k);
-        for (int i = 0; i < volume.dims[0]; ++i) {
+        // The pairs (and slots) of the heads ahead, computed once at the first prefetch.
+        std::uint64_t ahead[16];
+        const int nx = volume.dims[0];
+        for (int i = 0; i < std::min(8, nx); ++i) ahead[i] = pairOf(p0 + i);
+        for (int i = 0; i < nx; ++i) {
           const std::size_t p = p0 + i, q = base + i;
-          if (i + 8 < volume.dims[0] && (sw.join[p + 8].rank & kHead)) {
-            const std::uint64_t ahead = pairOf(p + 8);
-            __builtin_prefetch(&table[slot(ahead)]);
-            __builtin_prefetch(&placeOf[std::uint32_t(ahead >> 32)]);
-            __builtin_prefetch(&placeOf[std::uint32_t(ahead)]);
+          if (i + 8 < nx && (sw.join[p + 8].rank & kHead)) {
+            const std::uint64_t pr = ahead[(i + 8) & 15] = pairOf(p + 8);
+            __builtin_prefetch(&table[slot(pr)]);
+            __builtin_prefetch(&placeOf[std::uint32_t(pr >> 32)]);
+            __builtin_prefetch(&placeOf[std::uint32_t(pr)]);
           }
-          if (i + 4 < volume.dims[0] && (sw.join[p + 4].rank & kHead)) {
-            const std::uint64_t ahead = pairOf(p + 4);
-            const PairEntry& e = table[slot(ahead)];
-            if (e.pair != ahead) {
+          if (i + 4 < nx && (sw.join[p + 4].rank & kHead)) {
+            const std::uint64_t pr = ahead[(i + 4) & 15];
+            const PairEntry& e = table[slot(pr)];
+            if (e.pair != pr) {
               if (e.count != 0) __builtin_prefetch(&local.count[e.label]);
-              const Place pb = placeOf[std::uint32_t(ahead)];
+              const Place pb = placeOf[std::uint32_t(pr)];
               if (pb.label & ContourTree::kNodeLabel) __builtin_prefetch(&tree.node[pb.label & ~ContourTree::kNodeLabel]);
             }
           }
@@ -280,7 +285,7 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
             label[q] = placeOf[h & kHeadIndex].label;  // a C' vertex: its own place
             continue;
           }
-          const std::uint64_t pair = pairOf(p);
+          const std::uint64_t pair = ahead[i & 15];
           if (last == nullptr || last->pair != pair) {
             PairEntry& e = table[slot(pair)];
             if (e.pair != pair) {
