@@ -369,6 +369,16 @@ std::vector<std::uint8_t> outsideCells(const RestrictedDelaunay& rd) {
   return out;
 }
 
+/// A hollow ball: outer sphere radius 10, cavity radius 5, sampled on both spheres.
+RestrictedDelaunay hollowBall() {
+  const Volume v = padVolume(sampleField([](Vec3 p) { return std::min(10.0 - norm(p), norm(p) - 5.0); },
+                                         {-11, -11, -11}, {11, 11, 11}, 0.5));
+  std::vector<Vec3> pts = sphereSamples(10, {}, 3000);
+  const std::vector<Vec3> inner = sphereSamples(5, {}, 800);
+  pts.insert(pts.end(), inner.begin(), inner.end());
+  return triangulateAndLabel(v, 0.0, pts);
+}
+
 }  // namespace
 
 TEST(FlowComplex, OutsideComplexOfTorusHasOneLoop) {
@@ -403,12 +413,7 @@ TEST(FlowComplex, OutsideComplexOfTorusHasOneLoop) {
 
 TEST(FlowComplex, HollowBallCavityCannotReachInfinity) {
   // Outer sphere radius 10, cavity radius 5: the cavity's outside cells flow to finite maxima.
-  const Volume v = padVolume(sampleField([](Vec3 p) { return std::min(10.0 - norm(p), norm(p) - 5.0); },
-                                         {-11, -11, -11}, {11, 11, 11}, 0.5));
-  std::vector<Vec3> pts = sphereSamples(10, {}, 3000);
-  const std::vector<Vec3> inner = sphereSamples(5, {}, 800);
-  pts.insert(pts.end(), inner.begin(), inner.end());
-  const RestrictedDelaunay rd = triangulateAndLabel(v, 0.0, pts);
+  const RestrictedDelaunay rd = hollowBall();
   const FlowComplex fc = computeFlow(rd);
   const CellSetHomology out = cellSetHomology(rd.del, outsideCells(rd));
   EXPECT_EQ(out.b0, 2);  // the cavity and the unbounded outside
@@ -432,12 +437,7 @@ TEST(FlowComplex, HollowBallCavityCannotReachInfinity) {
 TEST(FlowComplex, SubsetHomologyExtendsTheOutsideComplement) {
   // Subsets of the outside of a hollow ball: their complement's components, extended from the
   // outside's (the inside cells joined once), give the homology computed afresh.
-  const Volume v = padVolume(sampleField([](Vec3 p) { return std::min(10.0 - norm(p), norm(p) - 5.0); },
-                                         {-11, -11, -11}, {11, 11, 11}, 0.5));
-  std::vector<Vec3> pts = sphereSamples(10, {}, 3000);
-  const std::vector<Vec3> inner = sphereSamples(5, {}, 800);
-  pts.insert(pts.end(), inner.begin(), inner.end());
-  const RestrictedDelaunay rd = triangulateAndLabel(v, 0.0, pts);
+  const RestrictedDelaunay rd = hollowBall();
   const std::vector<std::uint8_t> outside = outsideCells(rd);
   ComplementComponents insideParts;
   cellSetHomology(rd.del, outside, nullptr, &insideParts);
