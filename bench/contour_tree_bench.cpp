@@ -17,22 +17,28 @@
 // sweep is the contour tree's own sweep of the merge over every sample (rank-indexed tree,
 // without the links' χ): the old grid-indexed join sweep had become 10-25% slower than that
 // (GroEL 256³ 0.90-1.10 vs 0.73-0.83 s, noisy 2.3-3.9 vs 2.1-2.6 s) and flattered the ratio.
-// Idle, min of 3 alternating runs, three runs (ranges; a noisy day: the floor itself varied up to
-// 1.6x between runs, e.g. noisy 256³ 2.24-3.54 s); phases of the last run:
-//   input             floor_s    ct_s       ratio      sort  sweeps merge  labels output B/voxel
-//   GroEL 128³        0.11-0.17  0.13-0.21  1.13-1.25  0.073 0.084  0.005  0.050  0.003  29.6
-//   GroEL 256³        0.94-1.36  1.12-1.56  1.05-1.37  0.52  0.80   0.009  0.28   0.004  24.6
-//   betaGal 128³      0.16-0.19  0.22-0.29  1.34-1.69  0.074 0.128  0.008  0.110  0.006  32.3
-//   betaGal 256³      1.49-2.29  1.84-2.74  1.12-1.23  0.54  1.17   0.012  0.47   0.007  24.6
-//   noisy GroEL 128³  0.20-0.25  0.42-0.56  2.12-2.26  0.072 0.30   0.076  0.042  0.059  39.2
-//   noisy GroEL 256³  2.24-3.54  4.17-5.55  1.57-1.92  0.68  3.13   0.78   0.42   0.61   39.0
-// (the previous stop's idle table, on a quieter day: 1.41 / 1.25 / 1.37 / 1.23 / 1.98-2.31 / 1.87,
-// see bench/HISTORY.md.)
+// Since stop 14 the floor's sweep keeps its union-find state in 4 bytes per vertex (as the merge
+// over every sample does) and every mapped array asks for transparent huge pages: the floor got
+// 25-30% faster, the contour tree on the clean maps (whose C' sweeps keep 8-byte slots) 10-20%,
+// so the clean maps' ratios rose although every contour tree got faster.
+// Idle, min of 3 alternating runs, two runs (ranges); phases of the last run:
+//   input              floor_s    ct_s       ratio      sort  sweeps merge  labels output B/voxel
+//   GroEL 128³         0.13-0.15  0.155-0.158 1.07-1.22 0.057 0.076  0.004  0.031  0.002  29.6
+//   GroEL 256³         0.91-0.95  1.19-1.24  1.30-1.31  0.39  0.65   0.011  0.21   0.003  24.6
+//   betaGal 128³       0.15-0.16  0.21-0.24  1.42-1.55  0.040 0.115  0.005  0.058  0.004  32.4
+//   betaGal 256³       1.19-1.22  1.69-1.82  1.41-1.49  0.35  0.97   0.012  0.37   0.006  24.6
+//   band-noise 128³    0.19-0.20  0.27-0.31  1.31-1.66  0.047 0.18   0.008  0.089  0.006  34.6
+//   band-noise 256³    1.74-1.80  3.07-3.40  1.77-1.89  0.65  1.71   0.078  1.01   0.047  29.5
+//   noisy GroEL 128³   0.18-0.21  0.40-0.42  2.04-2.23  0.036 0.24   0.078  0.037  0.064  39.2
+//   noisy GroEL 256³   2.09-2.30  4.16-5.09  1.99-2.21  0.41  3.00   0.91   0.48   0.86   39.0
+// The same minutes with the start of stop 14 (3d11e90; no band-noise case): ct_s GroEL 0.176-0.196
+// / 1.49, betaGal 0.25-0.36 / 2.06-2.50, noisy 0.47-0.54 / 5.00-5.94; ratios 1.07-1.20 / 1.16-1.19 /
+// 1.44-1.76 / 1.12-1.23 / 2.10-2.12 / 1.91-2.10. See bench/HISTORY.md.
 // Clean maps: C' (padding and non-PL-regular samples) is ~2% of the samples, the trees are built
-// and merged on it. Noisy maps (45% of the samples in C'): the merge over every sample, now on
-// rank-indexed trees (parents mostly a few ranks away: merge 1.97 -> 0.65 s at 256³) with parallel
-// output; still over the 1.5x target: its two concurrent sweeps cost ~1x the floor, merge and
-// output ~0.65x together. Under load the ratios rise (the floor's sweep is serial, the contour
+// and merged on it; band-noise (6.7%) too, where the labels' tree searches and the two C' sweeps
+// are the cost. White noise (45% of the samples in C'): the merge over every sample on
+// rank-indexed trees with parallel output; its two concurrent sweeps cost ~1.4x the floor, merge
+// and output ~0.8x together. Under load the ratios rise (the floor's sweep is serial, the contour
 // tree's sort, two sweeps and labelling want both cores).
 #include <benchmark/benchmark.h>
 #include <malloc.h>

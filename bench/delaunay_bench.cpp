@@ -27,15 +27,15 @@
 //
 // Figures: the latest idle run is in the table below; how each change moved them (every
 // measurement since the first version, with its load) is in bench/HISTORY.md.
-// Latest (main, idle, 4-6 runs on a day when CGAL's own time varied up to 29% between runs; ratios
-// to cgal_s of the same run; flow_s is the pipeline's flow, without the stable-manifold patches;
-// after_full with them):
-//   input      cgal_s       refine_s     flow_s (core)             features_s   after      after_full
-//   1GRM 1 Å   0.036-0.047  0.009-0.011  0.019-0.024 (0.012-0.015) 0.006-0.008  0.74-1.09  1.10-1.23
-//   1EVE 1 Å   0.34-0.44    0.12-0.15    0.17-0.21 (0.10-0.13)     0.061-0.075  0.95-1.11  1.17-1.28
-//   GroEL 256  11.6-15.0    4.4-6.0      5.6-7.5 (3.7-4.6)         3.2-4.3      1.01-1.38  1.48-1.78
-// bytes/sample 1151-1197. A/B against the session's start in the same minutes (GroEL, two pairs):
-// after 1.19 / 1.26 -> 1.14 / 1.01 (16.5 / 15.5 -> 14.9 / 14.5 s); see bench/HISTORY.md.
+// Latest (main, idle, two runs alternating with the stop's start 3d11e90; ratios to cgal_s of the
+// same run; flow_s is the pipeline's flow, without the stable-manifold patches; after_full with
+// them):
+//   input      cgal_s       refine_s     flow_s       features_s   after      after_full
+//   1GRM 1 Å   0.036-0.043  0.007-0.008  0.018        0.006-0.007  0.77-0.85  1.01-1.09
+//   1EVE 1 Å   0.36-0.39    0.12         0.18         0.061-0.071  0.94-1.01  1.21-1.28
+//   GroEL 256  12.3-13.4    4.03-4.26    5.48-6.07    3.05-3.41    1.02       1.38-1.39
+// bytes/sample 1143-1199. The same minutes at 3d11e90 (GroEL): after 14.79 / 16.61 s -> 12.56 /
+// 13.73 s (-15 to -17%), ratio 1.06 / 1.23 -> 1.02 / 1.02; see bench/HISTORY.md.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
