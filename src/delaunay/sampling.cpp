@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <span>
 
+#include "common/rows.hpp"
 #include "common/scatter.hpp"
 #include "delaunay/detail_cgal.hpp"
 #include "delaunay/detail_sampling.hpp"
@@ -321,21 +323,13 @@ std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, d
 
 namespace {
 
-/// Whether the triangles tri(0..n) around v form one disk: their link edges (a -> b, in the
-/// triangles' orientation) are one directed cycle. The walk may start anywhere: it closes after
-/// exactly |link| steps iff the edges form a single cycle. `link` is scratch (a hash map per
-/// vertex cost more than the test).
-template <class Tri>
-bool linkIsCycle(int v, int n, Tri&& tri, std::vector<std::pair<int, int>>& link) {
-  link.clear();
-  for (int k = 0; k < n; ++k) {
-    const std::array<int, 3>& t = tri(k);
-    const int j = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
-    const int a = t[(j + 1) % 3];
-    for (const auto& e : link)
-      if (e.first == a) return false;
-    link.emplace_back(a, t[(j + 2) % 3]);
-  }
+/// Whether the link edges (a -> b, in the triangles' orientation) of a vertex are one directed
+/// cycle, i.e. its triangles form one disk: no two edges leave the same a, and the walk, which
+/// may start anywhere, closes after exactly |link| steps (a hash map per vertex cost more).
+bool linkEdgesAreCycle(std::span<const std::pair<int, int>> link) {
+  for (std::size_t k = 1; k < link.size(); ++k)
+    for (std::size_t i = 0; i < k; ++i)
+      if (link[i].first == link[k].first) return false;
   if (link.empty()) return true;
   const int start = link.front().first;
   int steps = 0, cur = start;
@@ -346,6 +340,18 @@ bool linkIsCycle(int v, int n, Tri&& tri, std::vector<std::pair<int, int>>& link
     ++steps;
   } while (cur != start && steps <= int(link.size()));
   return steps == int(link.size());
+}
+
+/// linkEdgesAreCycle for the triangles tri(0..n) around v (`link` is scratch).
+template <class Tri>
+bool linkIsCycle(int v, int n, Tri&& tri, std::vector<std::pair<int, int>>& link) {
+  link.clear();
+  for (int k = 0; k < n; ++k) {
+    const std::array<int, 3>& t = tri(k);
+    const int j = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+    link.emplace_back(t[(j + 1) % 3], t[(j + 2) % 3]);
+  }
+  return linkEdgesAreCycle(link);
 }
 
 /// Edges between bad vertices not in exactly two of the triangles `around` v, counted from
@@ -387,22 +393,20 @@ ManifoldCheck checkManifold(const RestrictedDelaunay& rd) {
   const int nv = int(m.vertices.size());
   ManifoldCheck check;
   check.badPoint.assign(rd.del.points.size(), 0);
-  // Triangles around each vertex (compressed rows).
-  std::vector<int> start(nv + 1, 0);
-  for (const auto& t : m.triangles)
-    for (int v : t) ++start[v + 1];
-  for (int v = 0; v < nv; ++v) start[v + 1] += start[v];
-  std::vector<int> fill(start.begin(), start.end() - 1), incident(start.back());
-  for (int t = 0; t < int(m.triangles.size()); ++t)
-    for (int v : m.triangles[t]) incident[fill[v]++] = t;
+  // The link edge of every vertex in each of its triangles (compressed rows): the tests read
+  // their rows in order, where rows of triangle ids sent them to the triangles at random.
+  const Rows<std::pair<int, int>> links =
+      buildRows<std::pair<int, int>>(nv, int(m.triangles.size()), [&](int t, auto&& put) {
+        const std::array<int, 3>& tri = m.triangles[t];
+        for (int j = 0; j < 3; ++j) put(tri[j], std::pair(tri[(j + 1) % 3], tri[(j + 2) % 3]));
+      });
+  auto row = [&](int v) {
+    return std::span(links.entries).subspan(links.start[v], links.start[v + 1] - links.start[v]);
+  };
   // Vertices: the link of every vertex is one cycle (its triangles form one disk).
   std::vector<std::uint8_t> bad(nv, 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, nv, 2048), [&](const tbb::blocked_range<int>& r) {
-    std::vector<std::pair<int, int>> link;
-    for (int v = r.begin(); v != r.end(); ++v)
-      bad[v] = !linkIsCycle(v, start[v + 1] - start[v], [&](int k) -> const std::array<int, 3>& {
-        return m.triangles[incident[start[v] + k]];
-      }, link);
+    for (int v = r.begin(); v != r.end(); ++v) bad[v] = !linkEdgesAreCycle(row(v));
   });
   // Edges: every edge of Σ_P in exactly two triangles. An edge in one triangle, or in three or
   // more, leaves both its ends without a single-cycle link, so only edges between bad vertices
@@ -413,7 +417,7 @@ ManifoldCheck checkManifold(const RestrictedDelaunay& rd) {
   for (int v = 0; v < nv; ++v) {
     if (!bad[v]) continue;
     around.clear();
-    for (int k = start[v]; k < start[v + 1]; ++k) around.push_back(m.triangles[incident[k]]);
+    for (const auto& [a, b] : row(v)) around.push_back({v, a, b});
     addBadVertex(check, v, around, [&](int u) { return bad[u] != 0; }, [&](int u) { return rd.surfaceSample[u]; },
                  partners);
   }
