@@ -143,7 +143,7 @@ void countWallComponents(const RestrictedDelaunay& rd, const std::vector<int>& o
       for (int j = start[v]; j < start[v + 1]; ++j)
         for (int l = j + 1; l < start[v + 1]; ++l)
           if (at[j].owner == at[l].owner && shareUp(at[j], at[l]) && uf.uniteConcurrent(at[j].w, at[l].w))
-            std::atomic_ref<int>(merges[at[j].owner]).fetch_add(1, std::memory_order_relaxed);
+            fetchAdd(merges[at[j].owner]);
   });
   for (int k = 0; k < int(features.size()); ++k) features[k].wallComponents = int(features[k].wall.size()) - merges[k];
 }
