@@ -1005,7 +1005,7 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
     // Also when labels are not asked for: the PL-regular samples' arc counts come from them.
     t.vertexLabel.resize(volume.size());
     labelRegularSamples(g, {sweeps.joinSlots.get(), sweeps.splitSlots.get(), sweeps.numCritical, merge.get()},
-                        nodeVertices, joined, std::uint32_t(t.outside), newId.get(), raw, t.vertexLabel.data());
+                        nodeVertices, joined, newId.get(), raw, t.vertexLabel.data());
     sweeps = {};
     if (!opt.labelVertices) std::vector<std::uint32_t>().swap(t.vertexLabel);
   } else if (opt.labelVertices) {

@@ -212,9 +212,10 @@ std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, 
 // shares the pair, and the exact "neighbour's arc spans my level" rule settled only 10% of the
 // misses, for more than it saved.)
 void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std::vector<std::uint32_t>& nodeVertices,
-                         const LastJoin& joined, std::uint32_t outside, const std::uint32_t* newId,
-                         std::vector<RawArc>& raw, std::uint32_t* label) {
+                         const LastJoin& joined, const std::uint32_t* newId, std::vector<RawArc>& raw,
+                         std::uint32_t* label) {
   const Volume& volume = *g.volume;
+  const std::uint32_t outside = std::uint32_t(nodeVertices.size());  // the node after the others
   const std::uint32_t nc = sw.numCritical;
   const RootedTree tree = rootTree(g, nodeVertices, raw, newId);
   // Per C' vertex, its final label (kNodeLabel | node id, or its arc's final id) and the preorder

@@ -144,10 +144,9 @@ struct CriticalHeads {
 
 /// Labels every sample (kNodeLabel | node id, or the final id newId[a] of the raw arc a holding
 /// it) and adds the PL-regular samples to their arcs' vertex counts. `raw`: arc ends resolved to
-/// node ids; `nodeVertices`: the nodes' padded vertices; `outside`: the Outside node's id.
+/// node ids; `nodeVertices`: the nodes' padded vertices (the Outside node's id comes after them).
 void labelRegularSamples(const PaddedGrid& grid, const CriticalHeads& heads,
                          const std::vector<std::uint32_t>& nodeVertices, const LastJoin& joined,
-                         std::uint32_t outside, const std::uint32_t* newId, std::vector<RawArc>& raw,
-                         std::uint32_t* label);
+                         const std::uint32_t* newId, std::vector<RawArc>& raw, std::uint32_t* label);
 
 }  // namespace isocurate::detail
