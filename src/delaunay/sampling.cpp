@@ -595,22 +595,6 @@ void SurfaceTracker::findNearBadCells(const Tetrahedralization& t, ManifoldCheck
   check.nearBadCellsKnown = true;
 }
 
-namespace {
-
-/// Prefetches the grid lines the interpolant reads at grid point g (the 2 x 2 rows of its cube;
-/// nothing outside the grid).
-void prefetchCube(const Volume& v, Vec3 g) {
-  if (!(g.x >= 0 && g.y >= 0 && g.z >= 0 && g.x < v.dims[0] - 1 && g.y < v.dims[1] - 1 && g.z < v.dims[2] - 1)) return;
-  const float* p = v.values.data() + v.index(int(g.x), int(g.y), int(g.z));
-  const std::size_t row = std::size_t(v.dims[0]), slice = row * std::size_t(v.dims[1]);
-  for (const float* q : {p, p + row, p + slice, p + slice + row}) {
-    __builtin_prefetch(q);
-    __builtin_prefetch(q + 1);
-  }
-}
-
-}  // namespace
-
 void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, CellCenters& cc, const Volume& padded,
                   double iso, std::vector<std::uint8_t>& inside) {
   const Interpolant f(padded);
@@ -635,7 +619,7 @@ void relabelSlots(const Tetrahedralization& t, const SlotChanges& changes, CellC
       cc.settled[c] = 0;
       if (cc.infinite[c]) return;
       cc.center[c] = circumcenter(t, c);
-      prefetchCube(padded, f.toGrid(cc.center[c]));
+      f.prefetch(cc.center[c]);
     };
     const std::size_t end = r.end();
     for (std::size_t k = r.begin(); k < std::min(end, r.begin() + 2 * kAhead); ++k) fetchPoints(k);

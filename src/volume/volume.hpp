@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <string>
@@ -81,6 +82,20 @@ class Interpolant {
   /// Value at fractional grid coordinates.
   double atGrid(Vec3 g) const;
   Vec3 toGrid(Vec3 world) const { return inverseAxes_ * (world - volume_->origin); }
+  /// Prefetches the samples operator()(world) will read (the 2 x 2 grid rows of its cube; nothing
+  /// outside the grid): callers that evaluate at scattered points overlap these misses with work.
+  void prefetch(Vec3 world) const {
+    const Vec3 g = toGrid(world);
+    const Volume& v = *volume_;
+    if (!(g.x >= 0 && g.y >= 0 && g.z >= 0 && g.x < v.dims[0] - 1 && g.y < v.dims[1] - 1 && g.z < v.dims[2] - 1))
+      return;
+    const float* p = v.values.data() + v.index(int(g.x), int(g.y), int(g.z));
+    const std::size_t row = std::size_t(v.dims[0]), slice = row * std::size_t(v.dims[1]);
+    for (const float* q : {p, p + row, p + slice, p + slice + row}) {
+      __builtin_prefetch(q);
+      __builtin_prefetch(q + 1);
+    }
+  }
 
  private:
   const Volume* volume_;
