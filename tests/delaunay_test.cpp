@@ -240,12 +240,9 @@ void incrementalRoundsMatchFromScratch(const Volume& v, double iso, double h, do
     bool meshBuilt = false;
     const detail::ManifoldCheck tracked = surface.update(rd, changes, renamed, meshBuilt);
     if (wholeSurfaceAbove >= 1.0 && rounds > 0) EXPECT_FALSE(meshBuilt);  // the star walks are what is tested
-    if (wholeSurfaceAbove < 1.0) {
-      // Production's threshold: the whole surface in the first round (every cell is created) and
-      // whenever an update created more than that fraction of the cells, the star walks otherwise.
-      if (rounds == 0) EXPECT_TRUE(meshBuilt);
-      EXPECT_EQ(meshBuilt, double(changes.created.size()) > wholeSurfaceAbove * double(rd.del.cells.size()));
-    }
+    // Production's threshold builds the whole surface in the first round (every cell is created);
+    // that later rounds hand over to the star walks is asserted by the caller (its walk count).
+    if (wholeSurfaceAbove < 1.0 && rounds == 0) EXPECT_TRUE(meshBuilt);
     starWalkRounds += !meshBuilt;
     const std::vector<RestrictedFacet> trackedFacets = rd.facets;
     extractRestrictedSurface(rd);
