@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "common/scatter.hpp"
+#include "common/uninitialized.hpp"
 #include "common/cgal_kernel.hpp"
 #include "flow/detail_manifolds.hpp"
 #include "flow/detail_predicates.hpp"
@@ -115,38 +116,49 @@ int cutTarget(const Tetrahedralization& t, const std::vector<std::uint8_t>& insi
   return best;
 }
 
-constexpr int kUnknown = -3, kOnPath = -4, kInfinity = -2, kDeferred = -5;
+constexpr int kOnPath = -4, kInfinity = -2, kDeferred = -5;
+
+/// An unknown end holds the cell's step instead, below every other code: a walk step then reads
+/// one array, not `end` and flowTo (two random misses per step).
+constexpr int kFirstStep = -6;
+constexpr int stepCode(int next) { return kFirstStep - next; }
+constexpr bool isStepCode(int e) { return e <= kFirstStep; }
+
+/// The ends known before any walk: kInfinity for infinite cells, c for a maximum c, else the
+/// step code of flowTo[c].
+UninitializedVector<int> initialEnds(const std::vector<std::uint8_t>& beyond, const std::vector<int>& flowTo) {
+  UninitializedVector<int> end(flowTo.size());  // written once, in parallel: no serial fill
+  tbb::parallel_for(tbb::blocked_range<int>(0, int(flowTo.size()), 1 << 14), [&](const tbb::blocked_range<int>& r) {
+    for (int c = r.begin(); c != r.end(); ++c)
+      end[c] = beyond[c] & kInfiniteCell ? kInfinity : (flowTo[c] < 0 ? c : stepCode(flowTo[c]));
+  });
+  return end;
+}
 
 /// The parallel part of followFlow: each chain that reaches a maximum or m∞ within kMaxSteps
-/// gets its end, memoized in `end` (one answer per cell, so racing walks write equal values). A
-/// longer chain, or one that runs into a cycle, marks its cells kDeferred (walks reaching them
-/// stop) and is left to the sequential pass.
-void followFlowParallel(const std::vector<std::uint8_t>& beyond, const std::vector<int>& flowTo,
-                        std::vector<int>& end) {
+/// gets its end, memoized in `end` (one answer per cell, so racing walks write equal values; a
+/// walk that reads a step code or an answer goes to the same end). A longer chain, or one that
+/// runs into a cycle, marks its cells kDeferred (walks reaching them stop) and is left to the
+/// sequential pass.
+void followFlowParallel(UninitializedVector<int>& end) {
   constexpr int kMaxSteps = 4096;
   auto load = [&](int c) { return std::atomic_ref<int>(end[c]).load(std::memory_order_relaxed); };
   auto store = [&](int c, int v) { std::atomic_ref<int>(end[c]).store(v, std::memory_order_relaxed); };
-  tbb::parallel_for(tbb::blocked_range<int>(0, int(flowTo.size()), 4096), [&](const tbb::blocked_range<int>& r) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, int(end.size()), 4096), [&](const tbb::blocked_range<int>& r) {
     std::vector<int> path;
     for (int c0 = r.begin(); c0 != r.end(); ++c0) {
-      if (load(c0) != kUnknown) continue;
+      int e = load(c0);
+      if (!isStepCode(e)) continue;
       path.clear();
-      int c = c0, result = kDeferred;
-      for (int steps = 0; steps < kMaxSteps; ++steps) {
-        if (const int e = load(c); e != kUnknown) {
+      int result = kDeferred;
+      for (int c = c0, steps = 0; steps < kMaxSteps; ++steps) {
+        if (!isStepCode(e)) {
           result = e;
           break;
         }
         path.push_back(c);
-        if (beyond[c] & kInfiniteCell) {
-          result = kInfinity;
-          break;
-        }
-        if (flowTo[c] < 0) {
-          result = c;
-          break;
-        }
-        c = flowTo[c];
+        c = kFirstStep - e;
+        e = load(c);
       }
       for (int p : path) store(p, result);
     }
@@ -158,14 +170,15 @@ void followFlowParallel(const std::vector<std::uint8_t>& beyond, const std::vect
 /// cell, which becomes a maximum, and counted. The chains that end are followed in parallel
 /// first (their ends do not depend on the order); the rest sequentially in cell order, as if
 /// alone (they may run into ends found in parallel).
-std::vector<int> followFlow(const std::vector<std::uint8_t>& beyond, std::vector<int>& flowTo, int& brokenCycles) {
+UninitializedVector<int> followFlow(const std::vector<std::uint8_t>& beyond, std::vector<int>& flowTo,
+                                   int& brokenCycles) {
   const int n = int(flowTo.size());
-  std::vector<int> end(n, kUnknown);
-  followFlowParallel(beyond, flowTo, end);
-  std::replace(end.begin(), end.end(), kDeferred, kUnknown);
+  UninitializedVector<int> end = initialEnds(beyond, flowTo);
+  followFlowParallel(end);
+  // Every chain left is deferred (kDeferred, read as unknown here: no pass to reset them).
   std::vector<int> path;
   for (int c0 = 0; c0 < n; ++c0) {
-    if (end[c0] != kUnknown) continue;
+    if (end[c0] != kDeferred) continue;
     path.clear();
     int c = c0;
     int result;
@@ -180,20 +193,11 @@ std::vector<int> followFlow(const std::vector<std::uint8_t>& beyond, std::vector
         result = c;
         break;
       }
-      if (beyond[c] & kInfiniteCell) {  // not t.isInfinite(c): a byte, not the cell's row
-        result = kInfinity;
-        end[c] = kInfinity;
-        break;
-      }
-      if (flowTo[c] < 0) {
-        result = c;
-        break;
-      }
       end[c] = kOnPath;
       path.push_back(c);
       c = flowTo[c];
     }
-    if (end[c] == kUnknown || end[c] == kOnPath) end[c] = result;
+    if (end[c] == kOnPath) end[c] = result;  // the cycle's new maximum
     for (int p : path) end[p] = result;
   }
   return end;
@@ -346,7 +350,7 @@ FlowComplex computeFlow(const RestrictedDelaunay& rd, const FlowOptions& opt) {
   const std::vector<double>& r2 = cells.r2;
   flowDirections(rd, beyond, r2, opt, fc);
 
-  const std::vector<int> end = followFlow(beyond, fc.flowTo, fc.stats.brokenCycles);
+  const UninitializedVector<int> end = followFlow(beyond, fc.flowTo, fc.stats.brokenCycles);
   // Maxima: m∞ first, then finite maxima in cell order (deterministic numbering). A maximum
   // cell's basin entry holds its number first; the other cells take it from there (a maximum
   // cell is its own end, so the second pass reads only entries it does not write).
