@@ -8,6 +8,7 @@
 #include <bit>
 #include <stdexcept>
 
+#include "common/scatter.hpp"
 #include "topology/detail_contour_tree.hpp"
 #include "topology/topology.hpp"
 
@@ -43,10 +44,12 @@ struct RootedTree {
     std::uint64_t farKey;
     std::uint32_t arc;
   };
-  std::vector<Node> node;  // one per node, and a sentinel closing the last node's links
-  std::vector<Link> link;
-  std::vector<Climb> climb;
-  std::vector<ArcEnds> arc;  // per final arc
+  // Mapped Buffers, not vectors: the searches read them at random, and from 4 KiB pages nearly
+  // every read also missed the TLB (mapPages asks for huge pages).
+  Buffer<Node> node;  // one per node, and a sentinel closing the last node's links
+  Buffer<Link> link;  // the child links: one per arc
+  Buffer<Climb> climb;
+  Buffer<ArcEnds> arc;  // per final arc
   bool isAncestor(std::uint32_t u, std::uint32_t w) const {
     return node[u].tin <= node[w].tin && node[w].tin <= node[u].tout;
   }
@@ -71,18 +74,42 @@ struct RootedTree {
   }
 };
 
+constexpr std::size_t kLinkBlock = 4096;  // nodes per block of the links' parallel fill
+
+// Node u's way to its parent and its child links from k on (the parent's key and the children's
+// keys and preorder intervals are set by then).
+void linkNode(RootedTree& t, std::uint32_t u, const std::vector<std::uint32_t>& first, const std::vector<std::uint32_t>& incident,
+              const std::vector<std::uint32_t>& parentRaw, const std::vector<RawArc>& raw, const std::uint32_t* newId,
+              std::size_t& k) {
+  RootedTree::Node& nu = t.node[u];
+  nu.link = std::uint32_t(k);
+  if (parentRaw[u] != kNone) {
+    nu.parentKey = t.node[t.climb[u].parent].key;
+    nu.parentArc = newId[parentRaw[u]];
+    t.arc[nu.parentArc] = {u, t.climb[u].parent};
+  }
+  for (std::uint32_t q = first[u]; q < first[u + 1]; ++q) {
+    const std::uint32_t a = incident[q], w = raw[a].start == u ? raw[a].end : raw[a].start;
+    if (a != parentRaw[u]) t.link[k++] = {t.node[w].key, t.node[w].tin, t.node[w].tout, newId[a]};
+  }
+}
+
 // `raw`: arc ends are node ids, upper first (resolveArcEnds); newId: final arc ids.
 RootedTree rootTree(const PaddedGrid& g, const std::vector<std::uint32_t>& nodeVertices,
                     const std::vector<RawArc>& raw, const std::uint32_t* newId) {
   const std::size_t nn = nodeVertices.size() + 1;
   const std::uint32_t outside = std::uint32_t(nn - 1);
   RootedTree t;
-  t.node.resize(nn + 1);
-  t.climb.assign(nn, {outside, outside});
-  for (std::size_t q = 0; q < nodeVertices.size(); ++q) {
-    const auto p = g.coords(nodeVertices[q]);
-    t.node[q].key = simulationKey(g.value(p[0], p[1], p[2]), nodeVertices[q]);
-  }
+  t.node = makeBuffer<RootedTree::Node>(nn + 1);  // zero: Outside's parentKey 0, as needed
+  t.node[outside].parentArc = kNone;
+  t.climb = makeBuffer<RootedTree::Climb>(nn);
+  std::fill_n(t.climb.get(), nn, RootedTree::Climb{outside, outside});
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodeVertices.size()), [&](const auto& range) {
+    for (std::size_t q = range.begin(); q != range.end(); ++q) {
+      const auto p = g.coords(nodeVertices[q]);
+      t.node[q].key = simulationKey(g.value(p[0], p[1], p[2]), nodeVertices[q]);
+    }
+  });
   // Each node's incident arcs by arc id (a counting sort by node, serial like the search after
   // it: a bucket per node, not the in-order compaction of scatterInBlocks).
   std::vector<std::uint32_t> first(nn + 1, 0);
@@ -119,22 +146,23 @@ RootedTree rootTree(const PaddedGrid& g, const std::vector<std::uint32_t>& nodeV
     t.node[w].tin = clock++;
     stack.emplace_back(w, first[w]);
   }
-  t.arc.assign(raw.size(), {kNone, kNone});
-  t.link.reserve(first[nn] / 2);  // the child links: one per arc
-  for (std::uint32_t u = 0; u < nn; ++u) {
-    RootedTree::Node& nu = t.node[u];
-    nu.link = std::uint32_t(t.link.size());
-    if (parentRaw[u] != kNone) {
-      nu.parentKey = t.node[t.climb[u].parent].key;
-      nu.parentArc = newId[parentRaw[u]];
-      t.arc[nu.parentArc] = {u, t.climb[u].parent};
-    }
-    for (std::uint32_t q = first[u]; q < first[u + 1]; ++q) {
-      const std::uint32_t a = incident[q], w = raw[a].start == u ? raw[a].end : raw[a].start;
-      if (a != parentRaw[u]) t.link.push_back({t.node[w].key, t.node[w].tin, t.node[w].tout, newId[a]});
-    }
-  }
-  t.node[nn].link = std::uint32_t(t.link.size());
+  t.arc = makeBuffer<RootedTree::ArcEnds>(raw.size());
+  std::fill_n(t.arc.get(), raw.size(), RootedTree::ArcEnds{kNone, kNone});
+  // The child links in node order, written in parallel blocks (scatterInBlocks): node u has one
+  // per incident arc but its parent arc.
+  auto children = [&](std::uint32_t u) { return first[u + 1] - first[u] - (parentRaw[u] != kNone); };
+  const std::size_t links = scatterInBlocks(
+      nn, kLinkBlock,
+      [&](std::size_t lo, std::size_t hi) {
+        std::size_t c = 0;
+        for (std::size_t u = lo; u < hi; ++u) c += children(std::uint32_t(u));
+        return c;
+      },
+      [&](std::size_t total) { t.link = makeBuffer<RootedTree::Link>(total); },
+      [&](std::size_t lo, std::size_t hi, std::size_t k) {
+        for (std::uint32_t u = std::uint32_t(lo); u < hi; ++u) linkNode(t, u, first, incident, parentRaw, raw, newId, k);
+      });
+  t.node[nn].link = std::uint32_t(links);
   return t;
 }
 
@@ -224,7 +252,7 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
   struct Place {
     std::uint32_t label, tin;
   };
-  std::vector<Place> placeOf(nc);
+  Buffer<Place> placeOf = makeBuffer<Place>(nc);
   tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, nc), [&](const auto& range) {
     for (std::uint32_t c = range.begin(); c != range.end(); ++c) {
       const MergeVertex& mv = sw.merge[c];
@@ -247,15 +275,17 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
     return std::uint64_t(nc - 1 - (sw.split[p].rank & kHeadIndex)) << 32 | (sw.join[p].rank & kHeadIndex);
   };
   struct Local {
-    std::vector<PairEntry> table;
+    Buffer<PairEntry> table;  // mapped: huge pages for the random probes
     std::vector<std::uint32_t> count;  // by final arc id (sized by the raw arcs, which are more)
   };
   tbb::enumerable_thread_specific<Local> locals([&] {
-    return Local{std::vector<PairEntry>(std::size_t(1) << bits), std::vector<std::uint32_t>(raw.size(), 0)};
+    Local l{makeBuffer<PairEntry>(std::size_t(1) << bits), std::vector<std::uint32_t>(raw.size(), 0)};
+    std::fill_n(l.table.get(), std::size_t(1) << bits, PairEntry{});
+    return l;
   });
   tbb::parallel_for(tbb::blocked_range<int>(0, volume.dims[2]), [&](const auto& range) {
     Local& local = locals.local();
-    PairEntry* table = local.table.data();
+    PairEntry* table = local.table.get();
     PairEntry* last = nullptr;
     for (int k = range.begin(); k != range.end(); ++k)
       for (int j = 0; j < volume.dims[1]; ++j) {
@@ -303,8 +333,8 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
       }
   });
   for (Local& local : locals) {
-    for (const PairEntry& e : local.table)
-      if (e.count != 0) local.count[e.label] += e.count;
+    for (std::size_t s = 0; s < std::size_t(1) << bits; ++s)
+      if (const PairEntry& e = local.table[s]; e.count != 0) local.count[e.label] += e.count;
     for (std::size_t a = 0; a < raw.size(); ++a)
       if (newId[a] != kNone) raw[a].vertices += local.count[newId[a]];
   }
