@@ -76,21 +76,31 @@ struct RootedTree {
 
 constexpr std::size_t kLinkBlock = 4096;  // nodes per block of the links' parallel fill
 
+// rootTree's depth-first search state: per node, where its incident arcs start, its parent arc
+// (raw id) and depth in one record, and per incident arc its far end beside it, so that reaching
+// a node costs fewer scattered reads (the search is serial).
+struct DfsNode {
+  std::uint32_t first = 0, parentRaw = kNone, depth = 0;
+};
+struct Incident {
+  std::uint32_t arc, far;
+};
+
 // Node u's way to its parent and its child links from k on (the parent's key and the children's
 // keys and preorder intervals are set by then).
-void linkNode(RootedTree& t, std::uint32_t u, const std::vector<std::uint32_t>& first, const std::vector<std::uint32_t>& incident,
-              const std::vector<std::uint32_t>& parentRaw, const std::vector<RawArc>& raw, const std::uint32_t* newId,
-              std::size_t& k) {
+void linkNode(RootedTree& t, std::uint32_t u, const std::vector<DfsNode>& dn, const std::vector<Incident>& incident,
+              const std::uint32_t* newId, std::size_t& k) {
   RootedTree::Node& nu = t.node[u];
   nu.link = std::uint32_t(k);
-  if (parentRaw[u] != kNone) {
+  const std::uint32_t up = dn[u].parentRaw;
+  if (up != kNone) {
     nu.parentKey = t.node[t.climb[u].parent].key;
-    nu.parentArc = newId[parentRaw[u]];
+    nu.parentArc = newId[up];
     t.arc[nu.parentArc] = {u, t.climb[u].parent};
   }
-  for (std::uint32_t q = first[u]; q < first[u + 1]; ++q) {
-    const std::uint32_t a = incident[q], w = raw[a].start == u ? raw[a].end : raw[a].start;
-    if (a != parentRaw[u]) t.link[k++] = {t.node[w].key, t.node[w].tin, t.node[w].tout, newId[a]};
+  for (std::uint32_t q = dn[u].first; q < dn[u + 1].first; ++q) {
+    const auto [a, w] = incident[q];
+    if (a != up) t.link[k++] = {t.node[w].key, t.node[w].tin, t.node[w].tout, newId[a]};
   }
 }
 
@@ -112,45 +122,44 @@ RootedTree rootTree(const PaddedGrid& g, const std::vector<std::uint32_t>& nodeV
   });
   // Each node's incident arcs by arc id (a counting sort by node, serial like the search after
   // it: a bucket per node, not the in-order compaction of scatterInBlocks).
-  std::vector<std::uint32_t> first(nn + 1, 0);
+  std::vector<DfsNode> dn(nn + 1);
   for (const RawArc& r : raw)
-    if (!r.dropped) ++first[r.start + 1], ++first[r.end + 1];
-  for (std::size_t q = 0; q < nn; ++q) first[q + 1] += first[q];
-  std::vector<std::uint32_t> incident(first[nn]);
-  std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+    if (!r.dropped) ++dn[r.start + 1].first, ++dn[r.end + 1].first;
+  for (std::size_t q = 0; q < nn; ++q) dn[q + 1].first += dn[q].first;
+  std::vector<Incident> incident(dn[nn].first);
+  std::vector<std::uint32_t> fill(nn);
+  for (std::size_t q = 0; q < nn; ++q) fill[q] = dn[q].first;
   for (std::size_t a = 0; a < raw.size(); ++a)
-    if (!raw[a].dropped) {
-      incident[fill[raw[a].start]++] = std::uint32_t(a);
-      incident[fill[raw[a].end]++] = std::uint32_t(a);
+    if (const RawArc& r = raw[a]; !r.dropped) {
+      incident[fill[r.start]++] = {std::uint32_t(a), r.end};
+      incident[fill[r.end]++] = {std::uint32_t(a), r.start};
     }
   // Iterative depth-first search from Outside: a node is numbered, and gets its jump pointer,
   // when first reached (its parent's is set by then); tout when its last arc is done.
-  std::vector<std::uint32_t> depth(nn, 0), parentRaw(nn, kNone);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{outside, first[outside]}};
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{outside, dn[outside].first}};
   std::uint32_t clock = 0;
   t.node[outside].tin = clock++;
   while (!stack.empty()) {
     auto& [u, at] = stack.back();
-    if (at == first[u + 1]) {
+    if (at == dn[u + 1].first) {
       t.node[u].tout = clock - 1;
       stack.pop_back();
       continue;
     }
-    const std::uint32_t a = incident[at++];
-    if (a == parentRaw[u]) continue;
-    const std::uint32_t w = raw[a].start == u ? raw[a].end : raw[a].start;
-    const std::uint32_t j = t.climb[u].jump;
-    parentRaw[w] = a;
-    depth[w] = depth[u] + 1;
-    t.climb[w] = {u, depth[u] - depth[j] == depth[j] - depth[t.climb[j].jump] ? t.climb[j].jump : u};
+    const auto [a, w] = incident[at++];
+    if (a == dn[u].parentRaw) continue;
+    const std::uint32_t j = t.climb[u].jump, du = dn[u].depth;
+    dn[w].parentRaw = a;
+    dn[w].depth = du + 1;
+    t.climb[w] = {u, du - dn[j].depth == dn[j].depth - dn[t.climb[j].jump].depth ? t.climb[j].jump : u};
     t.node[w].tin = clock++;
-    stack.emplace_back(w, first[w]);
+    stack.emplace_back(w, dn[w].first);
   }
   t.arc = makeBuffer<RootedTree::ArcEnds>(raw.size());
   std::fill_n(t.arc.get(), raw.size(), RootedTree::ArcEnds{kNone, kNone});
   // The child links in node order, written in parallel blocks (scatterInBlocks): node u has one
   // per incident arc but its parent arc.
-  auto children = [&](std::uint32_t u) { return first[u + 1] - first[u] - (parentRaw[u] != kNone); };
+  auto children = [&](std::uint32_t u) { return dn[u + 1].first - dn[u].first - (dn[u].parentRaw != kNone); };
   const std::size_t links = scatterInBlocks(
       nn, kLinkBlock,
       [&](std::size_t lo, std::size_t hi) {
@@ -160,7 +169,7 @@ RootedTree rootTree(const PaddedGrid& g, const std::vector<std::uint32_t>& nodeV
       },
       [&](std::size_t total) { t.link = makeBuffer<RootedTree::Link>(total); },
       [&](std::size_t lo, std::size_t hi, std::size_t k) {
-        for (std::uint32_t u = std::uint32_t(lo); u < hi; ++u) linkNode(t, u, first, incident, parentRaw, raw, newId, k);
+        for (std::uint32_t u = std::uint32_t(lo); u < hi; ++u) linkNode(t, u, dn, incident, newId, k);
       });
   t.node[nn].link = std::uint32_t(links);
   return t;
