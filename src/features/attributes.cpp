@@ -166,6 +166,15 @@ double stepWidth(const Tetrahedralization& t, const FlowComplex& fc, const Saddl
   return std::min(balls.radius[u], circumradius(t, n));
 }
 
+/// stepWidth from region node u through facet i to region node v, without the narrowest place:
+/// an infinite cell's radius is infinite, so the smaller radius is the width stepWidth gives then
+/// too, and v (found by the caller) need not be looked up again.
+double regionStepWidth(const FlowComplex& fc, const SaddleIndex& si, const Feature& f, const RegionBalls& balls, int u,
+                       int i, int v) {
+  if (const int s = si.find(f.cells[u], i); s >= 0) return fc.saddles[s].h;
+  return std::min(balls.radius[u], balls.radius[v]);
+}
+
 /// The steps between region cells, each once (from the lower cell), in order of cell and facet,
 /// written in place by blocks of cells in parallel; `room` more steps are reserved.
 template <class NodeOf>
@@ -188,7 +197,7 @@ std::vector<Step> regionSteps(const Tetrahedralization& t, const FlowComplex& fc
       [&](std::size_t total) { steps.reserve(total + room), steps.resize(total); },
       [&](std::size_t lo, std::size_t hi, std::size_t k) {
         forSteps(lo, hi, [&](int u, int i, int v) {
-          steps[k] = {stepWidth(t, fc, si, f, balls, node, u, i, nullptr), u, v, i, int(k)};
+          steps[k] = {regionStepWidth(fc, si, f, balls, u, i, v), u, v, i, int(k)};
           ++k;
         });
       });
