@@ -95,7 +95,7 @@ double floorSeconds(const Volume& v) {
   const ValueStats s = computeStats(v);
   const auto t0 = std::chrono::steady_clock::now();
   const detail::PaddedGrid g(v, detail::defaultPadValue(s.min, s.max));
-  const detail::VertexOrder ord = detail::sortVertices(g, false);
+  const detail::VertexOrder ord = detail::sortVertices(g);
   auto slots = detail::makeBuffer<detail::RankSlot>(g.n);  // kUnswept
   auto parent = detail::makeBuffer<std::uint32_t>(g.n);
   auto degree = detail::makeBuffer<std::uint8_t>(g.n);

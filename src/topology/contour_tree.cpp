@@ -155,25 +155,19 @@ void radixSortHighWord(std::uint64_t* a, std::size_t n) {
 // root, the obvious choice for a sweep, builds long chains on noisy maps (4x slower measured).
 inline std::uint32_t linkPriority(std::uint32_t x) { return x * 2654435761u; }
 
-inline std::uint32_t findRoot(SweepSlot* s, std::uint32_t x) {
-  for (;;) {
-    const std::uint32_t p = s[x].uf;
-    if (p & kRoot) return x;
-    const std::uint32_t pp = s[p].uf;
-    if (pp & kRoot) return p;
-    s[x].uf = pp;
-    x = pp;
-  }
-}
+// The union-find state of a slot: a RankSlot is nothing else; a SweepSlot also holds a head.
+inline std::uint32_t& state(RankSlot& s) { return s; }
+inline std::uint32_t& state(SweepSlot& s) { return s.uf; }
 
-// findRoot on RankSlots (a non-root holds its parent + 1).
-inline std::uint32_t findRankRoot(RankSlot* s, std::uint32_t x) {
+// The root of x (a non-root holds its parent + 1), halving the path.
+template <class Slot>
+inline std::uint32_t findRankRoot(Slot* s, std::uint32_t x) {
   for (;;) {
-    const std::uint32_t p = s[x];
+    const std::uint32_t p = state(s[x]);
     if (p & kRoot) return x;
-    const std::uint32_t pp = s[p - 1];
+    const std::uint32_t pp = state(s[p - 1]);
     if (pp & kRoot) return p - 1;
-    s[x] = pp;
+    state(s[x]) = pp;
     x = pp - 1;
   }
 }
@@ -203,8 +197,8 @@ inline void forNeighbours(const PaddedGrid& g, std::uint32_t v, bool pad, Fn&& f
 // measured 1.45-1.7x slower; not re-measured on rankSweep.
 constexpr std::size_t kAhead = 12;
 
-template <bool kDescending>
-inline void prefetchAhead(const PaddedGrid& g, const std::uint32_t* order, std::size_t numPad, const SweepSlot* s,
+template <bool kDescending, class Slot>
+inline void prefetchAhead(const PaddedGrid& g, const std::uint32_t* order, std::size_t numPad, const Slot* s,
                           std::size_t step, std::size_t r) {
   if (step + kAhead >= g.n) return;
   const std::size_t ra = kDescending ? r - kAhead : r + kAhead;
@@ -214,18 +208,19 @@ inline void prefetchAhead(const PaddedGrid& g, const std::uint32_t* order, std::
 }
 
 // Links the union-find roots ru and rv; returns the new root.
-inline std::uint32_t linkRoots(SweepSlot* s, std::uint32_t ru, std::uint32_t rv) {
+template <class Slot>
+inline std::uint32_t linkRoots(Slot* s, std::uint32_t ru, std::uint32_t rv) {
   if (linkPriority(ru) > linkPriority(rv)) {
-    s[rv].uf = ru;
+    state(s[rv]) = ru + 1;
     return ru;
   }
-  s[ru].uf = rv;
+  state(s[ru]) = rv + 1;
   return rv;
 }
 
 }  // namespace
 
-VertexOrder sortVertices(const PaddedGrid& g, bool withRank) {
+VertexOrder sortVertices(const PaddedGrid& g) {
   const Volume& vol = *g.volume;
   VertexOrder out;
   out.order = makeBuffer<std::uint32_t>(g.n);
@@ -257,11 +252,6 @@ VertexOrder sortVertices(const PaddedGrid& g, bool withRank) {
       out.order[out.numPad + q] = std::uint32_t(keys[q]);
     });
   }
-  if (!withRank) return out;
-  out.rank = makeBuffer<std::uint32_t>(g.n);
-  tbb::parallel_for(std::size_t(0), g.n, [&](std::size_t q) {
-    out.rank[out.order[q]] = std::uint32_t(q);
-  });
   return out;
 }
 
@@ -459,13 +449,14 @@ struct SplitRecord {
   std::uint8_t degree;
 };
 
-// One sweep over every vertex (descending = the join sweep), building the tree on C'. Both
-// sweeps see keys that fall with the step: the join sweep's slots hold the ranks, the split
-// sweep's n - 1 - rank, so "already swept" is key > the current key in both. A swept vertex's
-// key is replaced by its head (kSwept | ...), which is larger than every key and so still reads
-// as swept: the heads cost no memory of their own. Union-find roots carry kRoot | (the extreme
-// C' index of the component: the last one swept). head = v's own C' index, or, for a PL-regular
-// v, kHead | the extreme C' index of the one component it joins (found with a single find).
+// One sweep over every vertex (descending = the join sweep), building the tree on C'. s: one
+// SweepSlot per vertex, zero before the sweep. Its uf field has RankSlot semantics (kUnswept
+// until swept: the vertices come in rank order, so swept-ness needs no rank; union-find roots
+// carry kRoot | the extreme C' index of the component, the last one swept). Its rank field
+// receives v's head, written once, in the line the union-find step on v touches anyway (a head
+// array of its own cost one more miss per vertex: sweeps up to 2x slower on busy C' maps):
+// kSwept | v's own C' index, or, for a PL-regular v, kSwept | kHead | the extreme C' index of the
+// one component it joins (found with a single find).
 // Records are written in index order into a buffer of n entries whose untouched pages never
 // become resident.
 template <bool kDescending, class Record, class Fill>
@@ -476,19 +467,18 @@ std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSl
   std::uint32_t numCritical = 0;
   for (std::size_t step = 0; step < n; ++step) {
     const std::size_t r = kDescending ? n - 1 - step : step;
-    const std::uint32_t key = std::uint32_t(n - 1 - step);
     prefetchAhead<kDescending>(g, order, numPad, s, step, r);
     const std::uint32_t v = order[r];
     const bool pad = r < numPad;
     unsigned mask = 0;  // the neighbours already swept
     forNeighbours(g, v, pad, [&](std::uint32_t u, int q) {
-      if (s[u].rank > key) mask |= 1u << q;
+      if (s[u].uf != kUnswept) mask |= 1u << q;
     });
     if (!pad && regular[mask]) {
       // Its swept neighbours are one component already (they are joined through its connected
       // upper link), so one find suffices; v hangs below that root, whose extreme stays.
-      const std::uint32_t ru = findRoot(s, std::uint32_t(std::int64_t(v) + g.offset[std::countr_zero(mask)]));
-      s[v].uf = ru;
+      const std::uint32_t ru = findRankRoot(s, std::uint32_t(std::int64_t(v) + g.offset[std::countr_zero(mask)]));
+      s[v].uf = ru + 1;
       s[v].rank = kSwept | kHead | (s[ru].uf & ~kRoot);
       continue;
     }
@@ -498,7 +488,7 @@ std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSl
     unsigned merged = 0;
     s[v].uf = kRoot | c;
     for (unsigned bits = mask; bits != 0; bits &= bits - 1) {
-      const std::uint32_t ru = findRoot(s, std::uint32_t(std::int64_t(v) + g.offset[std::countr_zero(bits)]));
+      const std::uint32_t ru = findRankRoot(s, std::uint32_t(std::int64_t(v) + g.offset[std::countr_zero(bits)]));
       if (ru == rv) continue;
       rec[s[ru].uf & ~kRoot].parent = c;
       ++merged;
@@ -522,21 +512,13 @@ struct CriticalSweeps {
 
 // Sorts the vertices and runs the join and split sweeps, one per core. Peak memory is the
 // sweeps' state: order and two sweep slots (20 bytes/sample) and the records of C' (20 bytes per
-// C' vertex).
+// C' vertex). The slots need no initializing pass: fresh pages read as zero (kUnswept).
 CriticalSweeps sweepCritical(const PaddedGrid& g, const ProgressFn& progress) {
   const std::size_t n = g.n;
   VertexOrder ord = sortVertices(g);
   CriticalSweeps out;
   out.joinSlots = makeBuffer<SweepSlot>(n);
   out.splitSlots = makeBuffer<SweepSlot>(n);
-  const std::uint32_t* rank = ord.rank.get();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
-    for (std::size_t v = range.begin(); v != range.end(); ++v) {
-      out.joinSlots[v].rank = rank[v];
-      out.splitSlots[v].rank = std::uint32_t(n - 1 - rank[v]);
-    }
-  });
-  ord.rank.reset();
   report(progress, "contour tree", 0.2);
 
   out.numPad = ord.numPad;
@@ -698,7 +680,7 @@ namespace {
 Buffer<MergeVertex> sweepAllSamples(const PaddedGrid& g, bool genusNodes, const ProgressFn& progress,
                                     VertexOrder& ord, std::vector<std::uint32_t>& nodeVertices) {
   const std::size_t n = g.n;
-  ord = sortVertices(g, false);
+  ord = sortVertices(g);
   auto slotsJ = makeBuffer<RankSlot>(n);  // kUnswept
   auto slotsS = makeBuffer<RankSlot>(n);
   report(progress, "contour tree", 0.2);

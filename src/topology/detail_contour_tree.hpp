@@ -35,18 +35,18 @@ Buffer<T> makeBuffer(std::size_t n) {
 }
 
 /// The simulation-of-simplicity order of the padded grid's vertices: padding first (by index),
-/// then the data by (value, index). order[r] = vertex of rank r; rank[order[r]] = r (only
-/// withRank: the sweeps of the merge over every sample need no rank).
+/// then the data by (value, index). order[r] = vertex of rank r (the sweeps need no inverse).
 struct VertexOrder {
-  Buffer<std::uint32_t> order, rank;
+  Buffer<std::uint32_t> order;
   std::size_t numPad = 0;
 };
-VertexOrder sortVertices(const PaddedGrid& grid, bool withRank = true);
+VertexOrder sortVertices(const PaddedGrid& grid);
 
-/// Per-vertex state of a sweep, interleaved so that the rank test and the union-find step on a
-/// neighbour touch one cache line. `uf` holds the parent of a non-root, or kRoot | the extreme of
-/// the component (lowest for the join sweep, highest for the split sweep) at a root, as a C'
-/// index (criticalSweep, whose comment says what `rank` holds there).
+/// Per-vertex state of a sweep on C', so that the swept test, the union-find step and the head
+/// of a vertex touch one cache line. `uf` is a RankSlot (below) whose roots carry the extreme of
+/// the component (lowest for the join sweep, highest for the split sweep) as a C' index; `rank`
+/// is 0 until the vertex is swept, then its head (kSwept below; the field keeps its old name,
+/// which the labels read).
 struct SweepSlot {
   std::uint32_t rank, uf;
 };
@@ -54,10 +54,10 @@ inline constexpr std::uint32_t kRoot = 0x80000000u;
 /// Largest padded grid the sweeps handle (31-bit vertex ids).
 inline constexpr std::size_t kMaxSweepVertices = std::size_t(kRoot) - 2;
 
-/// The union-find state of a vertex in the sweeps of the merge over every sample (rankSweep), in
-/// 4 bytes: kUnswept before the vertex is swept (they visit the vertices in rank order, so "swept"
-/// needs no rank: half the bytes of a SweepSlot per neighbour test), then kRoot | the extreme rank
-/// of its component at a root, else its parent + 1.
+/// The union-find state of a vertex in the sweeps, in 4 bytes: kUnswept before the vertex is
+/// swept (they visit the vertices in rank order, so "swept" needs no rank), then kRoot | the
+/// extreme of its component at a root (a rank in rankSweep, a C' index in SweepSlot::uf), else
+/// its parent + 1.
 using RankSlot = std::uint32_t;
 inline constexpr RankSlot kUnswept = 0;
 
@@ -127,7 +127,7 @@ inline std::uint32_t renumbered(std::uint32_t label, const std::uint32_t* newId)
   return (label & ContourTree::kNodeLabel) ? label : newId[label];
 }
 
-/// The sweeps on C' leave each vertex's head in its slot's rank field: kSwept | its own C' index
+/// The sweeps on C' leave each vertex's head in its SweepSlot's rank field: kSwept | its own C' index
 /// (in that sweep's numbering), or kSwept | kHead | the extreme C' vertex of the one component a
 /// PL-regular vertex joins. C' indices must fit in kHeadIndex (the merge on C' needs n < 2^30).
 inline constexpr std::uint32_t kSwept = 0x80000000u, kHead = 0x40000000u, kHeadIndex = 0x3FFFFFFFu;
