@@ -155,20 +155,28 @@ void radixSortHighWord(std::uint64_t* a, std::size_t n) {
 // root, the obvious choice for a sweep, builds long chains on noisy maps (4x slower measured).
 inline std::uint32_t linkPriority(std::uint32_t x) { return x * 2654435761u; }
 
-// The union-find state of a slot: a RankSlot is nothing else; a SweepSlot also holds a head.
-inline std::uint32_t& state(RankSlot& s) { return s; }
-inline std::uint32_t& state(SweepSlot& s) { return s.uf; }
-
-// The root of x (a non-root holds its parent + 1), halving the path.
-template <class Slot>
-inline std::uint32_t findRankRoot(Slot* s, std::uint32_t x) {
+// The root of x (a non-root RankSlot holds its parent + 1), halving the path.
+inline std::uint32_t findRankRoot(RankSlot* s, std::uint32_t x) {
   for (;;) {
-    const std::uint32_t p = state(s[x]);
+    const std::uint32_t p = s[x];
     if (p & kRoot) return x;
-    const std::uint32_t pp = state(s[p - 1]);
+    const std::uint32_t pp = s[p - 1];
     if (pp & kRoot) return p - 1;
-    state(s[x]) = pp;
+    s[x] = pp;
     x = pp - 1;
+  }
+}
+
+// The union-find of the sweeps on C', over C' indices: a non-root holds its parent, a root
+// kRoot | the extreme C' index of its component. Halves the path.
+inline std::uint32_t findCriticalRoot(std::uint32_t* uf, std::uint32_t c) {
+  for (;;) {
+    const std::uint32_t p = uf[c];
+    if (p & kRoot) return c;
+    const std::uint32_t pp = uf[p];
+    if (pp & kRoot) return p;
+    uf[c] = pp;
+    c = pp;
   }
 }
 
@@ -207,14 +215,13 @@ inline void prefetchAhead(const PaddedGrid& g, const std::uint32_t* order, std::
   for (int q = 0; q < 14; ++q) __builtin_prefetch(&s[w + g.offset[q]]);
 }
 
-// Links the union-find roots ru and rv; returns the new root.
-template <class Slot>
-inline std::uint32_t linkRoots(Slot* s, std::uint32_t ru, std::uint32_t rv) {
+// Links the C' union-find roots ru and rv; returns the new root.
+inline std::uint32_t linkRoots(std::uint32_t* uf, std::uint32_t ru, std::uint32_t rv) {
   if (linkPriority(ru) > linkPriority(rv)) {
-    state(s[rv]) = ru + 1;
+    uf[rv] = ru;
     return ru;
   }
-  state(s[ru]) = rv + 1;
+  uf[ru] = rv;
   return rv;
 }
 
@@ -450,20 +457,20 @@ struct SplitRecord {
 };
 
 // One sweep over every vertex (descending = the join sweep), building the tree on C'. s: one
-// SweepSlot per vertex, zero before the sweep. Its uf field has RankSlot semantics (kUnswept
-// until swept: the vertices come in rank order, so swept-ness needs no rank; union-find roots
-// carry kRoot | the extreme C' index of the component, the last one swept). Its rank field
-// receives v's head, written once, in the line the union-find step on v touches anyway (a head
-// array of its own cost one more miss per vertex: sweeps up to 2x slower on busy C' maps):
-// kSwept | v's own C' index, or, for a PL-regular v, kSwept | kHead | the extreme C' index of the
-// one component it joins (found with a single find).
-// Records are written in index order into a buffer of n entries whose untouched pages never
-// become resident.
+// SweepSlot per vertex, zero before the sweep, its head once swept: kSwept | v's own C' index,
+// or, for a PL-regular v, kSwept | kHead | the extreme C' index of the one component it joins
+// (found with a single find). Either index is a C' vertex of v's component, so the union-find
+// runs over C' indices (uf: n entries, of which only the C' ones are touched): per vertex the
+// sweep touches 4 bytes, as the floor does, and the union-find of C' is small enough to stay
+// mostly in cache. Records are written in index order into a buffer of n entries whose
+// untouched pages never become resident.
 template <bool kDescending, class Record, class Fill>
-std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, Record* rec, Fill&& fill) {
+std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, std::uint32_t* uf, Record* rec,
+                            Fill&& fill) {
   const auto& regular = plRegularTable();
   const std::size_t n = g.n, numPad = ord.numPad;
   const std::uint32_t* order = ord.order.get();
+  auto component = [&](std::uint32_t u) { return findCriticalRoot(uf, s[u].rank & kHeadIndex); };
   std::uint32_t numCritical = 0;
   for (std::size_t step = 0; step < n; ++step) {
     const std::size_t r = kDescending ? n - 1 - step : step;
@@ -472,28 +479,27 @@ std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSl
     const bool pad = r < numPad;
     unsigned mask = 0;  // the neighbours already swept
     forNeighbours(g, v, pad, [&](std::uint32_t u, int q) {
-      if (s[u].uf != kUnswept) mask |= 1u << q;
+      if (s[u].rank != 0) mask |= 1u << q;
     });
     if (!pad && regular[mask]) {
       // Its swept neighbours are one component already (they are joined through its connected
-      // upper link), so one find suffices; v hangs below that root, whose extreme stays.
-      const std::uint32_t ru = findRankRoot(s, std::uint32_t(std::int64_t(v) + g.offset[std::countr_zero(mask)]));
-      s[v].uf = ru + 1;
-      s[v].rank = kSwept | kHead | (s[ru].uf & ~kRoot);
+      // upper link), so one find suffices; the component's extreme stays.
+      const std::uint32_t ru = component(std::uint32_t(std::int64_t(v) + g.offset[std::countr_zero(mask)]));
+      s[v].rank = kSwept | kHead | (uf[ru] & ~kRoot);
       continue;
     }
     const std::uint32_t c = numCritical++;
     rec[c].parent = kNone;
-    std::uint32_t rv = v;
+    std::uint32_t rv = c;
     unsigned merged = 0;
-    s[v].uf = kRoot | c;
+    uf[c] = kRoot | c;
     for (unsigned bits = mask; bits != 0; bits &= bits - 1) {
-      const std::uint32_t ru = findRankRoot(s, std::uint32_t(std::int64_t(v) + g.offset[std::countr_zero(bits)]));
+      const std::uint32_t ru = component(std::uint32_t(std::int64_t(v) + g.offset[std::countr_zero(bits)]));
       if (ru == rv) continue;
-      rec[s[ru].uf & ~kRoot].parent = c;
+      rec[uf[ru] & ~kRoot].parent = c;
       ++merged;
-      rv = linkRoots(s, ru, rv);
-      s[rv].uf = kRoot | c;
+      rv = linkRoots(uf, ru, rv);
+      uf[rv] = kRoot | c;
     }
     fill(rec[c], v, mask, merged);
     s[v].rank = kSwept | c;
@@ -511,14 +517,15 @@ struct CriticalSweeps {
 };
 
 // Sorts the vertices and runs the join and split sweeps, one per core. Peak memory is the
-// sweeps' state: order and two sweep slots (20 bytes/sample) and the records of C' (20 bytes per
-// C' vertex). The slots need no initializing pass: fresh pages read as zero (kUnswept).
+// sweeps' state: order and two sweeps' heads (12 bytes/sample), the union-find of C' and its
+// records (28 bytes per C' vertex). No initializing pass: fresh pages read as zero (unswept).
 CriticalSweeps sweepCritical(const PaddedGrid& g, const ProgressFn& progress) {
   const std::size_t n = g.n;
   VertexOrder ord = sortVertices(g);
   CriticalSweeps out;
   out.joinSlots = makeBuffer<SweepSlot>(n);
   out.splitSlots = makeBuffer<SweepSlot>(n);
+  auto ufJ = makeBuffer<std::uint32_t>(n), ufS = makeBuffer<std::uint32_t>(n);
   report(progress, "contour tree", 0.2);
 
   out.numPad = ord.numPad;
@@ -528,7 +535,7 @@ CriticalSweeps sweepCritical(const PaddedGrid& g, const ProgressFn& progress) {
   std::uint32_t numJoin = 0, numSplit = 0;
   tbb::parallel_invoke(
       [&] {
-        numJoin = criticalSweep<true>(g, ord, out.joinSlots.get(), out.join.get(),
+        numJoin = criticalSweep<true>(g, ord, out.joinSlots.get(), ufJ.get(), out.join.get(),
                                       [&](JoinRecord& rec, std::uint32_t v, unsigned mask, unsigned merged) {
                                         rec.vertex = v;
                                         rec.degree = std::uint8_t(merged);
@@ -536,7 +543,7 @@ CriticalSweeps sweepCritical(const PaddedGrid& g, const ProgressFn& progress) {
                                       });
       },
       [&] {
-        numSplit = criticalSweep<false>(g, ord, out.splitSlots.get(), out.split.get(),
+        numSplit = criticalSweep<false>(g, ord, out.splitSlots.get(), ufS.get(), out.split.get(),
                                         [&](SplitRecord& rec, std::uint32_t, unsigned, unsigned merged) {
                                           rec.degree = std::uint8_t(merged);
                                         });

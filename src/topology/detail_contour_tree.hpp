@@ -42,22 +42,19 @@ struct VertexOrder {
 };
 VertexOrder sortVertices(const PaddedGrid& grid);
 
-/// Per-vertex state of a sweep on C', so that the swept test, the union-find step and the head
-/// of a vertex touch one cache line. `uf` is a RankSlot (below) whose roots carry the extreme of
-/// the component (lowest for the join sweep, highest for the split sweep) as a C' index; `rank`
-/// is 0 until the vertex is swept, then its head (kSwept below; the field keeps its old name,
-/// which the labels read).
+/// Per-vertex state of a sweep on C': 0 until the vertex is swept, then its head (kSwept below;
+/// the field keeps the name the labels read). The union-find of the sweep runs over C' indices.
 struct SweepSlot {
-  std::uint32_t rank, uf;
+  std::uint32_t rank;
 };
 inline constexpr std::uint32_t kRoot = 0x80000000u;
 /// Largest padded grid the sweeps handle (31-bit vertex ids).
 inline constexpr std::size_t kMaxSweepVertices = std::size_t(kRoot) - 2;
 
-/// The union-find state of a vertex in the sweeps, in 4 bytes: kUnswept before the vertex is
-/// swept (they visit the vertices in rank order, so "swept" needs no rank), then kRoot | the
-/// extreme of its component at a root (a rank in rankSweep, a C' index in SweepSlot::uf), else
-/// its parent + 1.
+/// The union-find state of a vertex in the sweeps of the merge over every sample (rankSweep), in
+/// 4 bytes: kUnswept before the vertex is swept (they visit the vertices in rank order, so
+/// "swept" needs no rank), then kRoot | the extreme rank of its component at a root, else its
+/// parent + 1.
 using RankSlot = std::uint32_t;
 inline constexpr RankSlot kUnswept = 0;
 
