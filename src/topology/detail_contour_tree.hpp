@@ -124,8 +124,8 @@ inline std::uint32_t renumbered(std::uint32_t label, const std::uint32_t* newId)
   return (label & ContourTree::kNodeLabel) ? label : newId[label];
 }
 
-/// The sweeps on C' leave each vertex's head in its SweepSlot's rank field: kSwept | its own C' index
-/// (in that sweep's numbering), or kSwept | kHead | the extreme C' vertex of the one component a
+/// The sweeps on C' leave each vertex's head in its SweepSlot: kSwept | its own C' index (in that
+/// sweep's numbering), or kSwept | kHead | the extreme C' vertex of the one component a
 /// PL-regular vertex joins. C' indices must fit in kHeadIndex (the merge on C' needs n < 2^30).
 inline constexpr std::uint32_t kSwept = 0x80000000u, kHead = 0x40000000u, kHeadIndex = 0x3FFFFFFFu;
 
