@@ -470,7 +470,7 @@ std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSl
   const auto& regular = plRegularTable();
   const std::size_t n = g.n, numPad = ord.numPad;
   const std::uint32_t* order = ord.order.get();
-  auto component = [&](std::uint32_t u) { return findCriticalRoot(uf, s[u].rank & kHeadIndex); };
+  auto component = [&](std::uint32_t u) { return findCriticalRoot(uf, s[u].head & kHeadIndex); };
   std::uint32_t numCritical = 0;
   for (std::size_t step = 0; step < n; ++step) {
     const std::size_t r = kDescending ? n - 1 - step : step;
@@ -479,13 +479,13 @@ std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSl
     const bool pad = r < numPad;
     unsigned mask = 0;  // the neighbours already swept
     forNeighbours(g, v, pad, [&](std::uint32_t u, int q) {
-      if (s[u].rank != 0) mask |= 1u << q;
+      if (s[u].head != 0) mask |= 1u << q;
     });
     if (!pad && regular[mask]) {
       // Its swept neighbours are one component already (they are joined through its connected
       // upper link), so one find suffices; the component's extreme stays.
       const std::uint32_t ru = component(std::uint32_t(std::int64_t(v) + g.offset[std::countr_zero(mask)]));
-      s[v].rank = kSwept | kHead | (uf[ru] & ~kRoot);
+      s[v].head = kSwept | kHead | (uf[ru] & ~kRoot);
       continue;
     }
     const std::uint32_t c = numCritical++;
@@ -502,7 +502,7 @@ std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSl
       uf[rv] = kRoot | c;
     }
     fill(rec[c], v, mask, merged);
-    s[v].rank = kSwept | c;
+    s[v].head = kSwept | c;
   }
   return numCritical;
 }

@@ -281,7 +281,7 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
   const int bits = std::clamp(int(std::bit_width(g.n / 16)), 12, 20);
   auto slot = [bits](std::uint64_t pair) { return std::size_t((pair * 0x9E3779B97F4A7C15ull) >> (64 - bits)); };
   auto pairOf = [&](std::size_t p) {
-    return std::uint64_t(nc - 1 - (sw.split[p].rank & kHeadIndex)) << 32 | (sw.join[p].rank & kHeadIndex);
+    return std::uint64_t(nc - 1 - (sw.split[p].head & kHeadIndex)) << 32 | (sw.join[p].head & kHeadIndex);
   };
   struct Local {
     Buffer<PairEntry> table;  // mapped: huge pages for the random probes
@@ -305,13 +305,13 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
         for (int i = 0; i < std::min(8, nx); ++i) ahead[i] = pairOf(p0 + i);
         for (int i = 0; i < nx; ++i) {
           const std::size_t p = p0 + i, q = base + i;
-          if (i + 8 < nx && (sw.join[p + 8].rank & kHead)) {
+          if (i + 8 < nx && (sw.join[p + 8].head & kHead)) {
             const std::uint64_t pr = ahead[(i + 8) & 15] = pairOf(p + 8);
             __builtin_prefetch(&table[slot(pr)]);
             __builtin_prefetch(&placeOf[std::uint32_t(pr >> 32)]);
             __builtin_prefetch(&placeOf[std::uint32_t(pr)]);
           }
-          if (i + 4 < nx && (sw.join[p + 4].rank & kHead)) {
+          if (i + 4 < nx && (sw.join[p + 4].head & kHead)) {
             const std::uint64_t pr = ahead[(i + 4) & 15];
             const PairEntry& e = table[slot(pr)];
             if (e.pair != pr) {
@@ -320,7 +320,7 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
               if (pb.label & ContourTree::kNodeLabel) __builtin_prefetch(&tree.node[pb.label & ~ContourTree::kNodeLabel]);
             }
           }
-          const std::uint32_t h = sw.join[p].rank;
+          const std::uint32_t h = sw.join[p].head;
           if (!(h & kHead)) {
             label[q] = placeOf[h & kHeadIndex].label;  // a C' vertex: its own place
             continue;

@@ -42,10 +42,10 @@ struct VertexOrder {
 };
 VertexOrder sortVertices(const PaddedGrid& grid);
 
-/// Per-vertex state of a sweep on C': 0 until the vertex is swept, then its head (kSwept below;
-/// the field keeps the name the labels read). The union-find of the sweep runs over C' indices.
+/// Per-vertex state of a sweep on C': 0 until the vertex is swept, then its head (kSwept below).
+/// The union-find of the sweep runs over C' indices.
 struct SweepSlot {
-  std::uint32_t rank;
+  std::uint32_t head;
 };
 inline constexpr std::uint32_t kRoot = 0x80000000u;
 /// Largest padded grid the sweeps handle (31-bit vertex ids).
