@@ -18,22 +18,22 @@
 // without the links' χ): the old grid-indexed join sweep had become 10-25% slower than that
 // (GroEL 256³ 0.90-1.10 vs 0.73-0.83 s, noisy 2.3-3.9 vs 2.1-2.6 s) and flattered the ratio.
 // Since stop 14 the floor's sweep keeps its union-find state in 4 bytes per vertex (as the merge
-// over every sample does) and every mapped array asks for transparent huge pages: the floor got
-// 25-30% faster, the contour tree on the clean maps (whose C' sweeps keep 8-byte slots) 10-20%,
-// so the clean maps' ratios rose although every contour tree got faster.
+// over every sample does) and every mapped array asks for transparent huge pages. Since stop 15
+// the C' sweeps touch 4 bytes per vertex too (their heads; the union-find runs over C' indices).
 // Idle, min of 3 alternating runs, two runs (ranges); phases of the last run:
-//   input              floor_s    ct_s       ratio      sort  sweeps merge  labels output B/voxel
-//   GroEL 128³         0.13-0.15  0.155-0.158 1.07-1.22 0.057 0.076  0.004  0.031  0.002  29.6
-//   GroEL 256³         0.91-0.95  1.19-1.24  1.30-1.31  0.39  0.65   0.011  0.21   0.003  24.6
-//   betaGal 128³       0.15-0.16  0.21-0.24  1.42-1.55  0.040 0.115  0.005  0.058  0.004  32.4
-//   betaGal 256³       1.19-1.22  1.69-1.82  1.41-1.49  0.35  0.97   0.012  0.37   0.006  24.6
-//   band-noise 128³    0.19-0.20  0.27-0.31  1.31-1.66  0.047 0.18   0.008  0.089  0.006  34.6
-//   band-noise 256³    1.74-1.80  3.07-3.40  1.77-1.89  0.65  1.71   0.078  1.01   0.047  29.5
-//   noisy GroEL 128³   0.18-0.21  0.40-0.42  2.04-2.23  0.036 0.24   0.078  0.037  0.064  39.2
-//   noisy GroEL 256³   2.09-2.30  4.16-5.09  1.99-2.21  0.41  3.00   0.91   0.48   0.86   39.0
-// The same minutes with the start of stop 14 (3d11e90; no band-noise case): ct_s GroEL 0.176-0.196
-// / 1.49, betaGal 0.25-0.36 / 2.06-2.50, noisy 0.47-0.54 / 5.00-5.94; ratios 1.07-1.20 / 1.16-1.19 /
-// 1.44-1.76 / 1.12-1.23 / 2.10-2.12 / 1.91-2.10. See bench/HISTORY.md.
+//   input              floor_s    ct_s        ratio      sort  sweeps merge  labels output B/voxel
+//   GroEL 128³         0.09-0.11  0.114-0.117 1.09-1.27  0.023 0.069  0.003  0.023  0.002  21.5
+//   GroEL 256³         0.69-0.70  0.77-0.82   1.10-1.20  0.20  0.51   0.016  0.22   0.003  16.1
+//   betaGal 128³       0.14-0.15  0.19-0.20   1.26-1.40  0.034 0.11   0.006  0.053  0.005  26.4
+//   betaGal 256³       1.06-1.15  1.34-1.56   1.18-1.36  0.27  1.03   0.014  0.31   0.009  16.4
+//   band-noise 128³    0.15-0.16  0.195-0.198 1.26-1.28  0.025 0.12   0.009  0.051  0.005  29.2
+//   band-noise 256³    1.42-1.72  2.15-2.67   1.51-1.65  0.26  1.50   0.041  0.70   0.038  24.3
+//   noisy GroEL 128³   0.16       0.33-0.34   2.08-2.19  0.031 0.20   0.055  0.027  0.047  39.2
+//   noisy GroEL 256³   1.63-1.69  3.54-3.58   2.10-2.19  0.26  1.96   0.61   0.32   0.56   39.0
+// The same minutes at b7c4662 (the start of stop 15): ratios GroEL 1.27/1.59, 1.39/1.32; betaGal
+// 1.37/1.63, 1.46/1.34 (and 1.62/1.49 in two more runs, main 1.18/1.31); band-noise 1.59/1.36,
+// 1.88/1.81 (1.96/1.72, main 1.55/1.65); noisy 2.15/2.28, 1.99/2.11 (that path is unchanged);
+// B/voxel 29.6 / 24.6 / 32.4 / 24.6 / 34.6 / 29.5 / 39.1 / 39.0. See bench/HISTORY.md.
 // Clean maps: C' (padding and non-PL-regular samples) is ~2% of the samples, the trees are built
 // and merged on it; band-noise (6.7%) too, where the labels' tree searches and the two C' sweeps
 // are the cost. White noise (45% of the samples in C'): the merge over every sample on

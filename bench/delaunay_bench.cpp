@@ -27,15 +27,16 @@
 //
 // Figures: the latest idle run is in the table below; how each change moved them (every
 // measurement since the first version, with its load) is in bench/HISTORY.md.
-// Latest (main, idle, two runs alternating with the stop's start 3d11e90; ratios to cgal_s of the
+// Latest (main, idle, two runs alternating with the stop's start b7c4662; ratios to cgal_s of the
 // same run; flow_s is the pipeline's flow, without the stable-manifold patches; after_full with
 // them):
 //   input      cgal_s       refine_s     flow_s       features_s   after      after_full
-//   1GRM 1 Å   0.036-0.043  0.007-0.008  0.018        0.006-0.007  0.77-0.85  1.01-1.09
-//   1EVE 1 Å   0.36-0.39    0.12         0.18         0.061-0.071  0.94-1.01  1.21-1.28
-//   GroEL 256  12.3-13.4    4.03-4.26    5.48-6.07    3.05-3.41    1.02       1.38-1.39
-// bytes/sample 1143-1199. The same minutes at 3d11e90 (GroEL): after 14.79 / 16.61 s -> 12.56 /
-// 13.73 s (-15 to -17%), ratio 1.06 / 1.23 -> 1.02 / 1.02; see bench/HISTORY.md.
+//   1GRM 1 Å   0.041-0.046  0.006-0.007  0.017-0.020  0.006-0.007  0.71-0.74  0.90-0.92
+//   1EVE 1 Å   0.36-0.37    0.10-0.12    0.16-0.20    0.060-0.073  0.89-1.07  1.12-1.34
+//   GroEL 256  12.8-13.1    4.01-4.34    5.71-5.79    2.96-3.09    0.99-1.01  1.34-1.42
+// bytes/sample 1165-1203. The same minutes at b7c4662 (GroEL): after 0.94 / 1.05 (cgal_s 14.25 /
+// 12.50): the stop's flow and features changes are below the run-to-run noise; see
+// bench/HISTORY.md.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
