@@ -513,7 +513,7 @@ struct CriticalSweeps {
   std::size_t numPad = 0;         // the padding: the last numPad C' indices
   Buffer<JoinRecord> join;
   Buffer<SplitRecord> split;
-  Buffer<SweepSlot> joinSlots, splitSlots;  // per vertex, in the rank field: the heads
+  Buffer<SweepSlot> joinSlots, splitSlots;  // per vertex: its head
 };
 
 // Sorts the vertices and runs the join and split sweeps, one per core. Peak memory is the
