@@ -155,28 +155,18 @@ void radixSortHighWord(std::uint64_t* a, std::size_t n) {
 // root, the obvious choice for a sweep, builds long chains on noisy maps (4x slower measured).
 inline std::uint32_t linkPriority(std::uint32_t x) { return x * 2654435761u; }
 
-// The root of x (a non-root RankSlot holds its parent + 1), halving the path.
-inline std::uint32_t findRankRoot(RankSlot* s, std::uint32_t x) {
+// The root of x, halving the path. A root holds kRoot | its component's extreme, a non-root its
+// parent + kBias: 1 in the RankSlots of the merge over every sample (0 is kUnswept there), 0 in
+// the union-find of the sweeps on C' (over C' indices, only ever read for swept vertices).
+template <std::uint32_t kBias>
+inline std::uint32_t findRoot(std::uint32_t* s, std::uint32_t x) {
   for (;;) {
     const std::uint32_t p = s[x];
     if (p & kRoot) return x;
-    const std::uint32_t pp = s[p - 1];
-    if (pp & kRoot) return p - 1;
+    const std::uint32_t pp = s[p - kBias];
+    if (pp & kRoot) return p - kBias;
     s[x] = pp;
-    x = pp - 1;
-  }
-}
-
-// The union-find of the sweeps on C', over C' indices: a non-root holds its parent, a root
-// kRoot | the extreme C' index of its component. Halves the path.
-inline std::uint32_t findCriticalRoot(std::uint32_t* uf, std::uint32_t c) {
-  for (;;) {
-    const std::uint32_t p = uf[c];
-    if (p & kRoot) return c;
-    const std::uint32_t pp = uf[p];
-    if (pp & kRoot) return p;
-    uf[c] = pp;
-    c = pp;
+    x = pp - kBias;
   }
 }
 
@@ -205,8 +195,8 @@ inline void forNeighbours(const PaddedGrid& g, std::uint32_t v, bool pad, Fn&& f
 // measured 1.45-1.7x slower; not re-measured on rankSweep.
 constexpr std::size_t kAhead = 12;
 
-template <bool kDescending, class Slot>
-inline void prefetchAhead(const PaddedGrid& g, const std::uint32_t* order, std::size_t numPad, const Slot* s,
+template <bool kDescending>
+inline void prefetchAhead(const PaddedGrid& g, const std::uint32_t* order, std::size_t numPad, const SweepSlot* s,
                           std::size_t step, std::size_t r) {
   if (step + kAhead >= g.n) return;
   const std::size_t ra = kDescending ? r - kAhead : r + kAhead;
@@ -470,7 +460,7 @@ std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSl
   const auto& regular = plRegularTable();
   const std::size_t n = g.n, numPad = ord.numPad;
   const std::uint32_t* order = ord.order.get();
-  auto component = [&](std::uint32_t u) { return findCriticalRoot(uf, s[u].head & kHeadIndex); };
+  auto component = [&](std::uint32_t u) { return findRoot<0>(uf, s[u].head & kHeadIndex); };
   std::uint32_t numCritical = 0;
   for (std::size_t step = 0; step < n; ++step) {
     const std::size_t r = kDescending ? n - 1 - step : step;
@@ -616,7 +606,7 @@ void rankSweep(const PaddedGrid& g, const VertexOrder& ord, RankSlot* s, std::ui
     forNeighbours(g, v, r < ord.numPad, [&](std::uint32_t u, int q) {
       if (s[u] == kUnswept) return;
       mask |= 1u << q;
-      const std::uint32_t ru = findRankRoot(s, u);
+      const std::uint32_t ru = findRoot<1>(s, u);
       if (ru == rv) return;
       parent[s[ru] & ~kRoot] = std::uint32_t(r);
       ++count;

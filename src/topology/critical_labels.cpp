@@ -244,10 +244,11 @@ std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, 
 // sample. The table slot and the two heads' places of the sample eight ahead in the row are
 // prefetched; four ahead, when its slot holds another pair, the evicted entry's count and the
 // upper head's node record (the first step of its search). A head's pair is computed once, at
-// the first prefetch (GroEL 256³ label phase CPU 0.48-0.54 -> 0.39-0.44 s). (GroEL with band-limited noise, 128³: 2.0M regular samples, 0.70M searches with
-// 2^18 entries for 0.39M distinct pairs, 99% of them settled at a head; a row neighbour rarely
-// shares the pair, and the exact "neighbour's arc spans my level" rule settled only 10% of the
-// misses, for more than it saved.)
+// the first prefetch (GroEL 256³ label phase CPU 0.48-0.54 -> 0.39-0.44 s). (GroEL with
+// band-limited noise, 128³: 2.0M regular samples, 0.70M searches with 2^18 entries for 0.39M
+// distinct pairs, 99% of them settled at a head; a row neighbour rarely shares the pair, and the
+// exact "neighbour's arc spans my level" rule settled only 10% of the misses, for more than it
+// saved.)
 void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std::vector<std::uint32_t>& nodeVertices,
                          const LastJoin& joined, const std::uint32_t* newId, std::vector<RawArc>& raw,
                          std::uint32_t* label) {
