@@ -4,6 +4,7 @@
 // C' (the samples that are not PL-regular; the others labelled in critical_labels.cpp) when C' is
 // sparse, over every sample when it is dense.
 #include <sys/mman.h>
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
@@ -13,6 +14,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "common/scatter.hpp"
 #include "common/union_find.hpp"
@@ -187,22 +189,39 @@ inline void forNeighbours(const PaddedGrid& g, std::uint32_t v, bool pad, Fn&& f
   }
 }
 
-// The neighbourhood of the vertex kAhead steps further in the order, prefetched: the sweeps are
-// bound by the latency of these scattered loads (prefetching measured 1.3-2x faster). `order` is
+// What the vertex kAhead steps further in the order will read, prefetched: the sweeps are bound
+// by the latency of these scattered loads (prefetching measured 1.3-2x faster). `order` is
 // passed as a raw pointer: read through the Buffer, the C' sweeps ran 1.7x slower. The sweep of
 // the merge over every sample (rankSweep, also the benchmark's floor) keeps its own inline copy
 // of this and of linkRoots: calling these from the (since removed) grid-indexed sweep had
 // measured 1.45-1.7x slower; not re-measured on rankSweep.
 constexpr std::size_t kAhead = 12;
 
-template <bool kDescending>
-inline void prefetchAhead(const PaddedGrid& g, const std::uint32_t* order, std::size_t numPad, const SweepSlot* s,
-                          std::size_t step, std::size_t r) {
+template <bool kDescending, class SweptMask>
+inline void prefetchAhead(const PaddedGrid& g, const std::uint32_t* order, std::size_t numPad,
+                          const std::uint16_t* upper, const SweepSlot* s, std::size_t step, std::size_t r,
+                          SweptMask&& sweptMask, const std::array<bool, 1 << 14>& regular) {
+  // Two stages: 2 kAhead steps ahead the vertex's mask and its own slot (written when it is
+  // swept), kAhead ahead only the neighbour slots its mask says the sweep will read: the first
+  // swept one for a PL-regular vertex, every swept one otherwise.
+  if (step + 2 * kAhead < g.n) {
+    const std::size_t ra = kDescending ? r - 2 * kAhead : r + 2 * kAhead;
+    if (ra >= numPad) {
+      __builtin_prefetch(&upper[order[ra]]);
+      __builtin_prefetch(&s[order[ra]], 1);
+    }
+  }
   if (step + kAhead >= g.n) return;
   const std::size_t ra = kDescending ? r - kAhead : r + kAhead;
   if (ra < numPad) return;
   const std::int64_t w = order[ra];
-  for (int q = 0; q < 14; ++q) __builtin_prefetch(&s[w + g.offset[q]]);
+  const unsigned mask = sweptMask(std::uint32_t(w));
+  if (mask == 0) return;
+  if (regular[mask]) {
+    __builtin_prefetch(&s[w + g.offset[std::countr_zero(mask)]]);
+    return;
+  }
+  for (unsigned bits = mask; bits != 0; bits &= bits - 1) __builtin_prefetch(&s[w + g.offset[std::countr_zero(bits)]]);
 }
 
 // Links the C' union-find roots ru and rv; returns the new root.
@@ -430,7 +449,7 @@ std::vector<RawArc> mergeTrees(std::size_t n, MergeVertex* m, std::size_t numNod
 // one common vertex set holding every critical vertex; the full vertex set costs a merge step per
 // sample (the merge was 1.2x the benchmark's floor by itself). C' = the padding plus the
 // data vertices that are not PL-regular (plRegularTable) is such a set, decided locally from the
-// neighbour mask each sweep computes anyway, so both sweeps agree on it without talking. A
+// vertex's upper-neighbour mask (upperMasks, read by both sweeps), so they agree on it. A
 // PL-regular vertex merges exactly one component: it only records that component's extreme C'
 // vertex (its head) and is labelled after the merge (labelRegularSamples).
 //
@@ -446,31 +465,99 @@ struct SplitRecord {
   std::uint8_t degree;
 };
 
+// The masks of one row (j, k) from the signed order keys of slabs k - 1..k + 1 (keys(k): row j at
+// + j dx). Neighbours in the padding are below: their bits are cleared after the fact, so the
+// inner loop is 14 branch-free comparisons.
+template <class Keys>
+inline void upperMaskRow(Keys&& keys, int k, int j, int dx, int dy, int dz, unsigned dxPlus, unsigned dxMinus,
+                         std::uint16_t* out) {
+  const std::int32_t* c = keys(k) + std::size_t(j) * dx;
+  std::array<const std::int32_t*, 14> p{};
+  unsigned valid = 0;
+  for (int q = 0; q < 14; ++q) {
+    const auto& d = kFreudenthalNeighbours[q];
+    const int b = j + d[1], z = k + d[2];
+    const bool in = b >= 0 && z >= 0 && b < dy && z < dz;
+    p[q] = (in ? keys(z) + std::size_t(b) * dx : c) + d[0];
+    valid |= unsigned(in) << q;
+  }
+  for (int i = 0; i < dx; ++i) {
+    const std::int32_t x = c[i];
+    unsigned m = 0;
+    for (int q = 0; q < 14; q += 2) {
+      m |= unsigned(p[q][i] >= x) << q;
+      m |= unsigned(p[q + 1][i] > x) << (q + 1);
+    }
+    out[i] = std::uint16_t(m & valid);
+  }
+  out[0] &= std::uint16_t(~dxMinus);
+  out[dx - 1] &= std::uint16_t(~dxPlus);
+}
+
+// Per padded vertex, for the data vertices: bit q set iff Freudenthal neighbour q is above it in
+// the simulation-of-simplicity order (key(u) > key(v); the padding is below every sample). The
+// join sweep has swept exactly these neighbours when it reaches v and the split sweep exactly the
+// others, so neither sweep needs to load 14 neighbour slots to learn its mask. A streaming pass in
+// grid order over signed order keys of three slabs at a time (k - 1, k, k + 1).
+Buffer<std::uint16_t> upperMasks(const PaddedGrid& g) {
+  const Volume& vol = *g.volume;
+  const int dx = vol.dims[0], dy = vol.dims[1], dz = vol.dims[2];
+  const std::size_t slab = std::size_t(dx) * dy;
+  auto out = makeBuffer<std::uint16_t>(g.n);
+  // Neighbours 2q have positive offsets (later index: above on equal values), 2q + 1 negative.
+  constexpr unsigned kDxPlus = 1u << 0 | 1u << 6 | 1u << 8 | 1u << 12, kDxMinus = kDxPlus << 1;
+  tbb::parallel_for(tbb::blocked_range<int>(0, dz), [&](const auto& range) {
+    // One spare key either side of each slab: rows read one past their ends (bits masked off).
+    std::vector<std::int32_t> ring(3 * (slab + 2));
+    auto keys = [&](int k) { return ring.data() + std::size_t(k % 3) * (slab + 2) + 1; };
+    auto fill = [&](int k) {
+      if (k < 0 || k >= dz) return;
+      std::int32_t* key = keys(k);
+      const float* v = &vol.values[vol.index(0, 0, k)];
+      for (std::size_t q = 0; q < slab; ++q) key[q] = std::int32_t(orderedKey(v[q]) ^ 0x80000000u);  // signed compares
+    };
+    fill(range.begin() - 1);
+    fill(range.begin());
+    for (int k = range.begin(); k != range.end(); ++k) {
+      fill(k + 1);
+      for (int j = 0; j < dy; ++j) upperMaskRow(keys, k, j, dx, dy, dz, kDxPlus, kDxMinus, &out[g.fromVolume(0, j, k)]);
+    }
+  });
+  return out;
+}
+
 // One sweep over every vertex (descending = the join sweep), building the tree on C'. s: one
 // SweepSlot per vertex, zero before the sweep, its head once swept: kSwept | v's own C' index,
 // or, for a PL-regular v, kSwept | kHead | the extreme C' index of the one component it joins
 // (found with a single find). Either index is a C' vertex of v's component, so the union-find
-// runs over C' indices (uf: n entries, of which only the C' ones are touched): per vertex the
-// sweep touches 4 bytes, as the floor does, and the union-find of C' is small enough to stay
-// mostly in cache. Records are written in index order into a buffer of n entries whose
+// runs over C' indices (uf: n entries, of which only the C' ones are touched), small enough to
+// stay mostly in cache. A data vertex's swept neighbours come from its mask in `upper`, so per
+// vertex the sweep misses on its mask and slot and on the neighbour slots it reads: one for a
+// PL-regular vertex (the padding, swept first or last, tests its neighbours' slots). Records are written in index order into a buffer of n entries whose
 // untouched pages never become resident.
 template <bool kDescending, class Record, class Fill>
-std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, std::uint32_t* uf, Record* rec,
-                            Fill&& fill) {
+std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, const std::uint16_t* upper, SweepSlot* s,
+                            std::uint32_t* uf, Record* rec, Fill&& fill) {
   const auto& regular = plRegularTable();
   const std::size_t n = g.n, numPad = ord.numPad;
   const std::uint32_t* order = ord.order.get();
   auto component = [&](std::uint32_t u) { return findRoot<0>(uf, s[u].head & kHeadIndex); };
+  // The neighbours of data vertex v this sweep has swept when it reaches v.
+  auto sweptMask = [&](std::uint32_t v) -> unsigned { return kDescending ? upper[v] : ~unsigned(upper[v]) & 0x3FFFu; };
   std::uint32_t numCritical = 0;
   for (std::size_t step = 0; step < n; ++step) {
     const std::size_t r = kDescending ? n - 1 - step : step;
-    prefetchAhead<kDescending>(g, order, numPad, s, step, r);
+    prefetchAhead<kDescending>(g, order, numPad, upper, s, step, r, sweptMask, regular);
     const std::uint32_t v = order[r];
     const bool pad = r < numPad;
     unsigned mask = 0;  // the neighbours already swept
-    forNeighbours(g, v, pad, [&](std::uint32_t u, int q) {
-      if (s[u].head != 0) mask |= 1u << q;
-    });
+    if (pad) {
+      forNeighbours(g, v, pad, [&](std::uint32_t u, int q) {
+        if (s[u].head != 0) mask |= 1u << q;
+      });
+    } else {
+      mask = sweptMask(v);
+    }
     if (!pad && regular[mask]) {
       // Its swept neighbours are one component already (they are joined through its connected
       // upper link), so one find suffices; the component's extreme stays.
@@ -507,7 +594,7 @@ struct CriticalSweeps {
 };
 
 // Sorts the vertices and runs the join and split sweeps, one per core. Peak memory is the
-// sweeps' state: order and two sweeps' heads (12 bytes/sample), the union-find of C' and its
+// sweeps' state: order, the upper masks and two sweeps' heads (14 bytes/sample), the union-find of C' and its
 // records (28 bytes per C' vertex). No initializing pass: fresh pages read as zero (unswept).
 CriticalSweeps sweepCritical(const PaddedGrid& g, const ProgressFn& progress) {
   const std::size_t n = g.n;
@@ -517,6 +604,7 @@ CriticalSweeps sweepCritical(const PaddedGrid& g, const ProgressFn& progress) {
   out.splitSlots = makeBuffer<SweepSlot>(n);
   auto ufJ = makeBuffer<std::uint32_t>(n), ufS = makeBuffer<std::uint32_t>(n);
   report(progress, "contour tree", 0.2);
+  const Buffer<std::uint16_t> upper = upperMasks(g);
 
   out.numPad = ord.numPad;
   out.join = makeBuffer<JoinRecord>(n);
@@ -525,7 +613,7 @@ CriticalSweeps sweepCritical(const PaddedGrid& g, const ProgressFn& progress) {
   std::uint32_t numJoin = 0, numSplit = 0;
   tbb::parallel_invoke(
       [&] {
-        numJoin = criticalSweep<true>(g, ord, out.joinSlots.get(), ufJ.get(), out.join.get(),
+        numJoin = criticalSweep<true>(g, ord, upper.get(), out.joinSlots.get(), ufJ.get(), out.join.get(),
                                       [&](JoinRecord& rec, std::uint32_t v, unsigned mask, unsigned merged) {
                                         rec.vertex = v;
                                         rec.degree = std::uint8_t(merged);
@@ -533,7 +621,7 @@ CriticalSweeps sweepCritical(const PaddedGrid& g, const ProgressFn& progress) {
                                       });
       },
       [&] {
-        numSplit = criticalSweep<false>(g, ord, out.splitSlots.get(), ufS.get(), out.split.get(),
+        numSplit = criticalSweep<false>(g, ord, upper.get(), out.splitSlots.get(), ufS.get(), out.split.get(),
                                         [&](SplitRecord& rec, std::uint32_t, unsigned, unsigned merged) {
                                           rec.degree = std::uint8_t(merged);
                                         });
