@@ -673,13 +673,32 @@ Buffer<MergeVertex> mergeRecords(const CriticalSweeps& sw, bool genusNodes, std:
 // sweeps). kLinkEuler false: the benchmark's floor.
 template <bool kDescending, bool kLinkEuler = kDescending>
 void rankSweep(const PaddedGrid& g, const VertexOrder& ord, RankSlot* s, std::uint32_t* parent,
-               std::uint8_t* degree, std::int8_t* linkEuler) {
+               std::uint8_t* degree, std::int8_t* linkEuler, const std::uint16_t* upper = nullptr) {
   const auto& chi = linkEulerTable();
   const std::uint32_t* order = ord.order.get();
   const std::size_t n = g.n;
+  // With upper masks (upperMasks), a data vertex's swept neighbours are known without loading
+  // the unswept ones' slots: only the swept ones are prefetched and visited. The floor has none.
+  auto sweptMask = [&](std::uint32_t v) -> unsigned { return kDescending ? upper[v] : ~unsigned(upper[v]) & 0x3FFFu; };
   for (std::size_t step = 0; step < n; ++step) {
     const std::size_t r = kDescending ? n - 1 - step : step;
-    if (step + kAhead < n) {
+    if (upper) {
+      if (step + 2 * kAhead < n) {
+        const std::size_t ra = kDescending ? r - 2 * kAhead : r + 2 * kAhead;
+        if (ra >= ord.numPad) {
+          __builtin_prefetch(&upper[order[ra]]);
+          __builtin_prefetch(&s[order[ra]], 1);
+        }
+      }
+      if (step + kAhead < n) {
+        const std::size_t ra = kDescending ? r - kAhead : r + kAhead;
+        if (ra >= ord.numPad) {
+          const std::int64_t w = order[ra];
+          for (unsigned bits = sweptMask(std::uint32_t(w)); bits != 0; bits &= bits - 1)
+            __builtin_prefetch(&s[w + g.offset[std::countr_zero(bits)]]);
+        }
+      }
+    } else if (step + kAhead < n) {
       const std::size_t ra = kDescending ? r - kAhead : r + kAhead;
       if (ra >= ord.numPad) {
         const std::int64_t w = order[ra];
@@ -691,8 +710,7 @@ void rankSweep(const PaddedGrid& g, const VertexOrder& ord, RankSlot* s, std::ui
     parent[r] = kNone;
     std::uint32_t rv = v;  // root of v's component
     unsigned count = 0, mask = 0;
-    forNeighbours(g, v, r < ord.numPad, [&](std::uint32_t u, int q) {
-      if (s[u] == kUnswept) return;
+    auto visit = [&](std::uint32_t u, int q) {
       mask |= 1u << q;
       const std::uint32_t ru = findRoot<1>(s, u);
       if (ru == rv) return;
@@ -705,7 +723,17 @@ void rankSweep(const PaddedGrid& g, const VertexOrder& ord, RankSlot* s, std::ui
         s[ru] = rv + 1;
       }
       s[rv] = kRoot | std::uint32_t(r);
-    });
+    };
+    if (upper && r >= ord.numPad) {
+      for (unsigned bits = sweptMask(v); bits != 0; bits &= bits - 1) {
+        const int q = std::countr_zero(bits);
+        visit(std::uint32_t(std::int64_t(v) + g.offset[q]), q);
+      }
+    } else {
+      forNeighbours(g, v, r < ord.numPad, [&](std::uint32_t u, int q) {
+        if (s[u] != kUnswept) visit(u, q);
+      });
+    }
     degree[r] = std::uint8_t(count);
     if constexpr (kLinkEuler) linkEuler[r] = chi[mask];
   }
@@ -772,9 +800,12 @@ Buffer<MergeVertex> sweepAllSamples(const PaddedGrid& g, bool genusNodes, const 
 
   RankTrees t{makeBuffer<std::uint32_t>(n), makeBuffer<std::uint32_t>(n), makeBuffer<std::uint8_t>(n),
               makeBuffer<std::uint8_t>(n), makeBuffer<std::int8_t>(n)};
-  tbb::parallel_invoke(
-      [&] { rankSweep<true>(g, ord, slotsJ.get(), t.jParent.get(), t.up.get(), t.linkEuler.get()); },
-      [&] { rankSweep<false>(g, ord, slotsS.get(), t.sParent.get(), t.down.get(), nullptr); });
+  {
+    const Buffer<std::uint16_t> upper = upperMasks(g);  // freed before the records: not in the peak
+    tbb::parallel_invoke(
+        [&] { rankSweep<true>(g, ord, slotsJ.get(), t.jParent.get(), t.up.get(), t.linkEuler.get(), upper.get()); },
+        [&] { rankSweep<false>(g, ord, slotsS.get(), t.sParent.get(), t.down.get(), nullptr, upper.get()); });
+  }
   slotsJ.reset();
   slotsS.reset();
   return rankRecords(ord, n, t, genusNodes, nodeVertices);
