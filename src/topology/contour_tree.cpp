@@ -671,18 +671,19 @@ Buffer<MergeVertex> mergeRecords(const CriticalSweeps& sw, bool genusNodes, std:
 // RANK of their component. Separate compact arrays, not the merge records: two sweeps filling
 // one record array each paid the write-allocate of every 16-byte record (measured ~25% slower
 // sweeps). kLinkEuler false: the benchmark's floor.
-template <bool kDescending, bool kLinkEuler = kDescending>
+template <bool kDescending, bool kLinkEuler = kDescending, bool kMasks = false>
 void rankSweep(const PaddedGrid& g, const VertexOrder& ord, RankSlot* s, std::uint32_t* parent,
                std::uint8_t* degree, std::int8_t* linkEuler, const std::uint16_t* upper = nullptr) {
   const auto& chi = linkEulerTable();
   const std::uint32_t* order = ord.order.get();
   const std::size_t n = g.n;
-  // With upper masks (upperMasks), a data vertex's swept neighbours are known without loading
-  // the unswept ones' slots: only the swept ones are prefetched and visited. The floor has none.
+  // kMasks: with upper masks (upperMasks), a data vertex's swept neighbours are known without
+  // loading the unswept ones' slots: only the swept ones are prefetched and visited. The floor
+  // (kMasks false) stays the plain sweep.
   auto sweptMask = [&](std::uint32_t v) -> unsigned { return kDescending ? upper[v] : ~unsigned(upper[v]) & 0x3FFFu; };
   for (std::size_t step = 0; step < n; ++step) {
     const std::size_t r = kDescending ? n - 1 - step : step;
-    if (upper) {
+    if constexpr (kMasks) {
       if (step + 2 * kAhead < n) {
         const std::size_t ra = kDescending ? r - 2 * kAhead : r + 2 * kAhead;
         if (ra >= ord.numPad) {
@@ -724,7 +725,7 @@ void rankSweep(const PaddedGrid& g, const VertexOrder& ord, RankSlot* s, std::ui
       }
       s[rv] = kRoot | std::uint32_t(r);
     };
-    if (upper && r >= ord.numPad) {
+    if (kMasks && r >= ord.numPad) {
       for (unsigned bits = sweptMask(v); bits != 0; bits &= bits - 1) {
         const int q = std::countr_zero(bits);
         visit(std::uint32_t(std::int64_t(v) + g.offset[q]), q);
@@ -803,8 +804,8 @@ Buffer<MergeVertex> sweepAllSamples(const PaddedGrid& g, bool genusNodes, const 
   {
     const Buffer<std::uint16_t> upper = upperMasks(g);  // freed before the records: not in the peak
     tbb::parallel_invoke(
-        [&] { rankSweep<true>(g, ord, slotsJ.get(), t.jParent.get(), t.up.get(), t.linkEuler.get(), upper.get()); },
-        [&] { rankSweep<false>(g, ord, slotsS.get(), t.sParent.get(), t.down.get(), nullptr, upper.get()); });
+        [&] { rankSweep<true, true, true>(g, ord, slotsJ.get(), t.jParent.get(), t.up.get(), t.linkEuler.get(), upper.get()); },
+        [&] { rankSweep<false, false, true>(g, ord, slotsS.get(), t.sParent.get(), t.down.get(), nullptr, upper.get()); });
   }
   slotsJ.reset();
   slotsS.reset();
