@@ -212,9 +212,17 @@ std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, 
   }
   // Most often v's arc is incident to a head (measured: 99.8% of the samples of betaGal, 99% of
   // the searches of GroEL with band-limited noise): the first arc of the path out of b, if it
-  // falls past v's level, or the last one into a.
-  if (const RootedTree::Way w = t.towards(b.id, a.tin); w.arc != kNone && w.farKey < vKey) return w.arc;
-  if (const RootedTree::Way w = t.towards(a.id, b.tin); w.arc != kNone && w.farKey > vKey) return w.arc;
+  // falls past v's level, or the last one into a. Each test alone identifies the one crossing
+  // edge, so their order is free: the parent arcs first, read from the two node records the
+  // caller prefetched (GroEL with band noise 256³: 74% out of b's parent, 18% into a's parent).
+  const RootedTree::Node &nb = t.node[b.id], &na = t.node[a.id];
+  const bool aBelowB = nb.tin <= a.tin && a.tin <= nb.tout, bBelowA = na.tin <= b.tin && b.tin <= na.tout;
+  if (!aBelowB && nb.parentArc != kNone && nb.parentKey < vKey) return nb.parentArc;
+  if (!bBelowA && na.parentArc != kNone && na.parentKey > vKey) return na.parentArc;
+  if (aBelowB)
+    if (const RootedTree::Way w = t.towards(b.id, a.tin); w.arc != kNone && w.farKey < vKey) return w.arc;
+  if (bBelowA)
+    if (const RootedTree::Way w = t.towards(a.id, b.tin); w.arc != kNone && w.farKey > vKey) return w.arc;
   if (!t.isAncestor(b.id, a.id)) {  // b's side of the lca: falling towards v
     const std::uint32_t x = t.lastWith(b.id, [&](std::uint32_t y) { return t.node[y].key > vKey && !t.isAncestor(y, a.id); });
     if (t.node[x].parentKey < vKey) return t.node[x].parentArc;
@@ -242,13 +250,17 @@ std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, 
 // 256³: 16.6M regular samples, 1.3M searches with 2^20 entries, 8.2M with 2^14), whose entries
 // also count their samples: one increment in the line just read instead of a scattered one per
 // sample. The table slot and the two heads' places of the sample eight ahead in the row are
-// prefetched; four ahead, when its slot holds another pair, the evicted entry's count and the
-// upper head's node record (the first step of its search). A head's pair is computed once, at
+// prefetched (for a C' sample, its place); four ahead, when its slot holds another pair, the
+// evicted entry's count and both heads' node records (the first steps of the search: GroEL with
+// band noise 256³, label CPU 1.12-1.18 -> 1.01-1.06 s, with the parent tests first in
+// arcOfRegularVertex, under load 6-9). A head's pair is computed once, at
 // the first prefetch (GroEL 256³ label phase CPU 0.48-0.54 -> 0.39-0.44 s). (GroEL with
 // band-limited noise, 128³: 2.0M regular samples, 0.70M searches with 2^18 entries for 0.39M
 // distinct pairs, 99% of them settled at a head; a row neighbour rarely shares the pair, and the
 // exact "neighbour's arc spans my level" rule settled only 10% of the misses, for more than it
-// saved.)
+// saved. At 256³, 15.9M regular samples, 3.9M pairs, 7.7M searches with 2^20 entries, 4.7M with
+// 2^24: a pair's ~4 samples lie on one contour near one level, spread over it, so traversing 16³
+// bricks instead of rows searched as often: 13.7M with 2^16 entries either way.)
 void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std::vector<std::uint32_t>& nodeVertices,
                          const LastJoin& joined, const std::uint32_t* newId, std::vector<RawArc>& raw,
                          std::uint32_t* label) {
@@ -306,19 +318,24 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
         for (int i = 0; i < std::min(8, nx); ++i) ahead[i] = pairOf(p0 + i);
         for (int i = 0; i < nx; ++i) {
           const std::size_t p = p0 + i, q = base + i;
-          if (i + 8 < nx && (sw.join[p + 8].head & kHead)) {
-            const std::uint64_t pr = ahead[(i + 8) & 15] = pairOf(p + 8);
-            __builtin_prefetch(&table[slot(pr)]);
-            __builtin_prefetch(&placeOf[std::uint32_t(pr >> 32)]);
-            __builtin_prefetch(&placeOf[std::uint32_t(pr)]);
+          if (i + 8 < nx) {
+            if (const std::uint32_t h8 = sw.join[p + 8].head; h8 & kHead) {
+              const std::uint64_t pr = ahead[(i + 8) & 15] = pairOf(p + 8);
+              __builtin_prefetch(&table[slot(pr)]);
+              __builtin_prefetch(&placeOf[std::uint32_t(pr >> 32)]);
+              __builtin_prefetch(&placeOf[std::uint32_t(pr)]);
+            } else {
+              __builtin_prefetch(&placeOf[h8 & kHeadIndex]);  // a C' vertex: its place is its label
+            }
           }
           if (i + 4 < nx && (sw.join[p + 4].head & kHead)) {
             const std::uint64_t pr = ahead[(i + 4) & 15];
             const PairEntry& e = table[slot(pr)];
             if (e.pair != pr) {
               if (e.count != 0) __builtin_prefetch(&local.count[e.label]);
-              const Place pb = placeOf[std::uint32_t(pr)];
+              const Place pa = placeOf[std::uint32_t(pr >> 32)], pb = placeOf[std::uint32_t(pr)];
               if (pb.label & ContourTree::kNodeLabel) __builtin_prefetch(&tree.node[pb.label & ~ContourTree::kNodeLabel]);
+              if (pa.label & ContourTree::kNodeLabel) __builtin_prefetch(&tree.node[pa.label & ~ContourTree::kNodeLabel]);
             }
           }
           const std::uint32_t h = sw.join[p].head;
