@@ -249,12 +249,13 @@ std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, 
 // along a row), then in a per-thread direct-mapped table of pairs sized to stay in L3 (betaGal
 // 256³: 16.6M regular samples, 1.3M searches with 2^20 entries, 8.2M with 2^14), whose entries
 // also count their samples: one increment in the line just read instead of a scattered one per
-// sample. The table slot and the two heads' places of the sample eight ahead in the row are
-// prefetched (for a C' sample, its place); four ahead, when its slot holds another pair, the
-// evicted entry's count and both heads' node records (the first steps of the search: GroEL with
-// band noise 256³, label CPU 1.12-1.18 -> 1.01-1.06 s, with the parent tests first in
-// arcOfRegularVertex, under load 6-9). A head's pair is computed once, at
-// the first prefetch (GroEL 256³ label phase CPU 0.48-0.54 -> 0.39-0.44 s). (GroEL with
+// sample. The table slot and the two heads' places of the sample sixteen ahead in the row are
+// prefetched (for a C' sample, its place); six ahead, when its slot holds another pair, the
+// evicted entry's count and both heads' node records (the first steps of the search). GroEL with
+// band noise 256³, label CPU min under load 6-9: 1.12-1.18 -> 1.01-1.06 s with the parent tests
+// first in arcOfRegularVertex and both node records; 1.04-1.08 -> 0.91-0.98 s from distances 8
+// and 4 to 16 and 6 (the table probe four samples after its prefetch stalled; 24 and 8: no
+// better). A head's pair is computed once, at the first prefetch (GroEL 256³ label phase CPU 0.48-0.54 -> 0.39-0.44 s). (GroEL with
 // band-limited noise, 128³: 2.0M regular samples, 0.70M searches with 2^18 entries for 0.39M
 // distinct pairs, 99% of them settled at a head; a row neighbour rarely shares the pair, and the
 // exact "neighbour's arc spans my level" rule settled only 10% of the misses, for more than it
@@ -313,14 +314,14 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
       for (int j = 0; j < volume.dims[1]; ++j) {
         const std::size_t base = volume.index(0, j, k), p0 = g.fromVolume(0, j, k);
         // The pairs (and slots) of the heads ahead, computed once at the first prefetch.
-        std::uint64_t ahead[16];
+        std::uint64_t ahead[32];
         const int nx = volume.dims[0];
-        for (int i = 0; i < std::min(8, nx); ++i) ahead[i] = pairOf(p0 + i);
+        for (int i = 0; i < std::min(16, nx); ++i) __builtin_prefetch(&table[slot(ahead[i] = pairOf(p0 + i))]);
         for (int i = 0; i < nx; ++i) {
           const std::size_t p = p0 + i, q = base + i;
-          if (i + 8 < nx) {
-            if (const std::uint32_t h8 = sw.join[p + 8].head; h8 & kHead) {
-              const std::uint64_t pr = ahead[(i + 8) & 15] = pairOf(p + 8);
+          if (i + 16 < nx) {
+            if (const std::uint32_t h8 = sw.join[p + 16].head; h8 & kHead) {
+              const std::uint64_t pr = ahead[(i + 16) & 31] = pairOf(p + 16);
               __builtin_prefetch(&table[slot(pr)]);
               __builtin_prefetch(&placeOf[std::uint32_t(pr >> 32)]);
               __builtin_prefetch(&placeOf[std::uint32_t(pr)]);
@@ -328,8 +329,8 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
               __builtin_prefetch(&placeOf[h8 & kHeadIndex]);  // a C' vertex: its place is its label
             }
           }
-          if (i + 4 < nx && (sw.join[p + 4].head & kHead)) {
-            const std::uint64_t pr = ahead[(i + 4) & 15];
+          if (i + 6 < nx && (sw.join[p + 6].head & kHead)) {
+            const std::uint64_t pr = ahead[(i + 6) & 31];
             const PairEntry& e = table[slot(pr)];
             if (e.pair != pr) {
               if (e.count != 0) __builtin_prefetch(&local.count[e.label]);
@@ -343,7 +344,7 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
             label[q] = placeOf[h & kHeadIndex].label;  // a C' vertex: its own place
             continue;
           }
-          const std::uint64_t pair = ahead[i & 15];
+          const std::uint64_t pair = ahead[i & 31];
           if (last == nullptr || last->pair != pair) {
             PairEntry& e = table[slot(pair)];
             if (e.pair != pair) {
