@@ -100,8 +100,9 @@ void extractRestrictedSurface(RestrictedDelaunay& rd) {
 
 namespace detail {
 
-void buildSurfaceMesh(RestrictedDelaunay& rd) {
+void buildSurfaceMesh(RestrictedDelaunay& rd, std::vector<int>& slot) {
   const Tetrahedralization& t = rd.del;
+  if (slot.size() < t.points.size()) slot.resize(t.points.size(), kUnusedPoint);
   // Cleared, not replaced: the memory of the last mesh, paged in already, takes the new one (a
   // fresh allocation's page faults cost more than the loop), and the vertices reserve their
   // bound (growth by doubling would page in and copy twice as much).
@@ -110,21 +111,41 @@ void buildSurfaceMesh(RestrictedDelaunay& rd) {
   rd.surfaceSample.clear();
   rd.surface.vertices.reserve(t.points.size());
   rd.surfaceSample.reserve(t.points.size());
-  std::vector<int> compact(t.points.size(), -1);
-  rd.surface.triangles.reserve(rd.facets.size());
-  for (const RestrictedFacet& f : rd.facets) {
-    std::array<int, 3> tri;
+  rd.surface.triangles.resize(rd.facets.size());
+  auto cornerOf = [&](std::size_t k, int j) {
+    const RestrictedFacet& f = rd.facets[k];
+    return t.cells[f.cell][kOutwardFacet[f.facet][j]];
+  };
+  // Serial (numbering by first use), its time in the scattered reads of the points and their
+  // slots: two stages kAhead facets apart prefetch a corner's slot, then, when it is not a
+  // vertex yet, its point, so that the misses overlap.
+  constexpr std::size_t kAhead = 16;
+  const std::size_t n = rd.facets.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k + 2 * kAhead < n)
+      for (int j = 0; j < 3; ++j) __builtin_prefetch(&slot[cornerOf(k + 2 * kAhead, j)], 1);
+    if (k + kAhead < n)
+      for (int j = 0; j < 3; ++j)
+        if (const int p = cornerOf(k + kAhead, j); slot[p] == kUnusedPoint) __builtin_prefetch(&t.points[p]);
+    std::array<int, 3>& tri = rd.surface.triangles[k];
     for (int j = 0; j < 3; ++j) {
-      const int p = t.cells[f.cell][kOutwardFacet[f.facet][j]];
-      if (compact[p] < 0) {
-        compact[p] = int(rd.surfaceSample.size());
+      const int p = cornerOf(k, j);
+      if (slot[p] == kUnusedPoint) {
+        slot[p] = int(rd.surfaceSample.size());
         rd.surfaceSample.push_back(p);
         rd.surface.vertices.push_back(t.points[p]);
       }
-      tri[j] = compact[p];
+      tri[j] = slot[p];
     }
-    rd.surface.triangles.push_back(tri);
   }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rd.surfaceSample.size(), 1 << 15), [&](const auto& r) {
+    for (std::size_t v = r.begin(); v != r.end(); ++v) slot[rd.surfaceSample[v]] = kUnusedPoint;
+  });
+}
+
+void buildSurfaceMesh(RestrictedDelaunay& rd) {
+  std::vector<int> slot;
+  buildSurfaceMesh(rd, slot);
 }
 
 }  // namespace detail

@@ -2,6 +2,7 @@
 // Internal pieces of the delaunay stage: initial samples, the manifold check of Σ_P and the
 // refinement points (DESIGN.md §4).
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "delaunay/delaunay.hpp"
@@ -24,7 +25,11 @@ std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, d
 std::vector<double> localFeatureSize(const Mesh& isosurface, const Volume& padded, double iso, double reach,
                                      double voxel);
 
-/// rd.surface and rd.surfaceSample from rd.facets.
+/// rd.surface and rd.surfaceSample from rd.facets: the surface vertices numbered by first use
+/// over the facets' corners. `slot` is per-point scratch, kUnusedPoint everywhere before and
+/// after (kept across calls, it is not allocated and paged in again for each mesh).
+constexpr int kUnusedPoint = std::numeric_limits<int>::max();
+void buildSurfaceMesh(RestrictedDelaunay& rd, std::vector<int>& slot);
 void buildSurfaceMesh(RestrictedDelaunay& rd);
 
 struct ManifoldCheck {
@@ -55,6 +60,8 @@ class SurfaceTracker {
                        bool& meshBuilt);
   /// check.nearBadCells from check.nearBad (update sets them; public for tests).
   void findNearBadCells(const Tetrahedralization& t, ManifoldCheck& check) const;
+  /// buildSurfaceMesh with the tracker's scratch.
+  void buildMesh(RestrictedDelaunay& rd) { buildSurfaceMesh(rd, meshSlot_); }
 
  private:
   void starTriangles(const Tetrahedralization& t, int p, std::vector<int>& star,
@@ -66,6 +73,7 @@ class SurfaceTracker {
   std::vector<RestrictedFacet> spare_;  // the last round's facets: memory for the next list
   // Per slot and per point, clear between updates (reused: fresh memory costs page faults).
   std::vector<std::uint8_t> dirty_, touched_;
+  std::vector<int> meshSlot_;  // buildSurfaceMesh's
 };
 
 /// Per cell (slot) of the current round: its circumcenter (unset for infinite cells), whether it is

@@ -97,7 +97,7 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
     rep.badVertices = check.badVertices;
     rep.rounds = round;
     auto buildMesh = [&] {
-      if (!meshBuilt) timed(time.surface, [&] { detail::buildSurfaceMesh(rd); });
+      if (!meshBuilt) timed(time.surface, [&] { surface.buildMesh(rd); });
       meshBuilt = true;
     };
     // The topology decides a manifold round; a non-manifold one only matters when it is the last.

@@ -551,7 +551,7 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
   if (meshBuilt) allFacets(mask_, rd.facets);
   else replaceFacets(mask_, changes, dirty_, rd.facets, spare_);
   if (meshBuilt) {
-    buildSurfaceMesh(rd);
+    buildMesh(rd);
     ManifoldCheck check = checkManifold(rd);
     bad_ = check.badPoint;
     findNearBadCells(t, check);
