@@ -59,7 +59,7 @@ class SurfaceTracker {
   ManifoldCheck update(RestrictedDelaunay& rd, const SlotChanges& changes, const std::vector<int>& renamed,
                        bool& meshBuilt);
   /// check.nearBadCells from check.nearBad (update sets them; public for tests).
-  void findNearBadCells(const Tetrahedralization& t, ManifoldCheck& check) const;
+  void findNearBadCells(const Tetrahedralization& t, ManifoldCheck& check);
   /// buildSurfaceMesh with the tracker's scratch.
   void buildMesh(RestrictedDelaunay& rd) { buildSurfaceMesh(rd, meshSlot_); }
 
@@ -71,7 +71,8 @@ class SurfaceTracker {
   std::vector<int> cellOf_;         // per point: a live slot with it as a vertex (−1: none)
   std::vector<std::uint8_t> bad_;   // per point: its restricted triangles are not one disk
   std::vector<RestrictedFacet> spare_;  // the last round's facets: memory for the next list
-  // Per slot and per point, clear between updates (reused: fresh memory costs page faults).
+  // Per slot and per point, clear between updates and findNearBadCells (reused: fresh memory
+  // costs page faults).
   std::vector<std::uint8_t> dirty_, touched_;
   std::vector<int> meshSlot_;  // buildSurfaceMesh's
 };

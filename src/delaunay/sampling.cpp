@@ -581,17 +581,21 @@ ManifoldCheck SurfaceTracker::update(RestrictedDelaunay& rd, const SlotChanges& 
   return check;
 }
 
-void SurfaceTracker::findNearBadCells(const Tetrahedralization& t, ManifoldCheck& check) const {
-  check.nearBadCells.clear();
-  std::vector<int> star;
-  std::vector<std::array<int, 3>> around;
-  for (int p = 0; p < int(check.nearBad.size()); ++p)
-    if (check.nearBad[p] && cellOf_[p] >= 0) {
-      starTriangles(t, p, star, around);
-      check.nearBadCells.insert(check.nearBadCells.end(), star.begin(), star.end());
-    }
-  std::sort(check.nearBadCells.begin(), check.nearBadCells.end());
-  check.nearBadCells.erase(std::unique(check.nearBadCells.begin(), check.nearBadCells.end()), check.nearBadCells.end());
+void SurfaceTracker::findNearBadCells(const Tetrahedralization& t, ManifoldCheck& check) {
+  // The stars flag their cells (the same flag from any thread), listed in order from the flags
+  // rather than sorted and deduplicated (each cell comes once per near-bad vertex of it).
+  growTo(dirty_, t.cells.size(), std::uint8_t(0));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, check.nearBad.size(), 1 << 15), [&](const auto& r) {
+    std::vector<int> star;
+    std::vector<std::array<int, 3>> around;
+    for (std::size_t p = r.begin(); p != r.end(); ++p)
+      if (check.nearBad[p] && cellOf_[p] >= 0) {
+        starTriangles(t, int(p), star, around);
+        for (int c : star) std::atomic_ref<std::uint8_t>(dirty_[c]).store(1, std::memory_order_relaxed);
+      }
+  });
+  check.nearBadCells = flaggedIndices(dirty_);
+  for (int c : check.nearBadCells) dirty_[c] = 0;
   check.nearBadCellsKnown = true;
 }
 
