@@ -10,6 +10,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "common/bit_count.hpp"
+
 namespace isocurate {
 
 /// Splits [0, n) into blocks of `block` indices. count(lo, hi) returns how many outputs the block
@@ -39,7 +41,7 @@ std::size_t scatterSetBits(std::size_t n, std::size_t block, Mask&& mask, Sized&
       n, block,
       [&](std::size_t lo, std::size_t hi) {
         std::size_t count = 0;
-        for (std::size_t i = lo; i < hi; ++i) count += std::popcount(unsigned(mask(i)));
+        for (std::size_t i = lo; i < hi; ++i) count += std::size_t(bitCount(unsigned(mask(i))));
         return count;
       },
       sized,

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/bit_count.hpp"
 #include "common/scatter.hpp"
 #include "common/uninitialized.hpp"
 #include "common/cgal_kernel.hpp"
@@ -250,7 +251,7 @@ std::vector<IndexTwoSaddle> findIndexTwoSaddles(const RestrictedDelaunay& rd, co
               __builtin_prefetch(&t.neighbors[n]);
             }
           facets[c] = std::uint8_t(saddleFacets(rd, beyond, saddleBits[c], int(c)));
-          count += std::popcount(facets[c] & 15u);
+          count += std::size_t(bitCount(facets[c] & 15u));
         }
         return count;
       },
@@ -285,7 +286,7 @@ void flowDirections(const RestrictedDelaunay& rd, const std::vector<std::uint8_t
     FlowStatistics& st = perBlock[b];
     for (int c = b * kBlock; c < std::min(t.cellCount(), (b + 1) * kBlock); ++c) {
       if (beyond[c] & kInfiniteCell) continue;
-      const int bits = std::popcount(unsigned(beyond[c]));
+      const int bits = bitCount(beyond[c]);
       if (bits == 2) ++st.twoFacetCells;
       if (bits == 3) ++st.threeFacetCells;
       int target = fc.flowTo[c];
