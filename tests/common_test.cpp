@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <bit>
 #include <numeric>
 #include <random>
 #include <vector>
 
+#include "common/bit_count.hpp"
 #include "common/rows.hpp"
 #include "common/scatter.hpp"
 #include "common/union_find.hpp"
@@ -49,6 +51,17 @@ TEST(ScatterInBlocks, KeepsTheSubsetInIndexOrder) {
     EXPECT_EQ(total, expected.size()) << n;
     EXPECT_EQ(kept, expected) << n;
   }
+}
+
+TEST(BitCount, MatchesStdPopcount) {
+  // Every 16-bit value, then random 32-bit words and the extremes (the SWAR byte sums carry).
+  for (std::uint32_t x = 0; x < (1u << 16); ++x) ASSERT_EQ(bitCount(x), std::popcount(x)) << x;
+  std::mt19937 rng(7);
+  for (int k = 0; k < 100000; ++k) {
+    const std::uint32_t x = rng();
+    ASSERT_EQ(bitCount(x), std::popcount(x)) << x;
+  }
+  for (std::uint32_t x : {0xffffffffu, 0x80000000u, 0xff00ff00u, 0x7fffffffu}) EXPECT_EQ(bitCount(x), std::popcount(x));
 }
 
 TEST(ScatterSetBits, OneOutputPerBitInIndexThenBitOrder) {
