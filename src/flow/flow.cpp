@@ -284,7 +284,14 @@ void flowDirections(const RestrictedDelaunay& rd, const std::vector<std::uint8_t
   std::vector<FlowStatistics> perBlock((t.cellCount() + kBlock - 1) / kBlock);
   tbb::parallel_for(0, int(perBlock.size()), [&](int b) {
     FlowStatistics& st = perBlock[b];
-    for (int c = b * kBlock; c < std::min(t.cellCount(), (b + 1) * kBlock); ++c) {
+    for (int c = b * kBlock, end = std::min(t.cellCount(), (b + 1) * kBlock); c < end; ++c) {
+      // The targets' radii and labels are the random reads here: fetch those of a cell kAhead
+      // cells on.
+      if (constexpr int kAhead = 8; c + kAhead < end)
+        if (const int n = fc.flowTo[c + kAhead]; n >= 0) {
+          __builtin_prefetch(&r2[n]);
+          __builtin_prefetch(&rd.inside[n]);
+        }
       if (beyond[c] & kInfiniteCell) continue;
       const int bits = bitCount(beyond[c]);
       if (bits == 2) ++st.twoFacetCells;
