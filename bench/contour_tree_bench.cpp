@@ -90,8 +90,9 @@ const Volume& input(const std::string& name, int n) {
 double seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 
-// The floor: sort + one sweep, with the contour tree's own code.
-double floorSeconds(const Volume& v) {
+// The floor: sort + one sweep, with the contour tree's own code; masked: with the upper-neighbour
+// masks the contour tree's sweeps use (their pass counted in the floor).
+double floorSeconds(const Volume& v, bool masked) {
   const ValueStats s = computeStats(v);
   const auto t0 = std::chrono::steady_clock::now();
   const detail::PaddedGrid g(v, detail::defaultPadValue(s.min, s.max));
@@ -99,7 +100,7 @@ double floorSeconds(const Volume& v) {
   auto slots = detail::makeBuffer<detail::RankSlot>(g.n);  // kUnswept
   auto parent = detail::makeBuffer<std::uint32_t>(g.n);
   auto degree = detail::makeBuffer<std::uint8_t>(g.n);
-  detail::floorJoinSweep(g, ord, slots.get(), parent.get(), degree.get());
+  detail::floorJoinSweep(g, ord, slots.get(), parent.get(), degree.get(), masked);
   benchmark::DoNotOptimize(parent[g.n / 2]);
   return seconds(std::chrono::steady_clock::now() - t0);
 }
@@ -108,13 +109,18 @@ void BM_ContourTree(benchmark::State& state, const std::string& name) {
   const int n = int(state.range(0));
   const Volume& v = input(name, n);
   double floorTotal = 0, ctTotal = 0, floorMin = 1e300, ctMin = 1e300, bytes = 0;
+  double plainMin = 1e300, maskedMin = 1e300;
   // Phase split from the stage's own progress marks: 0.2 sorted, 0.6 swept, 0.7 merged, 0.8
   // arc ends resolved, arcs ordered and samples labelled (both merges: label_s includes the arc
   // ordering), 1.0 done.
   std::map<double, double> phaseEnd;
   std::size_t nodes = 0;
   for (auto _ : state) {
-    const double floor = floorSeconds(v);
+    // The floor is the faster of the two sweeps in this iteration (the strict reference).
+    const double plain = floorSeconds(v, false), masked = floorSeconds(v, true);
+    plainMin = std::min(plainMin, plain);
+    maskedMin = std::min(maskedMin, masked);
+    const double floor = std::min(plain, masked);
     floorTotal += floor;
     floorMin = std::min(floorMin, floor);
     const bench::PeakMemory peak;  // this call's peak, freed memory returned first
@@ -135,6 +141,8 @@ void BM_ContourTree(benchmark::State& state, const std::string& name) {
   // Minima over the iterations (floor and contour tree alternate): single runs of these
   // memory-latency-bound sweeps swing by 30% on this VM; the ratio of the means is kept beside.
   state.counters["floor_s"] = floorMin;
+  state.counters["floor_plain_s"] = plainMin;
+  state.counters["floor_masked_s"] = maskedMin;
   state.counters["ct_s"] = ctMin;
   state.counters["ratio"] = ctMin / floorMin;
   state.counters["ratio_mean"] = ctTotal / floorTotal;

@@ -533,8 +533,8 @@ Buffer<std::uint16_t> upperMasks(const PaddedGrid& g) {
 // runs over C' indices (uf: n entries, of which only the C' ones are touched), small enough to
 // stay mostly in cache. A data vertex's swept neighbours come from its mask in `upper`, so per
 // vertex the sweep misses on its mask and slot and on the neighbour slots it reads: one for a
-// PL-regular vertex (the padding, swept first or last, tests its neighbours' slots). Records are written in index order into a buffer of n entries whose
-// untouched pages never become resident.
+// PL-regular vertex (the padding, swept first or last, tests its neighbours' slots). Records are
+// written in index order into a buffer of n entries whose untouched pages never become resident.
 template <bool kDescending, class Record, class Fill>
 std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, const std::uint16_t* upper, SweepSlot* s,
                             std::uint32_t* uf, Record* rec, Fill&& fill) {
@@ -594,8 +594,8 @@ struct CriticalSweeps {
 };
 
 // Sorts the vertices and runs the join and split sweeps, one per core. Peak memory is the
-// sweeps' state: order, the upper masks and two sweeps' heads (14 bytes/sample), the union-find of C' and its
-// records (28 bytes per C' vertex). No initializing pass: fresh pages read as zero (unswept).
+// sweeps' state: order, the upper masks and two sweeps' heads (14 bytes/sample), the union-find
+// of C' and its records (28 bytes per C' vertex). No initializing pass: fresh pages read as zero (unswept).
 CriticalSweeps sweepCritical(const PaddedGrid& g, const ProgressFn& progress) {
   const std::size_t n = g.n;
   VertexOrder ord = sortVertices(g);
@@ -782,8 +782,10 @@ Buffer<MergeVertex> rankRecords(const VertexOrder& ord, std::size_t n, const Ran
 }  // namespace
 
 void floorJoinSweep(const PaddedGrid& g, const VertexOrder& ord, RankSlot* slots, std::uint32_t* parent,
-                    std::uint8_t* upDegree) {
-  rankSweep<true, false>(g, ord, slots, parent, upDegree, nullptr);
+                    std::uint8_t* upDegree, bool masked) {
+  if (!masked) return rankSweep<true, false>(g, ord, slots, parent, upDegree, nullptr);
+  const Buffer<std::uint16_t> upper = upperMasks(g);
+  rankSweep<true, false, true>(g, ord, slots, parent, upDegree, nullptr, upper.get());
 }
 
 namespace {

@@ -255,8 +255,8 @@ std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, 
 // band noise 256³, label CPU min under load 6-9: 1.12-1.18 -> 1.01-1.06 s with the parent tests
 // first in arcOfRegularVertex and both node records; 1.04-1.08 -> 0.91-0.98 s from distances 8
 // and 4 to 16 and 6 (the table probe four samples after its prefetch stalled; 24 and 8: no
-// better). A head's pair is computed once, at the first prefetch (GroEL 256³ label phase CPU 0.48-0.54 -> 0.39-0.44 s). (GroEL with
-// band-limited noise, 128³: 2.0M regular samples, 0.70M searches with 2^18 entries for 0.39M
+// better). A head's pair is computed once, at the first prefetch (GroEL 256³ label phase CPU
+// 0.48-0.54 -> 0.39-0.44 s). (GroEL with band-limited noise, 128³: 2.0M regular samples, 0.70M searches with 2^18 entries for 0.39M
 // distinct pairs, 99% of them settled at a head; a row neighbour rarely shares the pair, and the
 // exact "neighbour's arc spans my level" rule settled only 10% of the misses, for more than it
 // saved. At 256³, 15.9M regular samples, 3.9M pairs, 7.7M searches with 2^20 entries, 4.7M with

@@ -61,8 +61,11 @@ inline constexpr RankSlot kUnswept = 0;
 /// The benchmark's floor: the join sweep of the merge over every sample (the tree indexed by
 /// rank: parent[r] = the rank below, upDegree[r]) without the upper links' χ. slots: n RankSlots,
 /// kUnswept (a fresh Buffer).
+/// masked: first the upper-neighbour masks (the contour tree's own sweeps use them), then a
+/// sweep that visits only the swept neighbours; else the plain sweep testing all 14. The
+/// benchmark takes the faster of the two as the floor.
 void floorJoinSweep(const PaddedGrid& grid, const VertexOrder& order, RankSlot* slots, std::uint32_t* parent,
-                    std::uint8_t* upDegree);
+                    std::uint8_t* upDegree, bool masked = false);
 
 /// PL-regular vertices: the 14-bit mask of a data vertex's upper neighbours leaves both its upper
 /// and its lower link connected. They are regular in the join, split and contour trees alike, and
