@@ -7,6 +7,7 @@
 #include <atomic>
 #include <bit>
 #include <limits>
+#include <stdexcept>
 #include <type_traits>
 
 #include "common/concatenate.hpp"
@@ -233,7 +234,10 @@ class RingWalks {
     if (!(st >> ex & 1)) return false;  // a link vertex inside the ball
     w.cross = keep;
     w.cur = row.n[local];
-    if (w.cur == w.c || ++w.steps == 10000) return record(w), false;
+    if (w.cur == w.c) return record(w), false;
+    // A ring visits each cell at most once, so a longer walk means a broken triangulation (the
+    // step cap used to record such a walk as closed, from whichever cell it started).
+    if (std::size_t(++w.steps) > rows_.size()) throw std::logic_error("flow: a ring walk around a Delaunay edge does not close");
     __builtin_prefetch(&rows_[w.cur]);
     __builtin_prefetch(&state_[w.cur]);
     return true;
