@@ -839,9 +839,9 @@ class VolumeIndexer {
 };
 
 // Per sample: kNodeLabel | node id, or the final id of the arc holding it (records by rank).
-std::vector<std::uint32_t> sampleLabels(const PaddedGrid& g, const VertexOrder& ord, const MergeVertex* m,
-                                        const LastJoin& joined, const std::uint32_t* newId) {
-  std::vector<std::uint32_t> label(g.volume->size());
+UninitializedVector<std::uint32_t> sampleLabels(const PaddedGrid& g, const VertexOrder& ord, const MergeVertex* m,
+                                                const LastJoin& joined, const std::uint32_t* newId) {
+  UninitializedVector<std::uint32_t> label(g.volume->size());  // every sample written below
   const VolumeIndexer toVolume(g);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(ord.numPad, g.n), [&](const auto& range) {
     for (std::size_t r = range.begin(); r != range.end(); ++r) {
@@ -1108,7 +1108,7 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
     labelRegularSamples(g, {sweeps.joinSlots.get(), sweeps.splitSlots.get(), sweeps.numCritical, merge.get()},
                         nodeVertices, joined, newId.get(), raw, t.vertexLabel.data());
     sweeps = {};
-    if (!opt.labelVertices) std::vector<std::uint32_t>().swap(t.vertexLabel);
+    if (!opt.labelVertices) decltype(t.vertexLabel)().swap(t.vertexLabel);
   } else if (opt.labelVertices) {
     t.vertexLabel = sampleLabels(g, order, merge.get(), joined, newId.get());
   }

@@ -23,6 +23,7 @@
 
 #include "common/geometry.hpp"
 #include "common/progress.hpp"
+#include "common/uninitialized.hpp"
 #include "volume/volume.hpp"
 
 namespace isocurate {
@@ -73,7 +74,7 @@ struct ContourTree {
   int outside = -1;  // id of the Outside node
   /// Per sample (Volume::index): the arc whose interior holds it, or kNodeLabel | node id.
   /// Empty when not requested. This is the augmented tree's segmentation.
-  std::vector<std::uint32_t> vertexLabel;
+  UninitializedVector<std::uint32_t> vertexLabel;  // every entry written by the labelling: no serial zero-fill
   static constexpr std::uint32_t kNodeLabel = 0x80000000u;
   /// Arcs incident to each node: adjacency[adjacencyStart[n] .. adjacencyStart[n + 1]).
   std::vector<int> adjacencyStart, adjacency;
