@@ -1,6 +1,10 @@
 // Contour tree time against the floor measured in the same run (issue 3): the floor is what any
 // join/split-tree contour tree must do at least, sorting the values plus ONE union-find sweep
 // over the Freudenthal 14-neighbourhood (the same sort and sweep code, single-threaded sweep).
+// Since stop 16 the contour tree's sweeps read a precomputed mask of each vertex's upper
+// neighbours (one streaming pass) instead of testing 14 neighbour slots; the floor is measured
+// both ways in each iteration, plain and with that mask pass counted (floor_plain_s,
+// floor_masked_s), and floor_s is the faster: the ratio is against the strictest reference.
 // The contour tree does the sort, both sweeps (concurrently), the merge, the minimal tree with
 // Genus nodes, Euler characteristics and the per-sample arc labels. Counters: floor_s, ct_s,
 // ratio = ct / floor (target <= 1.5), nodes, and peak memory of computeContourTree per voxel
@@ -20,25 +24,29 @@
 // Since stop 14 the floor's sweep keeps its union-find state in 4 bytes per vertex (as the merge
 // over every sample does) and every mapped array asks for transparent huge pages. Since stop 15
 // the C' sweeps touch 4 bytes per vertex too (their heads; the union-find runs over C' indices).
-// Idle, min of 3 alternating runs, two runs (ranges); phases of the last run:
-//   input              floor_s    ct_s        ratio      sort  sweeps merge  labels output B/voxel
-//   GroEL 128³         0.09-0.11  0.114-0.117 1.09-1.27  0.023 0.069  0.003  0.023  0.002  21.5
-//   GroEL 256³         0.69-0.70  0.77-0.82   1.10-1.20  0.20  0.51   0.016  0.22   0.003  16.1
-//   betaGal 128³       0.14-0.15  0.19-0.20   1.26-1.40  0.034 0.11   0.006  0.053  0.005  26.4
-//   betaGal 256³       1.06-1.15  1.34-1.56   1.18-1.36  0.27  1.03   0.014  0.31   0.009  16.4
-//   band-noise 128³    0.15-0.16  0.195-0.198 1.26-1.28  0.025 0.12   0.009  0.051  0.005  29.2
-//   band-noise 256³    1.42-1.72  2.15-2.67   1.51-1.65  0.26  1.50   0.041  0.70   0.038  24.3
-//   noisy GroEL 128³   0.16       0.33-0.34   2.08-2.19  0.031 0.20   0.055  0.027  0.047  39.2
-//   noisy GroEL 256³   1.63-1.69  3.54-3.58   2.10-2.19  0.26  1.96   0.61   0.32   0.56   39.0
-// The same minutes at b7c4662 (the start of stop 15): ratios GroEL 1.27/1.59, 1.39/1.32; betaGal
-// 1.37/1.63, 1.46/1.34 (and 1.62/1.49 in two more runs, main 1.18/1.31); band-noise 1.59/1.36,
-// 1.88/1.81 (1.96/1.72, main 1.55/1.65); noisy 2.15/2.28, 1.99/2.11 (that path is unchanged);
-// B/voxel 29.6 / 24.6 / 32.4 / 24.6 / 34.6 / 29.5 / 39.1 / 39.0. See bench/HISTORY.md.
+// Since stop 16 both kinds of sweep read the upper-neighbour masks (see above).
+// Idle, min of 3 iterations, four runs alternating with main of stop 15 (ranges; floor_s is the
+// masked floor, the faster in every run; plain: the plain floor); phases of the last run:
+//   input              floor_s    plain      ct_s       ratio      sort  sweeps merge  labels output B/voxel
+//   GroEL 128³         0.076-0.085 0.087-0.10 0.070-0.094 0.92-1.11 0.028 0.043  0.003  0.024  0.002  21.4
+//   GroEL 256³         0.56-0.69  0.65-0.77  0.62-0.81  1.07-1.21  0.19  0.36   0.008  0.13   0.003  16.1
+//   betaGal 128³       0.099-0.12 0.125-0.14 0.105-0.16 1.06-1.36  0.030 0.049  0.005  0.040  0.004  26.6
+//   betaGal 256³       0.80-0.98  0.98-1.14  0.97-1.28  1.19-1.30  0.24  0.60   0.012  0.20   0.005  16.4
+//   band-noise 128³    0.111-0.13 0.149-0.17 0.126-0.20 1.13-1.52  0.033 0.093  0.007  0.062  0.005  29.1
+//   band-noise 256³    1.16-1.28  1.38-1.53  1.61-1.82  1.31-1.47  0.25  0.84   0.040  0.52   0.035  24.3
+//   noisy GroEL 128³   0.114-0.13 0.152-0.16 0.27-0.34  2.37-2.78  0.041 0.18   0.073  0.031  0.058  39.2
+//   noisy GroEL 256³   1.42-1.79  1.69-1.87  3.44-3.98  2.23-2.53  0.37  2.08   0.58   0.34   0.63   39.1
+// (band-noise 256³ in six more runs of the label phase's A/B: ratio 1.26-1.44.) The same minutes
+// at e606542 (stop 15, plain floor): ct_s GroEL 256³ 0.86-0.98, betaGal 256³ 1.27-1.63, band-noise
+// 256³ 2.05-2.70, noisy 256³ 3.51-4.19; ratios GroEL 1.23-1.52 / 0.97-1.26, betaGal 1.33-1.51 /
+// 1.22-1.34, band-noise 1.27-1.40 / 1.47-1.60, noisy 2.09-2.34 / 2.04-2.26. The masked floor is
+// 10-25% below the plain one, so the white-noise ratio rose while its ct_s fell. See
+// bench/HISTORY.md.
 // Clean maps: C' (padding and non-PL-regular samples) is ~2% of the samples, the trees are built
 // and merged on it; band-noise (6.7%) too, where the labels' tree searches and the two C' sweeps
 // are the cost. White noise (45% of the samples in C'): the merge over every sample on
 // rank-indexed trees with parallel output; its two concurrent sweeps cost ~1.4x the floor, merge
-// and output ~0.8x together. Under load the ratios rise (the floor's sweep is serial, the contour
+// and output ~0.8x of it together. Under load the ratios rise (the floor's sweep is serial, the contour
 // tree's sort, two sweeps and labelling want both cores).
 #include <benchmark/benchmark.h>
 #include <malloc.h>

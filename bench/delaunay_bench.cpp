@@ -27,16 +27,15 @@
 //
 // Figures: the latest idle run is in the table below; how each change moved them (every
 // measurement since the first version, with its load) is in bench/HISTORY.md.
-// Latest (main, idle, two runs alternating with the stop's start b7c4662; ratios to cgal_s of the
-// same run; flow_s is the pipeline's flow, without the stable-manifold patches; after_full with
-// them):
-//   input      cgal_s       refine_s     flow_s       features_s   after      after_full
-//   1GRM 1 Å   0.041-0.046  0.006-0.007  0.017-0.020  0.006-0.007  0.71-0.74  0.90-0.92
-//   1EVE 1 Å   0.36-0.37    0.10-0.12    0.16-0.20    0.060-0.073  0.89-1.07  1.12-1.34
-//   GroEL 256  12.8-13.1    4.01-4.34    5.71-5.79    2.96-3.09    0.99-1.01  1.34-1.42
-// bytes/sample 1165-1203. The same minutes at b7c4662 (GroEL): after 0.94 / 1.05 (cgal_s 14.25 /
-// 12.50): the stop's flow and features changes are below the run-to-run noise; see
-// bench/HISTORY.md.
+// Latest (main, idle, alternating with main of the stop before; ratios to cgal_s of the same run;
+// flow_s is the pipeline's flow, without the stable-manifold patches; after_full with them):
+//   input      cgal_s       refine_s     flow_s       features_s   after        after_full
+//   1GRM 1 Å   0.040        0.008        0.019        0.007        0.85         1.04
+//   1EVE 1 Å   0.36         0.097        0.16         0.065        0.90         1.10
+//   GroEL 256  11.9-12.0    3.73-3.74    5.23-5.47    2.84-3.03    0.985-1.023  1.35-1.39
+// bytes/sample 1173-1182. The same minutes at e606542 (stop 15, GroEL): after 1.015 / 0.997,
+// 1GRM 0.84, 1EVE 0.95: stop 16's flow and refinement changes are below the run-to-run noise;
+// see bench/HISTORY.md.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
