@@ -99,16 +99,16 @@ double seconds(std::chrono::steady_clock::duration d) { return std::chrono::dura
 
 
 // The floor: sort + one sweep, with the contour tree's own code; masked: with the upper-neighbour
-// masks the contour tree's sweeps use (their pass counted in the floor).
+// masks the contour tree's sweeps use (computed in the sort's key pass, counted in the floor).
 double floorSeconds(const Volume& v, bool masked) {
   const ValueStats s = computeStats(v);
   const auto t0 = std::chrono::steady_clock::now();
   const detail::PaddedGrid g(v, detail::defaultPadValue(s.min, s.max));
-  const detail::VertexOrder ord = detail::sortVertices(g);
+  const detail::VertexOrder ord = detail::sortVertices(g, masked);
   auto slots = detail::makeBuffer<detail::RankSlot>(g.n);  // kUnswept
   auto parent = detail::makeBuffer<std::uint32_t>(g.n);
   auto degree = detail::makeBuffer<std::uint8_t>(g.n);
-  detail::floorJoinSweep(g, ord, slots.get(), parent.get(), degree.get(), masked);
+  detail::floorJoinSweep(g, ord, slots.get(), parent.get(), degree.get());
   benchmark::DoNotOptimize(parent[g.n / 2]);
   return seconds(std::chrono::steady_clock::now() - t0);
 }

@@ -199,23 +199,20 @@ constexpr std::size_t kAhead = 12;
 
 template <bool kDescending, class SweptMask>
 inline void prefetchAhead(const PaddedGrid& g, const std::uint32_t* order, std::size_t numPad,
-                          const std::uint16_t* upper, const SweepSlot* s, std::size_t step, std::size_t r,
-                          SweptMask&& sweptMask, const std::array<bool, 1 << 14>& regular) {
-  // Two stages: 2 kAhead steps ahead the vertex's mask and its own slot (written when it is
-  // swept), kAhead ahead only the neighbour slots its mask says the sweep will read: the first
-  // swept one for a PL-regular vertex, every swept one otherwise.
+                          const SweepSlot* s, std::size_t step, std::size_t r, SweptMask&& sweptMask,
+                          const std::array<bool, 1 << 14>& regular) {
+  // Two stages: 2 kAhead steps ahead the vertex's own slot (written when it is swept), kAhead
+  // ahead only the neighbour slots its mask (rank-ordered: streamed) says the sweep will read:
+  // the first swept one for a PL-regular vertex, every swept one otherwise.
   if (step + 2 * kAhead < g.n) {
     const std::size_t ra = kDescending ? r - 2 * kAhead : r + 2 * kAhead;
-    if (ra >= numPad) {
-      __builtin_prefetch(&upper[order[ra]]);
-      __builtin_prefetch(&s[order[ra]], 1);
-    }
+    if (ra >= numPad) __builtin_prefetch(&s[order[ra]], 1);
   }
   if (step + kAhead >= g.n) return;
   const std::size_t ra = kDescending ? r - kAhead : r + kAhead;
   if (ra < numPad) return;
   const std::int64_t w = order[ra];
-  const unsigned mask = sweptMask(std::uint32_t(w));
+  const unsigned mask = sweptMask(ra);
   if (mask == 0) return;
   if (regular[mask]) {
     __builtin_prefetch(&s[w + g.offset[std::countr_zero(mask)]]);
@@ -234,9 +231,93 @@ inline std::uint32_t linkRoots(std::uint32_t* uf, std::uint32_t ru, std::uint32_
   return rv;
 }
 
+// The masks of one row (j, k) from the signed order keys of slabs k - 1..k + 1 (keys(k): row j at
+// + j dx). Neighbours in the padding are below: their bits are cleared after the fact, so the
+// inner loop is 14 branch-free comparisons.
+template <class Keys>
+inline void upperMaskRow(Keys&& keys, int k, int j, int dx, int dy, int dz, unsigned dxPlus, unsigned dxMinus,
+                         std::uint16_t* out) {
+  const std::int32_t* c = keys(k) + std::size_t(j) * dx;
+  std::array<const std::int32_t*, 14> p{};
+  unsigned valid = 0;
+  for (int q = 0; q < 14; ++q) {
+    const auto& d = kFreudenthalNeighbours[q];
+    const int b = j + d[1], z = k + d[2];
+    const bool in = b >= 0 && z >= 0 && b < dy && z < dz;
+    p[q] = (in ? keys(z) + std::size_t(b) * dx : c) + d[0];
+    valid |= unsigned(in) << q;
+  }
+  for (int i = 0; i < dx; ++i) {
+    const std::int32_t x = c[i];
+    unsigned m = 0;
+    for (int q = 0; q < 14; q += 2) {
+      m |= unsigned(p[q][i] >= x) << q;
+      m |= unsigned(p[q + 1][i] > x) << (q + 1);
+    }
+    out[i] = std::uint16_t(m & valid);
+  }
+  out[0] &= std::uint16_t(~dxMinus);
+  out[dx - 1] &= std::uint16_t(~dxPlus);
+}
+
+// Slab k's simulation-of-simplicity keys (kKeys: high word the value's order key, low the padded
+// index) and/or its signed order keys (kRing: the masks compare them signed).
+template <bool kKeys, bool kRing>
+void slabKeys(const PaddedGrid& g, int k, std::uint64_t* keys, std::int32_t* ring) {
+  const Volume& vol = *g.volume;
+  const int dx = vol.dims[0], dy = vol.dims[1];
+  const float* v = &vol.values[vol.index(0, 0, k)];
+  for (int j = 0; j < dy; ++j) {
+    const std::uint64_t p0 = g.fromVolume(0, j, k);
+    const std::size_t row = std::size_t(j) * dx;
+    for (int i = 0; i < dx; ++i) {
+      const std::uint32_t o = orderedKey(v[row + i]);
+      if constexpr (kKeys) keys[row + i] = std::uint64_t(o) << 32 | (p0 + i);
+      if constexpr (kRing) ring[row + i] = std::int32_t(o ^ 0x80000000u);
+    }
+  }
+}
+
+// The simulation-of-simplicity keys of the data (high word: the value's order key, low: the
+// padded index) in Volume order. With `upper` (one entry per padded vertex), also each data
+// vertex's upper-neighbour mask from the same read of the values: bit q set iff Freudenthal
+// neighbour q is above it (key(u) > key(v); the padding is below every sample). The join sweep
+// has swept exactly these neighbours when it reaches v and the split sweep exactly the others,
+// so neither sweep loads 14 neighbour slots to learn its mask. Slabs go through a ring of three
+// signed key slabs (k - 1..k + 1), the mask rows of slab k computed while they are in cache.
+void orderKeys(const PaddedGrid& g, std::uint64_t* keys, std::uint16_t* upper) {
+  const Volume& vol = *g.volume;
+  const int dx = vol.dims[0], dy = vol.dims[1], dz = vol.dims[2];
+  const std::size_t slab = std::size_t(dx) * dy;
+  if (!upper) {
+    tbb::parallel_for(0, dz, [&](int k) { slabKeys<true, false>(g, k, keys + slab * k, nullptr); });
+    return;
+  }
+  // Neighbours 2q have positive offsets (later index: above on equal values), 2q + 1 negative.
+  constexpr unsigned kDxPlus = 1u << 0 | 1u << 6 | 1u << 8 | 1u << 12, kDxMinus = kDxPlus << 1;
+  tbb::parallel_for(tbb::blocked_range<int>(0, dz), [&](const auto& range) {
+    // One spare key either side of each slab: rows read one past their ends (bits masked off).
+    std::vector<std::int32_t> ring(3 * (slab + 2));
+    auto ringKeys = [&](int k) { return ring.data() + std::size_t(k % 3) * (slab + 2) + 1; };
+    // The slabs either side of the range are read for the masks only: their keys are another range's.
+    auto fill = [&](int k) {
+      if (k < 0 || k >= dz) return;
+      if (k < range.begin() || k >= range.end()) return slabKeys<false, true>(g, k, nullptr, ringKeys(k));
+      slabKeys<true, true>(g, k, keys + slab * k, ringKeys(k));
+    };
+    fill(range.begin() - 1);
+    fill(range.begin());
+    for (int k = range.begin(); k != range.end(); ++k) {
+      fill(k + 1);
+      for (int j = 0; j < dy; ++j)
+        upperMaskRow(ringKeys, k, j, dx, dy, dz, kDxPlus, kDxMinus, &upper[g.fromVolume(0, j, k)]);
+    }
+  });
+}
+
 }  // namespace
 
-VertexOrder sortVertices(const PaddedGrid& g) {
+VertexOrder sortVertices(const PaddedGrid& g, bool masks) {
   const Volume& vol = *g.volume;
   VertexOrder out;
   out.order = makeBuffer<std::uint32_t>(g.n);
@@ -253,19 +334,27 @@ VertexOrder sortVertices(const PaddedGrid& g) {
     }
   out.numPad = r;
   {
-    const int dx = vol.dims[0], dy = vol.dims[1], dz = vol.dims[2];
     const Buffer<std::uint64_t> keys = makeBuffer<std::uint64_t>(vol.size());
-    tbb::parallel_for(0, dz, [&](int k) {
-      for (int j = 0; j < dy; ++j) {
-        const std::size_t base = vol.index(0, j, k);
-        const std::uint64_t p0 = g.fromVolume(0, j, k);
-        for (int i = 0; i < dx; ++i)
-          keys[base + i] = simulationKey(vol.values[base + i], p0 + i);
-      }
-    });
+    Buffer<std::uint16_t> byVertex = masks ? makeBuffer<std::uint16_t>(g.n) : Buffer<std::uint16_t>();
+    orderKeys(g, keys.get(), byVertex.get());
     radixSortHighWord(keys.get(), vol.size());
-    tbb::parallel_for(std::size_t(0), vol.size(), [&](std::size_t q) {
-      out.order[out.numPad + q] = std::uint32_t(keys[q]);
+    std::uint32_t* order = out.order.get() + out.numPad;
+    const std::uint64_t* sorted = keys.get();
+    if (!masks) {
+      tbb::parallel_for(std::size_t(0), vol.size(), [&](std::size_t q) { order[q] = std::uint32_t(sorted[q]); });
+      return out;
+    }
+    // The masks gathered into rank order: each sweep then streams its vertices' masks instead of
+    // missing on one per vertex (independent loads here, overlapped by the core).
+    out.upper = makeBuffer<std::uint16_t>(g.n);
+    std::uint16_t* upper = out.upper.get() + out.numPad;
+    const std::uint16_t* mask = byVertex.get();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vol.size()), [&](const auto& range) {
+      for (std::size_t q = range.begin(); q != range.end(); ++q) {
+        const std::uint32_t v = std::uint32_t(sorted[q]);
+        order[q] = v;
+        upper[q] = mask[v];
+      }
     });
   }
   return out;
@@ -449,7 +538,7 @@ std::vector<RawArc> mergeTrees(std::size_t n, MergeVertex* m, std::size_t numNod
 // one common vertex set holding every critical vertex; the full vertex set costs a merge step per
 // sample (the merge was 1.2x the benchmark's floor by itself). C' = the padding plus the
 // data vertices that are not PL-regular (plRegularTable) is such a set, decided locally from the
-// vertex's upper-neighbour mask (upperMasks, read by both sweeps), so they agree on it. A
+// vertex's upper-neighbour mask (sortVertices, read by both sweeps), so they agree on it. A
 // PL-regular vertex merges exactly one component: it only records that component's extreme C'
 // vertex (its head) and is labelled after the merge (labelRegularSamples).
 //
@@ -465,89 +554,30 @@ struct SplitRecord {
   std::uint8_t degree;
 };
 
-// The masks of one row (j, k) from the signed order keys of slabs k - 1..k + 1 (keys(k): row j at
-// + j dx). Neighbours in the padding are below: their bits are cleared after the fact, so the
-// inner loop is 14 branch-free comparisons.
-template <class Keys>
-inline void upperMaskRow(Keys&& keys, int k, int j, int dx, int dy, int dz, unsigned dxPlus, unsigned dxMinus,
-                         std::uint16_t* out) {
-  const std::int32_t* c = keys(k) + std::size_t(j) * dx;
-  std::array<const std::int32_t*, 14> p{};
-  unsigned valid = 0;
-  for (int q = 0; q < 14; ++q) {
-    const auto& d = kFreudenthalNeighbours[q];
-    const int b = j + d[1], z = k + d[2];
-    const bool in = b >= 0 && z >= 0 && b < dy && z < dz;
-    p[q] = (in ? keys(z) + std::size_t(b) * dx : c) + d[0];
-    valid |= unsigned(in) << q;
-  }
-  for (int i = 0; i < dx; ++i) {
-    const std::int32_t x = c[i];
-    unsigned m = 0;
-    for (int q = 0; q < 14; q += 2) {
-      m |= unsigned(p[q][i] >= x) << q;
-      m |= unsigned(p[q + 1][i] > x) << (q + 1);
-    }
-    out[i] = std::uint16_t(m & valid);
-  }
-  out[0] &= std::uint16_t(~dxMinus);
-  out[dx - 1] &= std::uint16_t(~dxPlus);
-}
-
-// Per padded vertex, for the data vertices: bit q set iff Freudenthal neighbour q is above it in
-// the simulation-of-simplicity order (key(u) > key(v); the padding is below every sample). The
-// join sweep has swept exactly these neighbours when it reaches v and the split sweep exactly the
-// others, so neither sweep needs to load 14 neighbour slots to learn its mask. A streaming pass in
-// grid order over signed order keys of three slabs at a time (k - 1, k, k + 1).
-Buffer<std::uint16_t> upperMasks(const PaddedGrid& g) {
-  const Volume& vol = *g.volume;
-  const int dx = vol.dims[0], dy = vol.dims[1], dz = vol.dims[2];
-  const std::size_t slab = std::size_t(dx) * dy;
-  auto out = makeBuffer<std::uint16_t>(g.n);
-  // Neighbours 2q have positive offsets (later index: above on equal values), 2q + 1 negative.
-  constexpr unsigned kDxPlus = 1u << 0 | 1u << 6 | 1u << 8 | 1u << 12, kDxMinus = kDxPlus << 1;
-  tbb::parallel_for(tbb::blocked_range<int>(0, dz), [&](const auto& range) {
-    // One spare key either side of each slab: rows read one past their ends (bits masked off).
-    std::vector<std::int32_t> ring(3 * (slab + 2));
-    auto keys = [&](int k) { return ring.data() + std::size_t(k % 3) * (slab + 2) + 1; };
-    auto fill = [&](int k) {
-      if (k < 0 || k >= dz) return;
-      std::int32_t* key = keys(k);
-      const float* v = &vol.values[vol.index(0, 0, k)];
-      for (std::size_t q = 0; q < slab; ++q) key[q] = std::int32_t(orderedKey(v[q]) ^ 0x80000000u);  // signed compares
-    };
-    fill(range.begin() - 1);
-    fill(range.begin());
-    for (int k = range.begin(); k != range.end(); ++k) {
-      fill(k + 1);
-      for (int j = 0; j < dy; ++j) upperMaskRow(keys, k, j, dx, dy, dz, kDxPlus, kDxMinus, &out[g.fromVolume(0, j, k)]);
-    }
-  });
-  return out;
-}
-
 // One sweep over every vertex (descending = the join sweep), building the tree on C'. s: one
 // SweepSlot per vertex, zero before the sweep, its head once swept: kSwept | v's own C' index,
 // or, for a PL-regular v, kSwept | kHead | the extreme C' index of the one component it joins
 // (found with a single find). Either index is a C' vertex of v's component, so the union-find
 // runs over C' indices (uf: n entries, of which only the C' ones are touched), small enough to
-// stay mostly in cache. A data vertex's swept neighbours come from its mask in `upper`, so per
-// vertex the sweep misses on its mask and slot and on the neighbour slots it reads: one for a
-// PL-regular vertex (the padding, swept first or last, tests its neighbours' slots). Records are
-// written in index order into a buffer of n entries whose untouched pages never become resident.
+// stay mostly in cache. A data vertex's swept neighbours come from its mask (ord.upper, by rank:
+// streamed with the order), so per vertex the sweep misses on its slot and on the neighbour
+// slots it reads: one for a PL-regular vertex (the padding, swept first or last, tests its
+// neighbours' slots). Records are written in index order into a buffer of n entries whose
+// untouched pages never become resident.
 template <bool kDescending, class Record, class Fill>
-std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, const std::uint16_t* upper, SweepSlot* s,
-                            std::uint32_t* uf, Record* rec, Fill&& fill) {
+std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSlot* s, std::uint32_t* uf, Record* rec,
+                            Fill&& fill) {
   const auto& regular = plRegularTable();
   const std::size_t n = g.n, numPad = ord.numPad;
   const std::uint32_t* order = ord.order.get();
+  const std::uint16_t* upper = ord.upper.get();
   auto component = [&](std::uint32_t u) { return findRoot<0>(uf, s[u].head & kHeadIndex); };
-  // The neighbours of data vertex v this sweep has swept when it reaches v.
-  auto sweptMask = [&](std::uint32_t v) -> unsigned { return kDescending ? upper[v] : ~unsigned(upper[v]) & 0x3FFFu; };
+  // The neighbours of the data vertex of rank r this sweep has swept when it reaches it.
+  auto sweptMask = [&](std::size_t r) -> unsigned { return kDescending ? upper[r] : ~unsigned(upper[r]) & 0x3FFFu; };
   std::uint32_t numCritical = 0;
   for (std::size_t step = 0; step < n; ++step) {
     const std::size_t r = kDescending ? n - 1 - step : step;
-    prefetchAhead<kDescending>(g, order, numPad, upper, s, step, r, sweptMask, regular);
+    prefetchAhead<kDescending>(g, order, numPad, s, step, r, sweptMask, regular);
     const std::uint32_t v = order[r];
     const bool pad = r < numPad;
     unsigned mask = 0;  // the neighbours already swept
@@ -556,7 +586,7 @@ std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, const s
         if (s[u].head != 0) mask |= 1u << q;
       });
     } else {
-      mask = sweptMask(v);
+      mask = sweptMask(r);
     }
     if (!pad && regular[mask]) {
       // Its swept neighbours are one component already (they are joined through its connected
@@ -598,13 +628,12 @@ struct CriticalSweeps {
 // of C' and its records (28 bytes per C' vertex). No initializing pass: fresh pages read as zero (unswept).
 CriticalSweeps sweepCritical(const PaddedGrid& g, const ProgressFn& progress) {
   const std::size_t n = g.n;
-  VertexOrder ord = sortVertices(g);
+  VertexOrder ord = sortVertices(g, true);
   CriticalSweeps out;
   out.joinSlots = makeBuffer<SweepSlot>(n);
   out.splitSlots = makeBuffer<SweepSlot>(n);
   auto ufJ = makeBuffer<std::uint32_t>(n), ufS = makeBuffer<std::uint32_t>(n);
   report(progress, "contour tree", 0.2);
-  const Buffer<std::uint16_t> upper = upperMasks(g);
 
   out.numPad = ord.numPad;
   out.join = makeBuffer<JoinRecord>(n);
@@ -613,7 +642,7 @@ CriticalSweeps sweepCritical(const PaddedGrid& g, const ProgressFn& progress) {
   std::uint32_t numJoin = 0, numSplit = 0;
   tbb::parallel_invoke(
       [&] {
-        numJoin = criticalSweep<true>(g, ord, upper.get(), out.joinSlots.get(), ufJ.get(), out.join.get(),
+        numJoin = criticalSweep<true>(g, ord, out.joinSlots.get(), ufJ.get(), out.join.get(),
                                       [&](JoinRecord& rec, std::uint32_t v, unsigned mask, unsigned merged) {
                                         rec.vertex = v;
                                         rec.degree = std::uint8_t(merged);
@@ -621,7 +650,7 @@ CriticalSweeps sweepCritical(const PaddedGrid& g, const ProgressFn& progress) {
                                       });
       },
       [&] {
-        numSplit = criticalSweep<false>(g, ord, upper.get(), out.splitSlots.get(), ufS.get(), out.split.get(),
+        numSplit = criticalSweep<false>(g, ord, out.splitSlots.get(), ufS.get(), out.split.get(),
                                         [&](SplitRecord& rec, std::uint32_t, unsigned, unsigned merged) {
                                           rec.degree = std::uint8_t(merged);
                                         });
@@ -673,29 +702,27 @@ Buffer<MergeVertex> mergeRecords(const CriticalSweeps& sw, bool genusNodes, std:
 // sweeps). kLinkEuler false: the benchmark's floor.
 template <bool kDescending, bool kLinkEuler = kDescending, bool kMasks = false>
 void rankSweep(const PaddedGrid& g, const VertexOrder& ord, RankSlot* s, std::uint32_t* parent,
-               std::uint8_t* degree, std::int8_t* linkEuler, const std::uint16_t* upper = nullptr) {
+               std::uint8_t* degree, std::int8_t* linkEuler) {
   const auto& chi = linkEulerTable();
   const std::uint32_t* order = ord.order.get();
   const std::size_t n = g.n;
-  // kMasks: with upper masks (upperMasks), a data vertex's swept neighbours are known without
-  // loading the unswept ones' slots: only the swept ones are prefetched and visited. The floor
-  // (kMasks false) stays the plain sweep.
-  auto sweptMask = [&](std::uint32_t v) -> unsigned { return kDescending ? upper[v] : ~unsigned(upper[v]) & 0x3FFFu; };
+  // kMasks: with ord's rank-ordered upper masks (sortVertices), a data vertex's swept neighbours
+  // are known without loading the unswept ones' slots: only the swept ones are prefetched and
+  // visited. The plain floor (kMasks false) tests all 14.
+  const std::uint16_t* upper = ord.upper.get();
+  auto sweptMask = [&](std::size_t r) -> unsigned { return kDescending ? upper[r] : ~unsigned(upper[r]) & 0x3FFFu; };
   for (std::size_t step = 0; step < n; ++step) {
     const std::size_t r = kDescending ? n - 1 - step : step;
     if constexpr (kMasks) {
       if (step + 2 * kAhead < n) {
         const std::size_t ra = kDescending ? r - 2 * kAhead : r + 2 * kAhead;
-        if (ra >= ord.numPad) {
-          __builtin_prefetch(&upper[order[ra]]);
-          __builtin_prefetch(&s[order[ra]], 1);
-        }
+        if (ra >= ord.numPad) __builtin_prefetch(&s[order[ra]], 1);
       }
       if (step + kAhead < n) {
         const std::size_t ra = kDescending ? r - kAhead : r + kAhead;
         if (ra >= ord.numPad) {
           const std::int64_t w = order[ra];
-          for (unsigned bits = sweptMask(std::uint32_t(w)); bits != 0; bits &= bits - 1)
+          for (unsigned bits = sweptMask(ra); bits != 0; bits &= bits - 1)
             __builtin_prefetch(&s[w + g.offset[std::countr_zero(bits)]]);
         }
       }
@@ -726,7 +753,7 @@ void rankSweep(const PaddedGrid& g, const VertexOrder& ord, RankSlot* s, std::ui
       s[rv] = kRoot | std::uint32_t(r);
     };
     if (kMasks && r >= ord.numPad) {
-      for (unsigned bits = sweptMask(v); bits != 0; bits &= bits - 1) {
+      for (unsigned bits = sweptMask(r); bits != 0; bits &= bits - 1) {
         const int q = std::countr_zero(bits);
         visit(std::uint32_t(std::int64_t(v) + g.offset[q]), q);
       }
@@ -782,10 +809,9 @@ Buffer<MergeVertex> rankRecords(const VertexOrder& ord, std::size_t n, const Ran
 }  // namespace
 
 void floorJoinSweep(const PaddedGrid& g, const VertexOrder& ord, RankSlot* slots, std::uint32_t* parent,
-                    std::uint8_t* upDegree, bool masked) {
-  if (!masked) return rankSweep<true, false>(g, ord, slots, parent, upDegree, nullptr);
-  const Buffer<std::uint16_t> upper = upperMasks(g);
-  rankSweep<true, false, true>(g, ord, slots, parent, upDegree, nullptr, upper.get());
+                    std::uint8_t* upDegree) {
+  if (!ord.upper) return rankSweep<true, false>(g, ord, slots, parent, upDegree, nullptr);
+  rankSweep<true, false, true>(g, ord, slots, parent, upDegree, nullptr);
 }
 
 namespace {
@@ -796,19 +822,17 @@ namespace {
 Buffer<MergeVertex> sweepAllSamples(const PaddedGrid& g, bool genusNodes, const ProgressFn& progress,
                                     VertexOrder& ord, std::vector<std::uint32_t>& nodeVertices) {
   const std::size_t n = g.n;
-  ord = sortVertices(g);
+  ord = sortVertices(g, true);
   auto slotsJ = makeBuffer<RankSlot>(n);  // kUnswept
   auto slotsS = makeBuffer<RankSlot>(n);
   report(progress, "contour tree", 0.2);
 
   RankTrees t{makeBuffer<std::uint32_t>(n), makeBuffer<std::uint32_t>(n), makeBuffer<std::uint8_t>(n),
               makeBuffer<std::uint8_t>(n), makeBuffer<std::int8_t>(n)};
-  {
-    const Buffer<std::uint16_t> upper = upperMasks(g);  // freed before the records: not in the peak
-    tbb::parallel_invoke(
-        [&] { rankSweep<true, true, true>(g, ord, slotsJ.get(), t.jParent.get(), t.up.get(), t.linkEuler.get(), upper.get()); },
-        [&] { rankSweep<false, false, true>(g, ord, slotsS.get(), t.sParent.get(), t.down.get(), nullptr, upper.get()); });
-  }
+  tbb::parallel_invoke(
+      [&] { rankSweep<true, true, true>(g, ord, slotsJ.get(), t.jParent.get(), t.up.get(), t.linkEuler.get()); },
+      [&] { rankSweep<false, false, true>(g, ord, slotsS.get(), t.sParent.get(), t.down.get(), nullptr); });
+  ord.upper.reset();  // freed before the records: not in the peak
   slotsJ.reset();
   slotsS.reset();
   return rankRecords(ord, n, t, genusNodes, nodeVertices);

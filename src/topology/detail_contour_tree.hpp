@@ -36,11 +36,14 @@ Buffer<T> makeBuffer(std::size_t n) {
 
 /// The simulation-of-simplicity order of the padded grid's vertices: padding first (by index),
 /// then the data by (value, index). order[r] = vertex of rank r (the sweeps need no inverse).
+/// With masks: upper[r] = the 14-bit upper-neighbour mask of data vertex order[r] (bit q: its
+/// Freudenthal neighbour q is above it; 0 for the padding ranks), computed in the sort's key pass.
 struct VertexOrder {
   Buffer<std::uint32_t> order;
+  Buffer<std::uint16_t> upper;
   std::size_t numPad = 0;
 };
-VertexOrder sortVertices(const PaddedGrid& grid);
+VertexOrder sortVertices(const PaddedGrid& grid, bool masks = false);
 
 /// Per-vertex state of a sweep on C': 0 until the vertex is swept, then its head (kSwept below).
 /// The union-find of the sweep runs over C' indices.
@@ -61,11 +64,11 @@ inline constexpr RankSlot kUnswept = 0;
 /// The benchmark's floor: the join sweep of the merge over every sample (the tree indexed by
 /// rank: parent[r] = the rank below, upDegree[r]) without the upper links' χ. slots: n RankSlots,
 /// kUnswept (a fresh Buffer).
-/// masked: first the upper-neighbour masks (the contour tree's own sweeps use them), then a
+/// With order's upper masks (sortVertices(grid, true), as the contour tree's own sweeps), a
 /// sweep that visits only the swept neighbours; else the plain sweep testing all 14. The
 /// benchmark takes the faster of the two as the floor.
 void floorJoinSweep(const PaddedGrid& grid, const VertexOrder& order, RankSlot* slots, std::uint32_t* parent,
-                    std::uint8_t* upDegree, bool masked = false);
+                    std::uint8_t* upDegree);
 
 /// PL-regular vertices: the 14-bit mask of a data vertex's upper neighbours leaves both its upper
 /// and its lower link connected. They are regular in the join, split and contour trees alike, and
