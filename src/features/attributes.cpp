@@ -261,9 +261,11 @@ std::vector<int> forestPath(int nodes, const std::vector<std::array<int, 3>>& ed
 PathResult widestPath(const RestrictedDelaunay& rd, const FlowComplex& fc, const SaddleIndex& si, const Feature& f,
                       const std::vector<int>& regionIndex) {
   const Tetrahedralization& t = rd.del;
+  // A cell of another feature has its place in that feature's list, which may lie beyond
+  // f.cells: the bound is checked before f.cells is read there.
   auto node = [&](int c) {
     const int k = regionIndex[c];
-    return k >= 0 && f.cells[k] == c ? k : -1;
+    return k >= 0 && std::size_t(k) < f.cells.size() && f.cells[k] == c ? k : -1;
   };
   const RegionBalls balls(t, f.cells);
   const int firstMouth = int(f.cells.size()), nodes = firstMouth + int(f.mouths.size());
