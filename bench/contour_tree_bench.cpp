@@ -25,19 +25,24 @@
 // over every sample does) and every mapped array asks for transparent huge pages. Since stop 15
 // the C' sweeps touch 4 bytes per vertex too (their heads; the union-find runs over C' indices).
 // Since stop 16 both kinds of sweep read the upper-neighbour masks (see above).
-// Idle, min of 3 iterations, four runs alternating with main of stop 15 (ranges; floor_s is the
+// Idle, min of 3 iterations, two runs of the final state (masks computed in the sort's key pass,
+// gathered into rank order) alternating with main before that change (ranges; floor_s is the
 // masked floor, the faster in every run; plain: the plain floor); phases of the last run:
 //   input              floor_s    plain      ct_s       ratio      sort  sweeps merge  labels output B/voxel
-//   GroEL 128³         0.076-0.085 0.087-0.10 0.070-0.094 0.92-1.11 0.028 0.043  0.003  0.024  0.002  21.4
-//   GroEL 256³         0.56-0.69  0.65-0.77  0.62-0.81  1.07-1.21  0.19  0.36   0.008  0.13   0.003  16.1
-//   betaGal 128³       0.099-0.12 0.125-0.14 0.105-0.16 1.06-1.36  0.030 0.049  0.005  0.040  0.004  26.6
-//   betaGal 256³       0.80-0.98  0.98-1.14  0.97-1.28  1.19-1.30  0.24  0.60   0.012  0.20   0.005  16.4
-//   band-noise 128³    0.111-0.13 0.149-0.17 0.126-0.20 1.13-1.52  0.033 0.093  0.007  0.062  0.005  29.1
-//   band-noise 256³    1.16-1.28  1.38-1.53  1.61-1.82  1.31-1.47  0.25  0.84   0.040  0.52   0.035  24.3
-//   noisy GroEL 128³   0.114-0.13 0.152-0.16 0.27-0.34  2.37-2.78  0.041 0.18   0.073  0.031  0.058  39.2
-//   noisy GroEL 256³   1.42-1.79  1.69-1.87  3.44-3.98  2.23-2.53  0.37  2.08   0.58   0.34   0.63   39.1
-// (band-noise 256³ in six more runs of the label phase's A/B: ratio 1.26-1.44.) The same minutes
-// at e606542 (stop 15, plain floor): ct_s GroEL 256³ 0.86-0.98, betaGal 256³ 1.27-1.63, band-noise
+//   GroEL 128³         0.078-0.096 0.091-0.13 0.075-0.12 0.97-1.21 0.030 0.025  0.003  0.021  0.002  21.4
+//   GroEL 256³         0.58-0.70  0.68-0.77  0.56-0.86  0.96-1.22  0.38  0.23   0.009  0.14   0.003  18.2
+//   betaGal 128³       0.095-0.13 0.128-0.17 0.108-0.16 1.14-1.17  0.050 0.066  0.007  0.051  0.005  26.5
+//   betaGal 256³       0.84-0.87  1.10-1.14  0.85-0.89  0.98-1.06  0.42  0.34   0.012  0.22   0.006  18.2
+//   band-noise 128³    0.107-0.13 0.156-0.18 0.153-0.20 1.43-1.57  0.049 0.079  0.008  0.063  0.005  29.1
+//   band-noise 256³    1.11-1.12  1.49-1.50  1.48-1.54  1.33-1.39  0.36  0.65   0.048  0.56   0.035  24.3
+//   noisy GroEL 128³   0.115-0.13 0.178-0.19 0.31-0.37  2.66-2.92  0.046 0.15   0.076  0.032  0.060  39.2
+//   noisy GroEL 256³   1.27-1.42  1.69-1.87  3.13-3.63  2.47-2.55  0.44  2.01   0.61   0.34   0.59   39.0
+// Before that change (masks in a pass of their own, read per vertex; four runs): ct_s GroEL 256³
+// 0.62-0.81, betaGal 256³ 0.97-1.28, band-noise 256³ 1.61-1.82, noisy 256³ 3.44-3.98; ratios
+// band-noise 128³ 1.13-1.52, 256³ 1.31-1.47; B/voxel 16.1 on GroEL and betaGal 256³ (the vertex
+// masks now live through the radix sort: +2).
+// (Band-noise 256³ in six more runs of the label phase's A/B: ratio 1.26-1.44.) Earlier the same
+// minutes, at e606542 (stop 15, plain floor): ct_s GroEL 256³ 0.86-0.98, betaGal 256³ 1.27-1.63, band-noise
 // 256³ 2.05-2.70, noisy 256³ 3.51-4.19; ratios GroEL 1.23-1.52 / 0.97-1.26, betaGal 1.33-1.51 /
 // 1.22-1.34, band-noise 1.27-1.40 / 1.47-1.60, noisy 2.09-2.34 / 2.04-2.26. The masked floor is
 // 10-25% below the plain one, so the white-noise ratio rose while its ct_s fell. See
@@ -45,9 +50,9 @@
 // Clean maps: C' (padding and non-PL-regular samples) is ~2% of the samples, the trees are built
 // and merged on it; band-noise (6.7%) too, where the labels' tree searches and the two C' sweeps
 // are the cost. White noise (45% of the samples in C'): the merge over every sample on
-// rank-indexed trees with parallel output; its two concurrent sweeps cost ~1.4x the floor, merge
-// and output ~0.8x of it together. Under load the ratios rise (the floor's sweep is serial, the contour
-// tree's sort, two sweeps and labelling want both cores).
+// rank-indexed trees with parallel output; its two concurrent sweeps cost ~1.5x the floor, merge
+// and output ~0.85x of it together. Under load the ratios rise (the floor's sweep is serial, the
+// contour tree's sort, two sweeps and labelling want both cores).
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 #include <tbb/parallel_for.h>
