@@ -26,6 +26,8 @@ using detail::toPoint;
 constexpr std::uint8_t kInfiniteCell = 1u << 4;
 
 /// The beyond bits of finite cell c.
+/// Cloned for AVX2 like cellSaddleBits (no FMA: the same bits on every machine).
+__attribute__((target_clones("avx2", "default")))
 std::uint8_t beyondBits(const Tetrahedralization& t, int c) {
   const auto& v = t.cells[c];
   const Vec3 *p[4], *q[4], *s[4], *o[4];  // facet i's vertices and the vertex opposite it

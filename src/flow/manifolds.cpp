@@ -263,6 +263,11 @@ constexpr int kAngleEdge[3][4][2] = {{{1, 2}, {0, 2}, {0, 1}, {0, 1}},
 
 }  // namespace
 
+// Compiled twice, for AVX2 (chosen at load time where the CPU has it) and for the portable
+// baseline: the four-lane predicates in one 256-bit register instead of two SSE halves and
+// stack spills (GroEL 256 flow, three idle pairs: CPU 12.7-13.4 -> 11.0-12.8 s). No FMA is
+// enabled, so both clones round every operation alike: the same bits on every machine.
+__attribute__((target_clones("avx2", "default")))
 std::uint16_t cellSaddleBits(const Tetrahedralization& t, int c, bool inside) {
   const auto& cv = t.cells[c];
   unsigned inBall = 0;  // bit e: a vertex off edge e inside its ball
