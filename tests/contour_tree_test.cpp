@@ -11,6 +11,7 @@
 #include <set>
 
 #include "level_set_oracle.hpp"
+#include "topology/detail_contour_tree.hpp"
 #include "topology/detail_grid.hpp"
 #include "topology/topology.hpp"
 
@@ -315,6 +316,37 @@ TEST(ContourTree, MergeOnCriticalSamplesEqualsMergeOnAll) {
     expectSameTree(noise, genusNodes);
     expectSameTree(torus, genusNodes);
     expectSameTree(readMap(std::filesystem::path(ISOCURATE_DATA_DIR) / "emd_1832.map"), genusNodes);
+  }
+}
+
+TEST(ContourTree, UpperMasksGiveThePlainSweepsJoinTree) {
+  // The upper-neighbour masks (one key comparison per neighbour, in the sort's key pass) against the
+  // sweep that learns its swept neighbours from their slots: the same order and the same join tree
+  // by rank, on integer noise (ties broken by index) and on a field whose rows end inside the data.
+  std::mt19937 rng(11);
+  Volume noise = makeVolume({23, 19, 17}, {1, 1, 1});
+  std::uniform_int_distribution<int> d(0, 6);
+  for (float& x : noise.values) x = float(d(rng));
+  const Volume bumps = sampled({17, 13, 11}, BumpsAndShell{3, 6, 2.0, 14.0, 1.8, {8.3, 6.2, 5.1}, 4.0, 1.1});
+  for (const Volume* v : {static_cast<const Volume*>(&noise), &bumps}) {
+    const ValueStats st = computeStats(*v);
+    const detail::PaddedGrid g(*v, detail::defaultPadValue(st.min, st.max));
+    std::vector<std::uint32_t> order[2], parent[2];
+    std::vector<std::uint8_t> degree[2];
+    for (const bool masked : {false, true}) {
+      const detail::VertexOrder ord = detail::sortVertices(g, masked);
+      ASSERT_EQ(bool(ord.upper), masked);
+      auto slots = detail::makeBuffer<detail::RankSlot>(g.n);
+      auto up = detail::makeBuffer<std::uint32_t>(g.n);
+      auto deg = detail::makeBuffer<std::uint8_t>(g.n);
+      detail::floorJoinSweep(g, ord, slots.get(), up.get(), deg.get());
+      order[masked].assign(ord.order.get(), ord.order.get() + g.n);
+      parent[masked].assign(up.get(), up.get() + g.n);
+      degree[masked].assign(deg.get(), deg.get() + g.n);
+    }
+    EXPECT_EQ(order[0], order[1]);
+    EXPECT_EQ(parent[0], parent[1]);
+    EXPECT_EQ(degree[0], degree[1]);
   }
 }
 

@@ -237,7 +237,8 @@ class RingWalks {
     if (w.cur == w.c) return record(w), false;
     // A ring visits each cell at most once, so a longer walk means a broken triangulation (the
     // step cap used to record such a walk as closed, from whichever cell it started).
-    if (std::size_t(++w.steps) > rows_.size()) throw std::logic_error("flow: a ring walk around a Delaunay edge does not close");
+    if (std::size_t(++w.steps) > rows_.size())
+      throw std::logic_error("flow: a ring walk around a Delaunay edge does not close");
     __builtin_prefetch(&rows_[w.cur]);
     __builtin_prefetch(&state_[w.cur]);
     return true;

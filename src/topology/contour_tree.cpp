@@ -197,9 +197,17 @@ inline void forNeighbours(const PaddedGrid& g, std::uint32_t v, bool pad, Fn&& f
 // measured 1.45-1.7x slower; not re-measured on rankSweep.
 constexpr std::size_t kAhead = 12;
 
-template <bool kDescending, class SweptMask>
+// The neighbours of the data vertex of rank r that a sweep has swept when it reaches it, from the
+// rank-ordered upper masks (sortVertices): the upper ones for the join sweep, the others for the
+// split sweep.
+template <bool kDescending>
+inline unsigned sweptMask(const std::uint16_t* upper, std::size_t r) {
+  return kDescending ? upper[r] : ~unsigned(upper[r]) & 0x3FFFu;
+}
+
+template <bool kDescending>
 inline void prefetchAhead(const PaddedGrid& g, const std::uint32_t* order, std::size_t numPad,
-                          const SweepSlot* s, std::size_t step, std::size_t r, SweptMask&& sweptMask,
+                          const std::uint16_t* upper, const SweepSlot* s, std::size_t step, std::size_t r,
                           const std::array<bool, 1 << 14>& regular) {
   // Two stages: 2 kAhead steps ahead the vertex's own slot (written when it is swept), kAhead
   // ahead only the neighbour slots its mask (rank-ordered: streamed) says the sweep will read:
@@ -212,7 +220,7 @@ inline void prefetchAhead(const PaddedGrid& g, const std::uint32_t* order, std::
   const std::size_t ra = kDescending ? r - kAhead : r + kAhead;
   if (ra < numPad) return;
   const std::int64_t w = order[ra];
-  const unsigned mask = sweptMask(ra);
+  const unsigned mask = sweptMask<kDescending>(upper, ra);
   if (mask == 0) return;
   if (regular[mask]) {
     __builtin_prefetch(&s[w + g.offset[std::countr_zero(mask)]]);
@@ -231,12 +239,31 @@ inline std::uint32_t linkRoots(std::uint32_t* uf, std::uint32_t ru, std::uint32_
   return rv;
 }
 
+// The Freudenthal neighbours one step along x in direction `dx` (+1 or -1), as mask bits: a row's
+// first and last vertex have those in the padding.
+constexpr unsigned neighboursAlongX(int dx) {
+  unsigned m = 0;
+  for (int q = 0; q < 14; ++q)
+    if (kFreudenthalNeighbours[q][0] == dx) m |= 1u << q;
+  return m;
+}
+// The masks break ties of equal values by padded index with >= for even q and > for odd q: the
+// even neighbours must be the ones at a larger index (their offset is positive).
+constexpr bool evenNeighboursFollow() {
+  for (int q = 0; q < 14; ++q) {
+    const auto& d = kFreudenthalNeighbours[q];
+    const bool later = d[2] != 0 ? d[2] > 0 : d[1] != 0 ? d[1] > 0 : d[0] > 0;
+    if (later != (q % 2 == 0)) return false;
+  }
+  return true;
+}
+static_assert(evenNeighboursFollow(), "upperMaskRow's tie-break needs even neighbours at positive offsets");
+
 // The masks of one row (j, k) from the signed order keys of slabs k - 1..k + 1 (keys(k): row j at
 // + j dx). Neighbours in the padding are below: their bits are cleared after the fact, so the
 // inner loop is 14 branch-free comparisons.
 template <class Keys>
-inline void upperMaskRow(Keys&& keys, int k, int j, int dx, int dy, int dz, unsigned dxPlus, unsigned dxMinus,
-                         std::uint16_t* out) {
+inline void upperMaskRow(Keys&& keys, int k, int j, int dx, int dy, int dz, std::uint16_t* out) {
   const std::int32_t* c = keys(k) + std::size_t(j) * dx;
   std::array<const std::int32_t*, 14> p{};
   unsigned valid = 0;
@@ -256,8 +283,8 @@ inline void upperMaskRow(Keys&& keys, int k, int j, int dx, int dy, int dz, unsi
     }
     out[i] = std::uint16_t(m & valid);
   }
-  out[0] &= std::uint16_t(~dxMinus);
-  out[dx - 1] &= std::uint16_t(~dxPlus);
+  out[0] &= std::uint16_t(~neighboursAlongX(-1));
+  out[dx - 1] &= std::uint16_t(~neighboursAlongX(1));
 }
 
 // Slab k's simulation-of-simplicity keys (kKeys: high word the value's order key, low the padded
@@ -293,8 +320,6 @@ void orderKeys(const PaddedGrid& g, std::uint64_t* keys, std::uint16_t* upper) {
     tbb::parallel_for(0, dz, [&](int k) { slabKeys<true, false>(g, k, keys + slab * k, nullptr); });
     return;
   }
-  // Neighbours 2q have positive offsets (later index: above on equal values), 2q + 1 negative.
-  constexpr unsigned kDxPlus = 1u << 0 | 1u << 6 | 1u << 8 | 1u << 12, kDxMinus = kDxPlus << 1;
   tbb::parallel_for(tbb::blocked_range<int>(0, dz), [&](const auto& range) {
     // One spare key either side of each slab: rows read one past their ends (bits masked off).
     std::vector<std::int32_t> ring(3 * (slab + 2));
@@ -310,7 +335,7 @@ void orderKeys(const PaddedGrid& g, std::uint64_t* keys, std::uint16_t* upper) {
     for (int k = range.begin(); k != range.end(); ++k) {
       fill(k + 1);
       for (int j = 0; j < dy; ++j)
-        upperMaskRow(ringKeys, k, j, dx, dy, dz, kDxPlus, kDxMinus, &upper[g.fromVolume(0, j, k)]);
+        upperMaskRow(ringKeys, k, j, dx, dy, dz, &upper[g.fromVolume(0, j, k)]);
     }
   });
 }
@@ -572,12 +597,10 @@ std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSl
   const std::uint32_t* order = ord.order.get();
   const std::uint16_t* upper = ord.upper.get();
   auto component = [&](std::uint32_t u) { return findRoot<0>(uf, s[u].head & kHeadIndex); };
-  // The neighbours of the data vertex of rank r this sweep has swept when it reaches it.
-  auto sweptMask = [&](std::size_t r) -> unsigned { return kDescending ? upper[r] : ~unsigned(upper[r]) & 0x3FFFu; };
   std::uint32_t numCritical = 0;
   for (std::size_t step = 0; step < n; ++step) {
     const std::size_t r = kDescending ? n - 1 - step : step;
-    prefetchAhead<kDescending>(g, order, numPad, s, step, r, sweptMask, regular);
+    prefetchAhead<kDescending>(g, order, numPad, upper, s, step, r, regular);
     const std::uint32_t v = order[r];
     const bool pad = r < numPad;
     unsigned mask = 0;  // the neighbours already swept
@@ -586,7 +609,7 @@ std::uint32_t criticalSweep(const PaddedGrid& g, const VertexOrder& ord, SweepSl
         if (s[u].head != 0) mask |= 1u << q;
       });
     } else {
-      mask = sweptMask(r);
+      mask = sweptMask<kDescending>(upper, r);
     }
     if (!pad && regular[mask]) {
       // Its swept neighbours are one component already (they are joined through its connected
@@ -625,7 +648,8 @@ struct CriticalSweeps {
 
 // Sorts the vertices and runs the join and split sweeps, one per core. Peak memory is the
 // sweeps' state: order, the upper masks and two sweeps' heads (14 bytes/sample), the union-find
-// of C' and its records (28 bytes per C' vertex). No initializing pass: fresh pages read as zero (unswept).
+// of C' and its records (28 bytes per C' vertex). No initializing pass: fresh pages read as zero
+// (unswept).
 CriticalSweeps sweepCritical(const PaddedGrid& g, const ProgressFn& progress) {
   const std::size_t n = g.n;
   VertexOrder ord = sortVertices(g, true);
@@ -710,7 +734,6 @@ void rankSweep(const PaddedGrid& g, const VertexOrder& ord, RankSlot* s, std::ui
   // are known without loading the unswept ones' slots: only the swept ones are prefetched and
   // visited. The plain floor (kMasks false) tests all 14.
   const std::uint16_t* upper = ord.upper.get();
-  auto sweptMask = [&](std::size_t r) -> unsigned { return kDescending ? upper[r] : ~unsigned(upper[r]) & 0x3FFFu; };
   for (std::size_t step = 0; step < n; ++step) {
     const std::size_t r = kDescending ? n - 1 - step : step;
     if constexpr (kMasks) {
@@ -722,7 +745,7 @@ void rankSweep(const PaddedGrid& g, const VertexOrder& ord, RankSlot* s, std::ui
         const std::size_t ra = kDescending ? r - kAhead : r + kAhead;
         if (ra >= ord.numPad) {
           const std::int64_t w = order[ra];
-          for (unsigned bits = sweptMask(ra); bits != 0; bits &= bits - 1)
+          for (unsigned bits = sweptMask<kDescending>(upper, ra); bits != 0; bits &= bits - 1)
             __builtin_prefetch(&s[w + g.offset[std::countr_zero(bits)]]);
         }
       }
@@ -753,7 +776,7 @@ void rankSweep(const PaddedGrid& g, const VertexOrder& ord, RankSlot* s, std::ui
       s[rv] = kRoot | std::uint32_t(r);
     };
     if (kMasks && r >= ord.numPad) {
-      for (unsigned bits = sweptMask(r); bits != 0; bits &= bits - 1) {
+      for (unsigned bits = sweptMask<kDescending>(upper, r); bits != 0; bits &= bits - 1) {
         const int q = std::countr_zero(bits);
         visit(std::uint32_t(std::int64_t(v) + g.offset[q]), q);
       }

@@ -250,16 +250,16 @@ std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, 
 // 256³: 16.6M regular samples, 1.3M searches with 2^20 entries, 8.2M with 2^14), whose entries
 // also count their samples: one increment in the line just read instead of a scattered one per
 // sample. The table slot and the two heads' places of the sample sixteen ahead in the row are
-// prefetched (for a C' sample, its place); six ahead, when its slot holds another pair, the
-// evicted entry's count and both heads' node records (the first steps of the search). GroEL with
-// band noise 256³, label CPU min under load 6-9: 1.12-1.18 -> 1.01-1.06 s with the parent tests
-// first in arcOfRegularVertex and both node records; 1.04-1.08 -> 0.91-0.98 s from distances 8
-// and 4 to 16 and 6 (the table probe four samples after its prefetch stalled; 24 and 8: no
-// better). A head's pair is computed once, at the first prefetch (GroEL 256³ label phase CPU
-// 0.48-0.54 -> 0.39-0.44 s). (GroEL with band-limited noise, 128³: 2.0M regular samples, 0.70M searches with 2^18 entries for 0.39M
-// distinct pairs, 99% of them settled at a head; a row neighbour rarely shares the pair, and the
-// exact "neighbour's arc spans my level" rule settled only 10% of the misses, for more than it
-// saved. At 256³, 15.9M regular samples, 3.9M pairs, 7.7M searches with 2^20 entries, 4.7M with
+// prefetched (for a C' sample, its place); six ahead, when its slot holds another pair, the evicted
+// entry's count and both heads' node records (the first steps of the search). GroEL with band noise
+// 256³, label CPU min under load 6-9: 1.12-1.18 -> 1.01-1.06 s with the parent tests first in
+// arcOfRegularVertex and both node records; 1.04-1.08 -> 0.91-0.98 s from distances 8 and 4 to 16
+// and 6 (the table probe four samples after its prefetch stalled; 24 and 8: no better). A head's
+// pair is computed once, at the first prefetch (GroEL 256³ label phase CPU 0.48-0.54 -> 0.39-0.44
+// s). (GroEL with band-limited noise, 128³: 2.0M regular samples, 0.70M searches with 2^18 entries
+// for 0.39M distinct pairs, 99% of them settled at a head; a row neighbour rarely shares the pair,
+// and the exact "neighbour's arc spans my level" rule settled only 10% of the misses, for more than
+// it saved. At 256³, 15.9M regular samples, 3.9M pairs, 7.7M searches with 2^20 entries, 4.7M with
 // 2^24: a pair's ~4 samples lie on one contour near one level, spread over it, so traversing 16³
 // bricks instead of rows searched as often: 13.7M with 2^16 entries either way.)
 void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std::vector<std::uint32_t>& nodeVertices,
@@ -320,13 +320,13 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
         for (int i = 0; i < nx; ++i) {
           const std::size_t p = p0 + i, q = base + i;
           if (i + 16 < nx) {
-            if (const std::uint32_t h8 = sw.join[p + 16].head; h8 & kHead) {
+            if (const std::uint32_t hAhead = sw.join[p + 16].head; hAhead & kHead) {
               const std::uint64_t pr = ahead[(i + 16) & 31] = pairOf(p + 16);
               __builtin_prefetch(&table[slot(pr)]);
               __builtin_prefetch(&placeOf[std::uint32_t(pr >> 32)]);
               __builtin_prefetch(&placeOf[std::uint32_t(pr)]);
             } else {
-              __builtin_prefetch(&placeOf[h8 & kHeadIndex]);  // a C' vertex: its place is its label
+              __builtin_prefetch(&placeOf[hAhead & kHeadIndex]);  // a C' vertex: its place is its label
             }
           }
           if (i + 6 < nx && (sw.join[p + 6].head & kHead)) {
