@@ -1,8 +1,9 @@
 // The labelling of the samples that are PL-regular (not in C') after the contour tree was merged
 // on C' (contour_tree.cpp): each is placed on its arc of the minimal tree from the two C' heads
-// the sweeps left it, by a cached search in the tree rooted at Outside.
+// the sweeps left it, by a cached search in the rooted minimal tree.
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <bit>
@@ -15,7 +16,8 @@
 namespace isocurate::detail {
 namespace {
 
-// The minimal tree rooted at Outside, for the labelling's searches, in final arc ids. Per node,
+// The minimal tree rooted at the merge's last node (numberTree), for the labelling's searches, in
+// final arc ids. Per node,
 // in one 32-byte record, what a search step out of it towards the parent needs (its key, its
 // parent's key and arc, its preorder interval: ancestor tests in O(1)); the child arcs as Links
 // carrying their far end's key and preorder interval, so that choosing the way towards a target
@@ -24,8 +26,8 @@ namespace {
 // the root path in O(log depth) steps) sit apart: only the rare long searches climb.
 struct RootedTree {
   struct alignas(32) Node {
-    std::uint64_t key = 0;        // (value, padded index); Outside is below everything
-    std::uint64_t parentKey = 0;  // Outside's: 0 (it has no parent arc)
+    std::uint64_t key = 0;        // (value, padded index); Outside's is 0, below everything
+    std::uint64_t parentKey = 0;  // the root's: 0 (it has no parent arc)
     std::uint32_t tin = 0, tout = 0, parentArc = kNone;
     std::uint32_t link = 0;  // its child links: [link, next node's link)
   };
@@ -74,104 +76,140 @@ struct RootedTree {
   }
 };
 
-constexpr std::size_t kLinkBlock = 4096;  // nodes per block of the links' parallel fill
-
-// rootTree's depth-first search state: per node, where its incident arcs start, its parent arc
-// (raw id) and depth in one record, and per incident arc its far end beside it, so that reaching
-// a node costs fewer scattered reads (the search is serial).
-struct DfsNode {
-  std::uint32_t first = 0, parentRaw = kNone, depth = 0;
-};
-struct Incident {
-  std::uint32_t arc, far;
+// rootTree's per-node state in its two serial passes: the subtree size, replaced by the next
+// free preorder number among the node's children once the node is numbered; its depth, its jump
+// pointer and that jump's depth (so that the skew-binary rule reads two records, not four).
+struct RootPass {
+  std::uint32_t sizeOrCursor = 1, depth = 0, jump = 0, jumpDepth = 0;
 };
 
-// Node u's way to its parent and its child links from k on (the parent's key and the children's
-// keys and preorder intervals are set by then).
-void linkNode(RootedTree& t, std::uint32_t u, const std::vector<DfsNode>& dn, const std::vector<Incident>& incident,
-              const std::uint32_t* newId, std::size_t& k) {
-  RootedTree::Node& nu = t.node[u];
-  nu.link = std::uint32_t(k);
-  const std::uint32_t up = dn[u].parentRaw;
-  if (up != kNone) {
-    nu.parentKey = t.node[t.climb[u].parent].key;
-    nu.parentArc = newId[up];
-    t.arc[nu.parentArc] = {u, t.climb[u].parent};
+// The merge peels leaves, and the arc a node opens when it is peeled (raw[a].start before
+// resolveArcEnds) leads towards what is left: rooted at the merge's last node, each node's
+// parent arc is the one it opened (an arc opened at its lower end, `upward`, has its child
+// below), and raw arcs are in peeling order, so every arc comes after the arcs of its child's
+// subtree. Two serial passes in that order and its reverse give subtree sizes, then preorder
+// intervals, depths and jump pointers: no incidence lists, no depth-first search (that search
+// and its counting sort were ~0.15-0.2 s serial at 0.9M nodes, a fifth of the labels). The
+// searches need some root, not a particular one (arcOfRegularVertex walks the tree path
+// a -> lca -> b).
+inline std::uint32_t childEnd(const RawArc& r) { return r.upward ? r.end : r.start; }
+inline std::uint32_t parentEnd(const RawArc& r) { return r.upward ? r.start : r.end; }
+
+// The kept arcs grouped by parent node, each node's by raw id: the child links' order.
+// `next`: nn + 1 zeros; `byParent`: nn - 1 entries.
+void arcsByParent(const std::vector<RawArc>& raw, std::size_t nn, RootedTree& t, std::vector<std::uint32_t>& next,
+                  std::vector<std::uint32_t>& byParent) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
+    for (std::size_t a = range.begin(); a != range.end(); ++a)
+      if (!raw[a].dropped) fetchAdd(next[parentEnd(raw[a])]);
+  });
+  const std::uint32_t kept = exclusiveScan(next);
+  if (kept + 1 != nn) throw std::logic_error("contour tree: the labels' tree is not a tree");
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
+    for (std::size_t a = range.begin(); a != range.end(); ++a)
+      if (!raw[a].dropped) byParent[fetchAdd(next[parentEnd(raw[a])])] = std::uint32_t(a);
+  });
+  // Node q's arcs are now [next[q - 1], next[q]).
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn), [&](const auto& range) {
+    for (std::size_t q = range.begin(); q != range.end(); ++q) {
+      const std::uint32_t lo = q == 0 ? 0 : next[q - 1];
+      std::sort(byParent.begin() + lo, byParent.begin() + next[q]);
+      t.node[q].link = lo;
+    }
+  });
+  t.node[nn].link = kept;
+}
+
+// Subtree sizes (peeling order: children first), then, from the root down (reverse order),
+// preorder intervals, depths and Myers' skew-binary jump pointers. Returns the root.
+// `rec`: nn default records.
+std::uint32_t numberTree(const std::vector<RawArc>& raw, std::size_t nn, RootedTree& t, std::vector<RootPass>& rec) {
+  const std::size_t na = raw.size();
+  constexpr std::size_t kAhead = 8;
+  std::uint64_t childSum = 0;  // every node but the root is one arc's child
+  for (std::size_t a = 0; a < na; ++a) {
+    if (a + kAhead < na && !raw[a + kAhead].dropped) {
+      __builtin_prefetch(&rec[childEnd(raw[a + kAhead])]);
+      __builtin_prefetch(&rec[parentEnd(raw[a + kAhead])]);
+    }
+    if (const RawArc& r = raw[a]; !r.dropped) {
+      rec[parentEnd(r)].sizeOrCursor += rec[childEnd(r)].sizeOrCursor;
+      childSum += childEnd(r);
+    }
   }
-  for (std::uint32_t q = dn[u].first; q < dn[u + 1].first; ++q) {
-    const auto [a, w] = incident[q];
-    if (a != up) t.link[k++] = {t.node[w].key, t.node[w].tin, t.node[w].tout, newId[a]};
+  const std::uint64_t rootId = std::uint64_t(nn) * (nn - 1) / 2 - childSum;
+  if (rootId >= nn || rec[rootId].sizeOrCursor != nn)
+    throw std::logic_error("contour tree: the labels' tree has no root");
+  const std::uint32_t root = std::uint32_t(rootId);
+  RootedTree::Node& nr = t.node[root];
+  nr.tin = 0;
+  nr.tout = std::uint32_t(nn - 1);
+  nr.parentArc = kNone;
+  rec[root] = {1, 0, root, 0};
+  t.climb[root] = {root, root};
+  for (std::size_t a = na; a-- > 0;) {
+    if (a >= kAhead && !raw[a - kAhead].dropped) {
+      __builtin_prefetch(&rec[childEnd(raw[a - kAhead])]);
+      __builtin_prefetch(&rec[parentEnd(raw[a - kAhead])]);
+    }
+    const RawArc& r = raw[a];
+    if (r.dropped) continue;
+    const std::uint32_t c = childEnd(r), p = parentEnd(r);
+    RootPass &rp = rec[p], &rc = rec[c];
+    const std::uint32_t tin = rp.sizeOrCursor, size = rc.sizeOrCursor;
+    rp.sizeOrCursor += size;
+    t.node[c].tin = tin;
+    t.node[c].tout = tin + size - 1;
+    const RootPass& rj = rec[rp.jump];
+    const bool far = rp.depth - rp.jumpDepth == rp.jumpDepth - rj.jumpDepth;
+    rc = {tin + 1, rp.depth + 1, far ? rj.jump : p, far ? rj.jumpDepth : rp.depth};
+    t.climb[c] = {p, rc.jump};
   }
+  if (rec[root].sizeOrCursor != nn) throw std::logic_error("contour tree: the labels' tree is not connected");
+  return root;
 }
 
 // `raw`: arc ends are node ids, upper first (resolveArcEnds); newId: final arc ids.
 RootedTree rootTree(const PaddedGrid& g, const std::vector<std::uint32_t>& nodeVertices,
                     const std::vector<RawArc>& raw, const std::uint32_t* newId) {
-  const std::size_t nn = nodeVertices.size() + 1;
-  const std::uint32_t outside = std::uint32_t(nn - 1);
+  const std::size_t nn = nodeVertices.size() + 1;  // and Outside, whose key is 0
   RootedTree t;
-  t.node = makeBuffer<RootedTree::Node>(nn + 1);  // zero: Outside's parentKey 0, as needed
-  t.node[outside].parentArc = kNone;
+  t.node = makeBuffer<RootedTree::Node>(nn + 1);  // zero: a sentinel closing the last node's links
   t.climb = makeBuffer<RootedTree::Climb>(nn);
-  std::fill_n(t.climb.get(), nn, RootedTree::Climb{outside, outside});
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodeVertices.size()), [&](const auto& range) {
-    for (std::size_t q = range.begin(); q != range.end(); ++q) {
-      const auto p = g.coords(nodeVertices[q]);
-      t.node[q].key = simulationKey(g.value(p[0], p[1], p[2]), nodeVertices[q]);
+  // The serial numbering beside the keys and the links' grouping (other fields of the records).
+  // The temporaries are allocated here, in the calling thread: heap vectors whose pages the arcs
+  // and nodes built after the labels reuse (from a worker's malloc arena they were not reused:
+  // +0.03 s of page faults there).
+  std::vector<RootPass> rec(nn);
+  std::vector<std::uint32_t> next(nn + 1, 0), byParent(nn - 1);
+  tbb::parallel_invoke([&] { numberTree(raw, nn, t, rec); },
+                       [&] {
+                         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodeVertices.size()), [&](const auto& range) {
+                           for (std::size_t q = range.begin(); q != range.end(); ++q) {
+                             const auto p = g.coords(nodeVertices[q]);
+                             t.node[q].key = simulationKey(g.value(p[0], p[1], p[2]), nodeVertices[q]);
+                           }
+                         });
+                         arcsByParent(raw, nn, t, next, byParent);
+                       });
+  t.arc = makeBuffer<RootedTree::ArcEnds>(raw.size());
+  t.link = makeBuffer<RootedTree::Link>(nn - 1);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
+    for (std::size_t a = range.begin(); a != range.end(); ++a) {
+      const RawArc& r = raw[a];
+      if (r.dropped) continue;
+      const std::uint32_t c = childEnd(r), p = parentEnd(r);
+      t.node[c].parentKey = t.node[p].key;
+      t.node[c].parentArc = newId[a];
+      t.arc[newId[a]] = {c, p};
     }
   });
-  // Each node's incident arcs by arc id (a counting sort by node, serial like the search after
-  // it: a bucket per node, not the in-order compaction of scatterInBlocks).
-  std::vector<DfsNode> dn(nn + 1);
-  for (const RawArc& r : raw)
-    if (!r.dropped) ++dn[r.start + 1].first, ++dn[r.end + 1].first;
-  for (std::size_t q = 0; q < nn; ++q) dn[q + 1].first += dn[q].first;
-  std::vector<Incident> incident(dn[nn].first);
-  std::vector<std::uint32_t> fill(nn);
-  for (std::size_t q = 0; q < nn; ++q) fill[q] = dn[q].first;
-  for (std::size_t a = 0; a < raw.size(); ++a)
-    if (const RawArc& r = raw[a]; !r.dropped) {
-      incident[fill[r.start]++] = {std::uint32_t(a), r.end};
-      incident[fill[r.end]++] = {std::uint32_t(a), r.start};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn - 1), [&](const auto& range) {
+    for (std::size_t q = range.begin(); q != range.end(); ++q) {
+      const std::uint32_t a = byParent[q], c = childEnd(raw[a]);
+      t.link[q] = {t.node[c].key, t.node[c].tin, t.node[c].tout, newId[a]};
     }
-  // Iterative depth-first search from Outside: a node is numbered, and gets its jump pointer,
-  // when first reached (its parent's is set by then); tout when its last arc is done.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{outside, dn[outside].first}};
-  std::uint32_t clock = 0;
-  t.node[outside].tin = clock++;
-  while (!stack.empty()) {
-    auto& [u, at] = stack.back();
-    if (at == dn[u + 1].first) {
-      t.node[u].tout = clock - 1;
-      stack.pop_back();
-      continue;
-    }
-    const auto [a, w] = incident[at++];
-    if (a == dn[u].parentRaw) continue;
-    const std::uint32_t j = t.climb[u].jump, du = dn[u].depth;
-    dn[w].parentRaw = a;
-    dn[w].depth = du + 1;
-    t.climb[w] = {u, du - dn[j].depth == dn[j].depth - dn[t.climb[j].jump].depth ? t.climb[j].jump : u};
-    t.node[w].tin = clock++;
-    stack.emplace_back(w, dn[w].first);
-  }
-  t.arc = makeBuffer<RootedTree::ArcEnds>(raw.size());
-  std::fill_n(t.arc.get(), raw.size(), RootedTree::ArcEnds{kNone, kNone});
-  // The child links in node order, written in parallel blocks (scatterInBlocks): node u has one
-  // per incident arc but its parent arc.
-  auto children = [&](std::uint32_t u) { return dn[u + 1].first - dn[u].first - (dn[u].parentRaw != kNone); };
-  const std::size_t links = scatterInBlocks(
-      nn, kLinkBlock,
-      [&](std::size_t lo, std::size_t hi) {
-        std::size_t c = 0;
-        for (std::size_t u = lo; u < hi; ++u) c += children(std::uint32_t(u));
-        return c;
-      },
-      [&](std::size_t total) { t.link = makeBuffer<RootedTree::Link>(total); },
-      [&](std::size_t lo, std::size_t hi, std::size_t k) {
-        for (std::uint32_t u = std::uint32_t(lo); u < hi; ++u) linkNode(t, u, dn, incident, newId, k);
-      });
-  t.node[nn].link = std::uint32_t(links);
+  });
   return t;
 }
 
@@ -246,8 +284,8 @@ std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, 
 // them stays within [t1, t2], and a node on it would be a C' vertex of the lower sample's
 // superlevel component between t1 and J's level, which J's choice excludes. Each pair is thus
 // searched once (arcOfRegularVertex) and then looked up: first as the previous sample's pair (runs
-// along a row), then in a per-thread direct-mapped table of pairs sized to stay in L3 (betaGal
-// 256³: 16.6M regular samples, 1.3M searches with 2^20 entries, 8.2M with 2^14), whose entries
+// along a row), then in a per-thread table of pairs sized to stay in L3 (betaGal 256³, direct-
+// mapped: 16.6M regular samples, 1.3M searches with 2^20 entries, 8.2M with 2^14), whose entries
 // also count their samples: one increment in the line just read instead of a scattered one per
 // sample. The table slot and the two heads' places of the sample sixteen ahead in the row are
 // prefetched (for a C' sample, its place); six ahead, when its slot holds another pair, the evicted
@@ -261,7 +299,9 @@ std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, 
 // and the exact "neighbour's arc spans my level" rule settled only 10% of the misses, for more than
 // it saved. At 256³, 15.9M regular samples, 3.9M pairs, 7.7M searches with 2^20 entries, 4.7M with
 // 2^24: a pair's ~4 samples lie on one contour near one level, spread over it, so traversing 16³
-// bricks instead of rows searched as often: 13.7M with 2^16 entries either way.)
+// bricks instead of rows searched as often: 13.7M with 2^16 entries either way.) Since stop 17 the
+// table holds 2^20 pairs in sets of four (one cache line): 7.7M -> 6.0M searches at 256³ (0.70M
+// at 128³, where the pairs outnumber the entries: capacity, not conflicts); label loop 2-5% faster.
 void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std::vector<std::uint32_t>& nodeVertices,
                          const LastJoin& joined, const std::uint32_t* newId, std::vector<RawArc>& raw,
                          std::uint32_t* label) {
@@ -292,23 +332,34 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
     std::uint64_t pair = ~std::uint64_t(0);
     std::uint32_t label = 0, count = 0;
   };
-  const int bits = std::clamp(int(std::bit_width(g.n / 16)), 12, 20);
+  // Four entries per cache line, newest first: a probe reads one line either way, and a pair
+  // evicted by a conflict in a direct-mapped table (most of the repeated searches) now needs
+  // four newer pairs in its set.
+  struct alignas(64) PairSet {
+    PairEntry way[4];
+    PairEntry* find(std::uint64_t pair) {
+      for (PairEntry& e : way)
+        if (e.pair == pair) return &e;
+      return nullptr;
+    }
+  };
+  const int bits = std::clamp(int(std::bit_width(g.n / 16)), 12, 20) - 2;  // sets: 4 pairs each
   auto slot = [bits](std::uint64_t pair) { return std::size_t((pair * 0x9E3779B97F4A7C15ull) >> (64 - bits)); };
   auto pairOf = [&](std::size_t p) {
     return std::uint64_t(nc - 1 - (sw.split[p].head & kHeadIndex)) << 32 | (sw.join[p].head & kHeadIndex);
   };
   struct Local {
-    Buffer<PairEntry> table;  // mapped: huge pages for the random probes
+    Buffer<PairSet> table;  // mapped: huge pages for the random probes
     std::vector<std::uint32_t> count;  // by final arc id (sized by the raw arcs, which are more)
   };
   tbb::enumerable_thread_specific<Local> locals([&] {
-    Local l{makeBuffer<PairEntry>(std::size_t(1) << bits), std::vector<std::uint32_t>(raw.size(), 0)};
-    std::fill_n(l.table.get(), std::size_t(1) << bits, PairEntry{});
+    Local l{makeBuffer<PairSet>(std::size_t(1) << bits), std::vector<std::uint32_t>(raw.size(), 0)};
+    std::fill_n(l.table.get(), std::size_t(1) << bits, PairSet{});
     return l;
   });
   tbb::parallel_for(tbb::blocked_range<int>(0, volume.dims[2]), [&](const auto& range) {
     Local& local = locals.local();
-    PairEntry* table = local.table.get();
+    PairSet* table = local.table.get();
     PairEntry* last = nullptr;
     for (int k = range.begin(); k != range.end(); ++k)
       for (int j = 0; j < volume.dims[1]; ++j) {
@@ -331,9 +382,9 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
           }
           if (i + 6 < nx && (sw.join[p + 6].head & kHead)) {
             const std::uint64_t pr = ahead[(i + 6) & 31];
-            const PairEntry& e = table[slot(pr)];
-            if (e.pair != pr) {
-              if (e.count != 0) __builtin_prefetch(&local.count[e.label]);
+            PairSet& s = table[slot(pr)];
+            if (!s.find(pr)) {
+              if (s.way[3].count != 0) __builtin_prefetch(&local.count[s.way[3].label]);
               const Place pa = placeOf[std::uint32_t(pr >> 32)], pb = placeOf[std::uint32_t(pr)];
               if (pb.label & ContourTree::kNodeLabel) __builtin_prefetch(&tree.node[pb.label & ~ContourTree::kNodeLabel]);
               if (pa.label & ContourTree::kNodeLabel) __builtin_prefetch(&tree.node[pa.label & ~ContourTree::kNodeLabel]);
@@ -346,14 +397,16 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
           }
           const std::uint64_t pair = ahead[i & 31];
           if (last == nullptr || last->pair != pair) {
-            PairEntry& e = table[slot(pair)];
-            if (e.pair != pair) {
-              if (e.count != 0) local.count[e.label] += e.count;
+            PairSet& s = table[slot(pair)];
+            last = s.find(pair);
+            if (last == nullptr) {
+              if (const PairEntry& old = s.way[3]; old.count != 0) local.count[old.label] += old.count;
+              std::copy_backward(s.way, s.way + 3, s.way + 4);
               const std::uint64_t vKey = simulationKey(volume.values[q], p);
               const std::uint32_t a = arcOfRegularVertex(tree, place(std::uint32_t(pair >> 32)), place(std::uint32_t(pair)), vKey);
-              e = {pair, a, 0};
+              s.way[0] = {pair, a, 0};
+              last = &s.way[0];
             }
-            last = &e;
           }
           ++last->count;
           label[q] = last->label;
@@ -362,7 +415,8 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
   });
   for (Local& local : locals) {
     for (std::size_t s = 0; s < std::size_t(1) << bits; ++s)
-      if (const PairEntry& e = local.table[s]; e.count != 0) local.count[e.label] += e.count;
+      for (const PairEntry& e : local.table[s].way)
+        if (e.count != 0) local.count[e.label] += e.count;
     for (std::size_t a = 0; a < raw.size(); ++a)
       if (newId[a] != kNone) raw[a].vertices += local.count[newId[a]];
   }
