@@ -1149,15 +1149,34 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   // the merge records, are written once with the final arc ids.
   resolveArcEnds(merge.get(), std::uint32_t(t.outside), raw);
   Buffer<std::uint32_t> newId = arcOrder(raw, nodeVertices.size() + 1);
+  // The output's node records (and the arcs' pages) are written beside the labels, whose tree
+  // numbering is serial: that core would otherwise idle while the other faults them in later.
+  auto writeNodes = [&] {
+    t.nodes.resize(nodeVertices.size() + 1);
+    t.arcs.resize(nodeVertices.size());
+    const VolumeIndexer toVolume(g);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodeVertices.size()), [&](const auto& range) {
+      for (std::size_t q = range.begin(); q != range.end(); ++q) {
+        ContourTreeNode& node = t.nodes[q];
+        node.vertex = std::int32_t(toVolume(nodeVertices[q]));
+        node.value = volume.values[std::size_t(node.vertex)];
+      }
+    });
+  };
   if (onCritical) {
     // Also when labels are not asked for: the PL-regular samples' arc counts come from them.
     t.vertexLabel.resize(volume.size());
-    labelRegularSamples(g, {sweeps.joinSlots.get(), sweeps.splitSlots.get(), sweeps.numCritical, merge.get()},
-                        nodeVertices, joined, newId.get(), raw, t.vertexLabel.data());
+    tbb::parallel_invoke(
+        [&] {
+          labelRegularSamples(g, {sweeps.joinSlots.get(), sweeps.splitSlots.get(), sweeps.numCritical, merge.get()},
+                              nodeVertices, joined, newId.get(), raw, t.vertexLabel.data());
+        },
+        writeNodes);
     sweeps = {};
     if (!opt.labelVertices) decltype(t.vertexLabel)().swap(t.vertexLabel);
-  } else if (opt.labelVertices) {
-    t.vertexLabel = sampleLabels(g, order, merge.get(), joined, newId.get());
+  } else {
+    if (opt.labelVertices) t.vertexLabel = sampleLabels(g, order, merge.get(), joined, newId.get());
+    writeNodes();
   }
   merge.reset();
   order = {};
@@ -1167,15 +1186,6 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   newId.reset();
   report(opt.progress, "contour tree", 0.9);
 
-  t.nodes.resize(nodeVertices.size() + 1);
-  const VolumeIndexer toVolume(g);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodeVertices.size()), [&](const auto& range) {
-    for (std::size_t q = range.begin(); q != range.end(); ++q) {
-      ContourTreeNode& node = t.nodes[q];
-      node.vertex = std::int32_t(toVolume(nodeVertices[q]));
-      node.value = volume.values[std::size_t(node.vertex)];
-    }
-  });
   ContourTreeNode& root = t.nodes[t.outside];
   root.kind = NodeKind::Outside;
   root.value = g.padValue;
