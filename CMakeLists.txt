@@ -25,7 +25,12 @@ find_package(PNG REQUIRED)
 # One library holding every pipeline stage: src/<stage>/*.cpp. Each stage exposes one public
 # header, src/<stage>/<stage>.hpp; includes are written "stage/header.hpp".
 file(GLOB ISOCURATE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*.cpp)
+list(FILTER ISOCURATE_SOURCES EXCLUDE REGEX "huge_page_new\\.cpp$")
 add_library(isocurate_lib STATIC ${ISOCURATE_SOURCES})
+# The executables' allocation policy (huge pages for large blocks): linked into the CLI, tests
+# and benchmarks, not into the library (see the file).
+add_library(isocurate_huge_pages OBJECT ${PROJECT_SOURCE_DIR}/src/common/huge_page_new.cpp)
+target_compile_options(isocurate_huge_pages PRIVATE -Wall -Wextra)
 target_include_directories(isocurate_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(isocurate_lib PUBLIC CGAL::CGAL TBB::tbb Eigen3::Eigen ZLIB::ZLIB fmt::fmt
                                            nlohmann_json::nlohmann_json muparser::muparser PNG::PNG)
@@ -49,7 +54,7 @@ target_include_directories(isocurate_lib PRIVATE ${PROJECT_BINARY_DIR}/generated
 
 file(GLOB ISOCURATE_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
 add_executable(isocurate ${ISOCURATE_APP_SOURCES})
-target_link_libraries(isocurate PRIVATE isocurate_lib)
+target_link_libraries(isocurate PRIVATE isocurate_lib isocurate_huge_pages)
 target_compile_options(isocurate PRIVATE -Wall -Wextra)
 
 if(ISOCURATE_BUILD_TESTS)

@@ -5,7 +5,7 @@ if(benchmark_FOUND)
   foreach(bench_source ${ISOCURATE_BENCHES})
     get_filename_component(bench_name ${bench_source} NAME_WE)
     add_executable(${bench_name} ${bench_source})
-    target_link_libraries(${bench_name} PRIVATE isocurate_lib benchmark::benchmark)
+    target_link_libraries(${bench_name} PRIVATE isocurate_lib isocurate_huge_pages benchmark::benchmark)
     target_compile_definitions(${bench_name} PRIVATE
       ISOCURATE_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
   endforeach()

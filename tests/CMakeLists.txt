@@ -7,7 +7,7 @@ file(GLOB ISOCURATE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.c
 foreach(test_source ${ISOCURATE_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
-  target_link_libraries(${test_name} PRIVATE isocurate_lib GTest::gtest GTest::gtest_main)
+  target_link_libraries(${test_name} PRIVATE isocurate_lib isocurate_huge_pages GTest::gtest GTest::gtest_main)
   target_compile_definitions(${test_name} PRIVATE
     ISOCURATE_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
     ISOCURATE_SAMPLE_DIR="${PROJECT_SOURCE_DIR}/data"

@@ -1,0 +1,62 @@
+// Replacement global operator new for isocurate's executables (the CLI, tests, benchmarks; not
+// part of isocurate_lib, which must not impose an allocation policy on a host program): blocks
+// of 4 MiB and more are malloc'ed as usual, then the 2 MiB-aligned interior is advised for
+// transparent huge pages before first touch (the systems' usual THP mode is "madvise", under
+// which anonymous memory gets 4 KiB pages unless asked). What it buys is page faults: the
+// pipeline builds and drops arrays of tens to hundreds of MB per stage (CGAL's cell containers,
+// the restricted-Delaunay tables, the flow's cell arrays), and on the paravirtualized VMs we run
+// on a fault costs ~1-2 us. Same idea as glibc's `glibc.malloc.hugetlb=1` tunable, which can
+// only be set from the environment before the process starts. GroEL 256 in delaunay_bench,
+// one run each way (the policy applies to CGAL's own triangulation in the same process too):
+// refine 9.6 -> 5.1 s, sampling 3.1 -> 1.2 s, CGAL's bare insertion 19.6 -> 14.2 s.
+//
+// Deletes stay the library's (free): libstdc++'s operator delete frees what malloc and
+// aligned_alloc returned, which is what these return.
+#include <sys/mman.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <new>
+
+namespace {
+
+constexpr std::size_t kHugeFrom = std::size_t(4) << 20;
+constexpr std::uintptr_t kHugePage = std::uintptr_t(2) << 20;
+
+void adviseHugePages(void* p, std::size_t n) {
+  const auto begin = (reinterpret_cast<std::uintptr_t>(p) + kHugePage - 1) & ~(kHugePage - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(p) + n) & ~(kHugePage - 1);
+  if (begin < end) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // a hint: errors ignored
+}
+
+void* allocate(std::size_t n, std::size_t align) {
+  if (n == 0) n = 1;
+  void* p = align <= alignof(std::max_align_t) ? std::malloc(n) : std::aligned_alloc(align, (n + align - 1) / align * align);
+  if (p != nullptr && n >= kHugeFrom) adviseHugePages(p, n);
+  return p;
+}
+
+void* allocateOrThrow(std::size_t n, std::size_t align) {
+  for (;;) {
+    if (void* p = allocate(n, align)) return p;
+    std::new_handler handler = std::get_new_handler();
+    if (handler == nullptr) throw std::bad_alloc();
+    handler();
+  }
+}
+
+}  // namespace
+
+void* operator new(std::size_t n) { return allocateOrThrow(n, 0); }
+void* operator new[](std::size_t n) { return allocateOrThrow(n, 0); }
+void* operator new(std::size_t n, std::align_val_t a) { return allocateOrThrow(n, std::size_t(a)); }
+void* operator new[](std::size_t n, std::align_val_t a) { return allocateOrThrow(n, std::size_t(a)); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return allocate(n, 0); }
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return allocate(n, 0); }
+void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  return allocate(n, std::size_t(a));
+}
+void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  return allocate(n, std::size_t(a));
+}
