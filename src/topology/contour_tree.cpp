@@ -1174,12 +1174,12 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
         writeNodes);
     sweeps = {};
     if (!opt.labelVertices) decltype(t.vertexLabel)().swap(t.vertexLabel);
-  } else {
-    if (opt.labelVertices) t.vertexLabel = sampleLabels(g, order, merge.get(), joined, newId.get());
-    writeNodes();
+  } else if (opt.labelVertices) {
+    t.vertexLabel = sampleLabels(g, order, merge.get(), joined, newId.get());
   }
   merge.reset();
   order = {};
+  if (!onCritical) writeNodes();  // after the merge records: here up to half the samples are nodes
   report(opt.progress, "contour tree", 0.8);
   buildArcs(raw, newId.get(), nodeVertices.size(), t.arcs);
   std::vector<RawArc>().swap(raw);
