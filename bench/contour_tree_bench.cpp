@@ -25,28 +25,25 @@
 // over every sample does) and every mapped array asks for transparent huge pages. Since stop 15
 // the C' sweeps touch 4 bytes per vertex too (their heads; the union-find runs over C' indices).
 // Since stop 16 both kinds of sweep read the upper-neighbour masks (see above).
-// Idle, min of 3 iterations, two runs of the final state (masks computed in the sort's key pass,
-// gathered into rank order) alternating with main before that change (ranges; floor_s is the
-// masked floor, the faster in every run; plain: the plain floor); phases of the last run:
-//   input              floor_s    plain      ct_s       ratio      sort  sweeps merge  labels output B/voxel
-//   GroEL 128³         0.078-0.096 0.091-0.13 0.075-0.12 0.97-1.21 0.030 0.025  0.003  0.021  0.002  21.4
-//   GroEL 256³         0.58-0.70  0.68-0.77  0.56-0.86  0.96-1.22  0.38  0.23   0.009  0.14   0.003  18.2
-//   betaGal 128³       0.095-0.13 0.128-0.17 0.108-0.16 1.14-1.17  0.050 0.066  0.007  0.051  0.005  26.5
-//   betaGal 256³       0.84-0.87  1.10-1.14  0.85-0.89  0.98-1.06  0.42  0.34   0.012  0.22   0.006  18.2
-//   band-noise 128³    0.107-0.13 0.156-0.18 0.153-0.20 1.43-1.57  0.049 0.079  0.008  0.063  0.005  29.1
-//   band-noise 256³    1.11-1.12  1.49-1.50  1.48-1.54  1.33-1.39  0.36  0.65   0.048  0.56   0.035  24.3
-//   noisy GroEL 128³   0.115-0.13 0.178-0.19 0.31-0.37  2.66-2.92  0.046 0.15   0.076  0.032  0.060  39.2
-//   noisy GroEL 256³   1.27-1.42  1.69-1.87  3.13-3.63  2.47-2.55  0.44  2.01   0.61   0.34   0.59   39.0
-// Before that change (masks in a pass of their own, read per vertex; four runs): ct_s GroEL 256³
-// 0.62-0.81, betaGal 256³ 0.97-1.28, band-noise 256³ 1.61-1.82, noisy 256³ 3.44-3.98; ratios
-// band-noise 128³ 1.13-1.52, 256³ 1.31-1.47; B/voxel 16.1 on GroEL and betaGal 256³ (the vertex
-// masks now live through the radix sort: +2).
-// (Band-noise 256³ in six more runs of the label phase's A/B: ratio 1.26-1.44.) Earlier the same
-// minutes, at e606542 (stop 15, plain floor): ct_s GroEL 256³ 0.86-0.98, betaGal 256³ 1.27-1.63, band-noise
-// 256³ 2.05-2.70, noisy 256³ 3.51-4.19; ratios GroEL 1.23-1.52 / 0.97-1.26, betaGal 1.33-1.51 /
-// 1.22-1.34, band-noise 1.27-1.40 / 1.47-1.60, noisy 2.09-2.34 / 2.04-2.26. The masked floor is
-// 10-25% below the plain one, so the white-noise ratio rose while its ct_s fell. See
-// bench/HISTORY.md.
+// Stop 17, on a different VM (AMD EPYC Zen 5, paravirtualized: a page fault costs ~1-2 us, and
+// run-to-run swings of 30% in the floor itself). Idle, min of 3 iterations; this stop's final
+// states (labels' tree numbered in peeling order, 4-way pair table, output beside the labels,
+// executables' huge pages for heap blocks: five runs of the C'-merged inputs, four of white
+// noise) alternating with stop 16's main (three runs, plus eight band-noise-only ones):
+//   input              ct_s main    ct_s final   ratio main   ratio final  B/voxel final
+//   GroEL 128³         0.12-0.14    0.12-0.13    1.05-1.31    1.06-1.25    22.0
+//   GroEL 256³         0.81-0.83    0.54-0.71    0.94-1.34    0.74-0.98    18.2
+//   betaGal 128³       0.19-0.22    0.19-0.23    1.36-1.80    1.27-1.63    27.4
+//   betaGal 256³       0.92-1.23    0.91-1.16    0.85-1.22    0.69-1.18    18.2
+//   band-noise 128³    0.20-0.26    0.19-0.25    1.32-2.00    1.25-1.54    30.4-30.9
+//   band-noise 256³    1.67-2.28    1.44-1.95    1.35-1.66    1.11-1.56    25.3-25.7
+//   noisy GroEL 128³   0.58-0.64    0.35-0.45    3.37-4.16    2.19-2.81    39.3 (40.2-40.4 with
+//                                                                          huge pages from 4 MiB)
+//   noisy GroEL 256³   4.88-6.13    2.81-4.22    3.26-3.68    1.92-2.69    39.1
+// Band noise 256³, phases (final, best run): sort 0.27-0.31, sweeps 0.55-0.68, merge 0.04-0.05,
+// labels 0.53-0.60, output 0.03 (main: labels 0.75-0.80, merge 0.10, output 0.05-0.09): the labels'
+// tree 0.21-0.28 -> 0.08-0.12 s, the pair table's searches 7.7M -> 6.0M. Stop 16's figures (other
+// VM) are in bench/HISTORY.md.
 // Clean maps: C' (padding and non-PL-regular samples) is ~2% of the samples, the trees are built
 // and merged on it; band-noise (6.7%) too, where the labels' tree searches and the two C' sweeps
 // are the cost. White noise (45% of the samples in C'): the merge over every sample on

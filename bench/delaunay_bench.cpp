@@ -27,15 +27,16 @@
 //
 // Figures: the latest idle run is in the table below; how each change moved them (every
 // measurement since the first version, with its load) is in bench/HISTORY.md.
-// Latest (main, idle, alternating with main of the stop before; ratios to cgal_s of the same run;
-// flow_s is the pipeline's flow, without the stable-manifold patches; after_full with them):
-//   input      cgal_s       refine_s     flow_s       features_s   after        after_full
-//   1GRM 1 Å   0.040        0.008        0.019        0.007        0.85         1.04
-//   1EVE 1 Å   0.36         0.097        0.16         0.065        0.90         1.10
-//   GroEL 256  11.9-12.0    3.73-3.74    5.23-5.47    2.84-3.03    0.985-1.023  1.35-1.39
-// bytes/sample 1173-1182. The same minutes at e606542 (stop 15, GroEL): after 1.015 / 0.997,
-// 1GRM 0.84, 1EVE 0.95: stop 16's flow and refinement changes are below the run-to-run noise;
-// see bench/HISTORY.md.
+// Latest (stop 17, another VM: AMD EPYC Zen 5, paravirtualized, where page faults are dear; idle,
+// one run each of stop 16's main and of the executables' huge-page policy; ratios to cgal_s of
+// the same run; flow_s is the pipeline's flow, without the stable-manifold patches):
+//   input          cgal_s main/final   refine_s       flow_s        features_s    after main -> final
+//   1GRM 1 Å       0.046 / 0.063       0.014 / 0.017  0.017 / 0.018 0.007 / 0.008 0.83 -> 0.70-0.84
+//   1EVE 1 Å       0.43 / 0.39-0.51    0.16 / 0.13-0.17 0.15 / 0.17-0.18 0.08 / 0.08 0.90 -> 0.81-1.00
+//   GroEL 256      16.6-18.1 / 13.1-13.8 8.5-10.0 / 5.2-5.7 5.9-6.4 / 5.3-6.0 4.2-4.5 / 3.2-3.8 1.04-1.25 -> 1.03-1.11
+//   1EVE 0.5 Å     1.87 / 1.44-1.46    0.65 / 0.27-0.29 0.79 / 0.62-0.66 0.34 / 0.27-0.28 0.95 -> 0.80-0.84
+// bytes/sample 1171-1184 (0.5 Å: 1253-1315). Stop 16's table (other VM; GroEL after 0.985-1.023)
+// is in bench/HISTORY.md.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>

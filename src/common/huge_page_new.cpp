@@ -1,14 +1,16 @@
 // Replacement global operator new for isocurate's executables (the CLI, tests, benchmarks; not
 // part of isocurate_lib, which must not impose an allocation policy on a host program): blocks
-// of 4 MiB and more are malloc'ed as usual, then the 2 MiB-aligned interior is advised for
+// of 16 MiB and more are malloc'ed as usual, then the 2 MiB-aligned interior is advised for
 // transparent huge pages before first touch (the systems' usual THP mode is "madvise", under
 // which anonymous memory gets 4 KiB pages unless asked). What it buys is page faults: the
-// pipeline builds and drops arrays of tens to hundreds of MB per stage (CGAL's cell containers,
-// the restricted-Delaunay tables, the flow's cell arrays), and on the paravirtualized VMs we run
-// on a fault costs ~1-2 us. Same idea as glibc's `glibc.malloc.hugetlb=1` tunable, which can
-// only be set from the environment before the process starts. GroEL 256 in delaunay_bench,
-// one run each way (the policy applies to CGAL's own triangulation in the same process too):
-// refine 9.6 -> 5.1 s, sampling 3.1 -> 1.2 s, CGAL's bare insertion 19.6 -> 14.2 s.
+// pipeline builds and drops arrays of tens to hundreds of MB per stage (the restricted-Delaunay
+// tables, the flow's cell arrays, the contour tree's nodes and labels), and on the
+// paravirtualized VMs we run on a fault costs ~1-2 us. Same idea as glibc's
+// `glibc.malloc.hugetlb=1` tunable, which can only be set from the environment before the
+// process starts. delaunay_bench, GroEL 256: refine 8.5-10.0 -> 5.2-5.7 s, sampling 2.5-3.1 ->
+// 1.1-1.5 s (CGAL's bare insertion in the same process 16.6-18.1 -> 13.1-13.8 s, so the ratios
+// barely move); 1EVE at 0.5 A: refine 0.65 -> 0.29 s; the contour tree's merge and output over
+// every sample (white-noise GroEL 256³) 2.7-3.4 -> 0.9-1.0 s.
 //
 // Deletes stay the library's (free): libstdc++'s operator delete frees what malloc and
 // aligned_alloc returned, which is what these return.
@@ -21,7 +23,9 @@
 
 namespace {
 
-constexpr std::size_t kHugeFrom = std::size_t(4) << 20;
+// From 16 MiB: smaller blocks gain little, and each advised block may round its last huge page
+// up (white-noise GroEL 128³ contour tree: 39.3 -> 40.2-40.4 B/voxel in some runs from 4 MiB).
+constexpr std::size_t kHugeFrom = std::size_t(16) << 20;
 constexpr std::uintptr_t kHugePage = std::uintptr_t(2) << 20;
 
 void adviseHugePages(void* p, std::size_t n) {
