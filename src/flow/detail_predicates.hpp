@@ -12,9 +12,11 @@
 #include <CGAL/determinant.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <cmath>
+#include <cstring>
 
 #include "common/cgal_kernel.hpp"
 
@@ -25,7 +27,10 @@ namespace isocurate::detail {
 /// scalar test is a one-lane call), so the test of the scalar ones covers the vector code.
 /// (Faster here than two-lane vectors, even where it compiles to pairs of SSE2 operations.)
 /// -Wpsabi (for the rest of the including file: GCC reports template instances at its end):
-/// these functions are inline and never cross an ABI boundary.
+/// these functions are inline and never cross an ABI boundary. The lane tests are always
+/// inlined: called from a function compiled for AVX2 (target_clones), an out-of-line copy ran
+/// the default (SSE2) code (perf on GroEL 256: insideDiametralBalls 5.7%, insideDiametralSpheres
+/// 4.0%, diametralSphereValue 1.5% of the samples as separate symbols).
 #pragma GCC diagnostic ignored "-Wpsabi"
 using Double4 = double __attribute__((vector_size(32)));
 
@@ -46,7 +51,7 @@ inline CGAL::internal::Static_filter_error exactTwo<CGAL::internal::Static_filte
 /// CGAL's side_of_bounded_sphereC3(p, q, t) = sign((t-p)·(q-t)) on coordinates translated to t
 /// (pt = p - t, qt = q - t): positive iff t is strictly inside the ball with diameter pq.
 template <class FT>
-FT diametralBallValue(const FT& ptx, const FT& pty, const FT& ptz, const FT& qtx, const FT& qty, const FT& qtz) {
+[[gnu::always_inline]] inline FT diametralBallValue(const FT& ptx, const FT& pty, const FT& ptz, const FT& qtx, const FT& qty, const FT& qtz) {
   return (-ptx) * qtx + (-pty) * qty + (-ptz) * qtz;
 }
 
@@ -54,7 +59,7 @@ FT diametralBallValue(const FT& ptx, const FT& pty, const FT& ptz, const FT& qtx
 /// circle pqs), the same operations on coordinates translated to s: positive iff t is
 /// strictly inside.
 template <class FT>
-FT diametralSphereValue(const FT& psx, const FT& psy, const FT& psz, const FT& qsx, const FT& qsy, const FT& qsz,
+[[gnu::always_inline]] inline FT diametralSphereValue(const FT& psx, const FT& psy, const FT& psz, const FT& qsx, const FT& qsy, const FT& qsz,
                         const FT& tsx, const FT& tsy, const FT& tsz) {
   const FT ps2 = psx * psx + psy * psy + psz * psz;
   const FT qs2 = qsx * qsx + qsy * qsy + qsz * qsz;
@@ -105,7 +110,7 @@ inline bool filterScaleOk(double m) { return m >= 0x1p-40 && m < 0x1p40; }
 /// iff the value is positive: by the filter where it is certain, by exact(k) elsewhere. The one
 /// decision of the diametral tests here (the scalar ones are one-lane calls).
 template <int Degree, class Exact>
-unsigned filteredPositiveLanes(const Double4& v, const double (&m)[4], double eps, int lanes, const Exact& exact) {
+[[gnu::always_inline]] inline unsigned filteredPositiveLanes(const Double4& v, const double (&m)[4], double eps, int lanes, const Exact& exact) {
   unsigned bits = 0;
   for (int k = 0; k < lanes; ++k) {
     if (filterScaleOk(m[k])) {
@@ -124,17 +129,26 @@ unsigned filteredPositiveLanes(const Double4& v, const double (&m)[4], double ep
   return bits;
 }
 
+/// The rows of a lanes table as vectors (filled as plain doubles: element writes into vectors
+/// made GCC warn of uninitialized lanes once these were always inlined).
+template <std::size_t N>
+[[gnu::always_inline]] inline std::array<Double4, N> lanesOf(const double (&a)[N][4]) {
+  std::array<Double4, N> d;
+  std::memcpy(d.data(), a, sizeof(a));
+  return d;
+}
+
 /// insideDiametralBall(p[k], q[k], t[k]) for the first `lanes` k as bits, the filtered values
 /// in one vector evaluation.
-inline unsigned insideDiametralBalls(const Vec3* const p[4], const Vec3* const q[4], const Vec3* const t[4],
+[[gnu::always_inline]] inline unsigned insideDiametralBalls(const Vec3* const p[4], const Vec3* const q[4], const Vec3* const t[4],
                                      int lanes = 4) {
-  Double4 d[6] = {};  // pt, qt (x, y, z) per lane
-  double m[4] = {};
+  double a[6][4] = {}, m[4] = {};  // pt, qt (x, y, z) per lane
   for (int k = 0; k < lanes; ++k) {
     const double in[6] = {p[k]->x - t[k]->x, p[k]->y - t[k]->y, p[k]->z - t[k]->z,
                           q[k]->x - t[k]->x, q[k]->y - t[k]->y, q[k]->z - t[k]->z};
-    for (int j = 0; j < 6; ++j) d[j][k] = in[j], m[k] = std::max(m[k], std::abs(in[j]));
+    for (int j = 0; j < 6; ++j) a[j][k] = in[j], m[k] = std::max(m[k], std::abs(in[j]));
   }
+  const auto d = lanesOf(a);
   const Double4 v = diametralBallValue(d[0], d[1], d[2], d[3], d[4], d[5]);
   return filteredPositiveLanes<2>(v, m, DiametralEpsilon::get().ball, lanes, [&](int k) {
     return Kernel().side_of_bounded_sphere_3_object()(toPoint(*p[k]), toPoint(*q[k]), toPoint(*t[k])) ==
@@ -151,16 +165,16 @@ inline bool insideDiametralBall(const Vec3& p, const Vec3& q, const Vec3& t) {
 
 /// insideDiametralSphere(p[k], q[k], s[k], t[k]) for the first `lanes` k as bits, the filtered
 /// values in one vector evaluation.
-inline unsigned insideDiametralSpheres(const Vec3* const p[4], const Vec3* const q[4], const Vec3* const s[4],
+[[gnu::always_inline]] inline unsigned insideDiametralSpheres(const Vec3* const p[4], const Vec3* const q[4], const Vec3* const s[4],
                                        const Vec3* const t[4], int lanes = 4) {
-  Double4 d[9] = {};  // ps, qs, ts (x, y, z) per lane
-  double m[4] = {};
+  double a[9][4] = {}, m[4] = {};  // ps, qs, ts (x, y, z) per lane
   for (int k = 0; k < lanes; ++k) {
     const double in[9] = {p[k]->x - s[k]->x, p[k]->y - s[k]->y, p[k]->z - s[k]->z,
                           q[k]->x - s[k]->x, q[k]->y - s[k]->y, q[k]->z - s[k]->z,
                           t[k]->x - s[k]->x, t[k]->y - s[k]->y, t[k]->z - s[k]->z};
-    for (int j = 0; j < 9; ++j) d[j][k] = in[j], m[k] = std::max(m[k], std::abs(in[j]));
+    for (int j = 0; j < 9; ++j) a[j][k] = in[j], m[k] = std::max(m[k], std::abs(in[j]));
   }
+  const auto d = lanesOf(a);
   const Double4 v = diametralSphereValue(d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7], d[8]);
   return filteredPositiveLanes<10>(v, m, DiametralEpsilon::get().sphere, lanes, [&](int k) {
     return Kernel().side_of_bounded_sphere_3_object()(toPoint(*p[k]), toPoint(*q[k]), toPoint(*s[k]),
