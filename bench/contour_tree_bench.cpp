@@ -167,9 +167,15 @@ void BM_ContourTree(benchmark::State& state, const std::string& name) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_ContourTree, groel, std::string("groel"))->Arg(128)->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_ContourTree, groel_noisy, std::string("groel_noisy"))->Arg(128)->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_ContourTree, groel_bandnoise, std::string("groel_bandnoise"))->Arg(128)->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_ContourTree, betaGal, std::string("betaGal"))->Arg(128)->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
+// 128³ runs last 0.1-0.3 s, where this VM's swings are widest: the minimum of seven
+// iterations there (three at 256³).
+BENCHMARK_CAPTURE(BM_ContourTree, groel, std::string("groel"))->Arg(128)->Unit(benchmark::kSecond)->Iterations(7);
+BENCHMARK_CAPTURE(BM_ContourTree, groel, std::string("groel"))->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_ContourTree, groel_noisy, std::string("groel_noisy"))->Arg(128)->Unit(benchmark::kSecond)->Iterations(7);
+BENCHMARK_CAPTURE(BM_ContourTree, groel_noisy, std::string("groel_noisy"))->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_ContourTree, groel_bandnoise, std::string("groel_bandnoise"))->Arg(128)->Unit(benchmark::kSecond)->Iterations(7);
+BENCHMARK_CAPTURE(BM_ContourTree, groel_bandnoise, std::string("groel_bandnoise"))->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_ContourTree, betaGal, std::string("betaGal"))->Arg(128)->Unit(benchmark::kSecond)->Iterations(7);
+BENCHMARK_CAPTURE(BM_ContourTree, betaGal, std::string("betaGal"))->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
 
 BENCHMARK_MAIN();

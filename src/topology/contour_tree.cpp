@@ -88,14 +88,24 @@ const std::array<std::int8_t, 1 << 14>& linkEulerTable() {
 // s, the merge 0.90 -> 0.62-0.72). Released ranges (releasePages) split the huge pages.
 constexpr std::size_t kHugeFrom = std::size_t(4) << 20;
 
+// Huge-page candidates are mapped in whole 2 MiB units, which Linux aligns to 2 MiB (any other
+// length starts anywhere, leaving a head of 4 KiB pages), and advised up to their last whole
+// huge page: the tail keeps 4 KiB pages, so rounding adds no resident memory (advised to the
+// end, white-noise GroEL 128³ read 41.8 instead of 39.3 B/voxel). GroEL 128³: ct_s 0.153 ->
+// 0.13, the floor's too.
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+std::size_t mappedLength(std::size_t bytes) {
+  return bytes >= kHugeFrom ? (bytes + kHugePage - 1) / kHugePage * kHugePage : bytes;
+}
+
 void* mapPages(std::size_t bytes) {
-  void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  void* p = mmap(nullptr, mappedLength(bytes), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (p == MAP_FAILED) throw std::bad_alloc();
-  if (bytes >= kHugeFrom) madvise(p, bytes, MADV_HUGEPAGE);
+  if (bytes >= kHugeFrom) madvise(p, bytes / kHugePage * kHugePage, MADV_HUGEPAGE);
   return p;
 }
 void unmapPages(void* p, std::size_t bytes) {
-  if (p) munmap(p, bytes);
+  if (p) munmap(p, mappedLength(bytes));
 }
 void releasePages(void* p, std::size_t bytes) {
   const std::size_t page = 4096, end = bytes / page * page;  // whole pages of [p, p + bytes)
