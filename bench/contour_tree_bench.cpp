@@ -26,22 +26,22 @@
 // the C' sweeps touch 4 bytes per vertex too (their heads; the union-find runs over C' indices).
 // Since stop 16 both kinds of sweep read the upper-neighbour masks (see above).
 // Stop 17, on a different VM (AMD EPYC Zen 5, paravirtualized: a page fault costs ~1-2 us, and
-// run-to-run swings of 30% in the floor itself). Idle, min of 3 iterations; this stop's final
-// states (labels' tree numbered in peeling order, 4-way pair table, output beside the labels,
-// executables' huge pages for heap blocks: five runs of the C'-merged inputs, four of white
-// noise) alternating with stop 16's main (three runs, plus eight band-noise-only ones):
-//   input              ct_s main    ct_s final   ratio main   ratio final  B/voxel final
-//   GroEL 128³         0.12-0.14    0.12-0.13    1.05-1.31    1.06-1.25    22.0
-//   GroEL 256³         0.81-0.83    0.54-0.71    0.94-1.34    0.74-0.98    18.2
-//   betaGal 128³       0.19-0.22    0.19-0.23    1.36-1.80    1.27-1.63    27.4
-//   betaGal 256³       0.92-1.23    0.91-1.16    0.85-1.22    0.69-1.18    18.2
-//   band-noise 128³    0.20-0.26    0.19-0.25    1.32-2.00    1.25-1.54    30.4-30.9
-//   band-noise 256³    1.67-2.28    1.44-1.95    1.35-1.66    1.11-1.56    25.3-25.7
-//   noisy GroEL 128³   0.58-0.64    0.35-0.45    3.37-4.16    2.19-2.81    39.3 (40.2-40.4 with
-//                                                                          huge pages from 4 MiB)
-//   noisy GroEL 256³   4.88-6.13    2.81-4.22    3.26-3.68    1.92-2.69    39.1
-// Band noise 256³, phases (final, best run): sort 0.27-0.31, sweeps 0.55-0.68, merge 0.04-0.05,
-// labels 0.53-0.60, output 0.03 (main: labels 0.75-0.80, merge 0.10, output 0.05-0.09): the labels'
+// run-to-run swings of 30% in the floor itself). Idle, minimum of 7 iterations at 128³, 3 at 256³.
+// main: stop 16's (three full runs, eight more of band noise); mid: this stop's states before the
+// aligned buffers (labels' tree numbered in peeling order, 4-way pair table, output beside the
+// labels, the executables' huge pages for heap blocks; five runs); final: with the contour tree's
+// buffers mapped in whole, aligned huge pages (two full runs; the floor gains from it as much):
+//   input              ct_s main   ct_s final  ratio main  ratio mid   ratio final  B/voxel final
+//   GroEL 128³         0.12-0.14   0.12-0.15   1.05-1.33   1.06-1.43   1.16-1.32    22.0
+//   GroEL 256³         0.66-0.83   0.70-0.82   0.94-1.34   0.74-1.10   0.76-0.92    18.3
+//   betaGal 128³       0.19-0.23   0.18-0.19   1.36-1.81   1.27-1.71   1.38-1.43    27.3
+//   betaGal 256³       0.92-1.23   1.04-1.10   0.84-1.22   0.69-1.18   0.77-0.80    18.2
+//   band-noise 128³    0.20-0.27   0.21-0.22   1.32-2.00   1.25-1.54   1.39-1.43    30.4
+//   band-noise 256³    1.67-2.71   1.81-1.86   1.35-1.96   1.11-1.56   1.10-1.18    25.3
+//   noisy GroEL 128³   0.51-0.64   0.46-0.47   3.37-4.16   2.19-3.00   2.87-2.90    39.3
+//   noisy GroEL 256³   4.88-6.13   3.69-3.70   3.26-3.87   1.92-2.69   2.13-2.19    39.1
+// Band noise 256³, phases of the final runs: sort 0.32-0.33, sweeps 0.84-0.87, merge 0.04-0.05,
+// labels 0.61, output 0.03 (main: labels 0.75-1.03, merge 0.10, output 0.05-0.09): the labels'
 // tree 0.21-0.28 -> 0.08-0.12 s, the pair table's searches 7.7M -> 6.0M. Stop 16's figures (other
 // VM) are in bench/HISTORY.md.
 // Clean maps: C' (padding and non-PL-regular samples) is ~2% of the samples, the trees are built

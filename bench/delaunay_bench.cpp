@@ -27,14 +27,15 @@
 //
 // Figures: the latest idle run is in the table below; how each change moved them (every
 // measurement since the first version, with its load) is in bench/HISTORY.md.
-// Latest (stop 17, another VM: AMD EPYC Zen 5, paravirtualized, where page faults are dear; idle,
-// one run each of stop 16's main and of the executables' huge-page policy; ratios to cgal_s of
-// the same run; flow_s is the pipeline's flow, without the stable-manifold patches):
-//   input          cgal_s main/final   refine_s       flow_s        features_s    after main -> final
-//   1GRM 1 Å       0.046 / 0.063       0.014 / 0.017  0.017 / 0.018 0.007 / 0.008 0.83 -> 0.70-0.84
-//   1EVE 1 Å       0.43 / 0.39-0.51    0.16 / 0.13-0.17 0.15 / 0.17-0.18 0.08 / 0.08 0.90 -> 0.81-1.00
-//   GroEL 256      16.6-18.1 / 13.1-13.8 8.5-10.0 / 5.2-5.7 5.9-6.4 / 5.3-6.0 4.2-4.5 / 3.2-3.8 1.04-1.25 -> 1.03-1.11
-//   1EVE 0.5 Å     1.87 / 1.44-1.46    0.65 / 0.27-0.29 0.79 / 0.62-0.66 0.34 / 0.27-0.28 0.95 -> 0.80-0.84
+// Latest (stop 17, another VM: AMD EPYC Zen 5, paravirtualized, where page faults are dear; idle;
+// main: stop 16's, one run; mid: with the executables' huge-page policy, two runs; final: with the
+// flow's lane predicates inlined into the AVX2 clones, two runs; ratios to cgal_s of the same run;
+// flow_s is the pipeline's flow, without the stable-manifold patches):
+//   input        cgal_s main / final   refine_s main / final  flow_s main / final  features_s     after main / mid / final
+//   1GRM 1 Å     0.046 / 0.048-0.050   0.014 / 0.016          0.017 / 0.018        0.007 / 0.008  0.83 / 0.70-0.84 / 0.87-0.88
+//   1EVE 1 Å     0.43 / 0.44-0.50      0.16 / 0.20-0.23       0.15 / 0.15-0.17     0.08 / 0.08-0.09 0.90 / 0.81-1.00 / 0.92-1.06
+//   GroEL 256    16.6-18.1 / 14.4-15.5 8.5-10.0 / 5.3-5.4     5.9-6.4 / 5.1-5.4    4.2-4.5 / 3.4-4.0 1.04-1.25 / 1.03-1.11 / 0.96
+//   1EVE 0.5 Å   1.87 / 1.58-1.76      0.65 / 0.40-0.50       0.79 / 0.58-0.76     0.34 / 0.28-0.35 0.95 / 0.80-0.84 / 0.80-0.92
 // bytes/sample 1171-1184 (0.5 Å: 1253-1315). Stop 16's table (other VM; GroEL after 0.985-1.023)
 // is in bench/HISTORY.md.
 #include <CGAL/Delaunay_triangulation_3.h>
