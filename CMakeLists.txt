@@ -30,6 +30,7 @@ add_library(isocurate_lib STATIC ${ISOCURATE_SOURCES})
 # The executables' allocation policy (huge pages for large blocks): linked into the CLI, tests
 # and benchmarks, not into the library (see the file).
 add_library(isocurate_huge_pages OBJECT ${PROJECT_SOURCE_DIR}/src/common/huge_page_new.cpp)
+target_include_directories(isocurate_huge_pages PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(isocurate_huge_pages PRIVATE -Wall -Wextra)
 target_include_directories(isocurate_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(isocurate_lib PUBLIC CGAL::CGAL TBB::tbb Eigen3::Eigen ZLIB::ZLIB fmt::fmt

@@ -165,17 +165,18 @@ void BM_ContourTree(benchmark::State& state, const std::string& name) {
   state.counters["bytes_per_voxel"] = bytes / double(v.size());
 }
 
-}  // namespace
-
 // 128³ runs last 0.1-0.3 s, where this VM's swings are widest: the minimum of seven
 // iterations there (three at 256³).
-BENCHMARK_CAPTURE(BM_ContourTree, groel, std::string("groel"))->Arg(128)->Unit(benchmark::kSecond)->Iterations(7);
-BENCHMARK_CAPTURE(BM_ContourTree, groel, std::string("groel"))->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_ContourTree, groel_noisy, std::string("groel_noisy"))->Arg(128)->Unit(benchmark::kSecond)->Iterations(7);
-BENCHMARK_CAPTURE(BM_ContourTree, groel_noisy, std::string("groel_noisy"))->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_ContourTree, groel_bandnoise, std::string("groel_bandnoise"))->Arg(128)->Unit(benchmark::kSecond)->Iterations(7);
-BENCHMARK_CAPTURE(BM_ContourTree, groel_bandnoise, std::string("groel_bandnoise"))->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_ContourTree, betaGal, std::string("betaGal"))->Arg(128)->Unit(benchmark::kSecond)->Iterations(7);
-BENCHMARK_CAPTURE(BM_ContourTree, betaGal, std::string("betaGal"))->Arg(256)->Unit(benchmark::kSecond)->Iterations(3);
+const bool kRegistered = [] {
+  for (const char* name : {"groel", "groel_noisy", "groel_bandnoise", "betaGal"})
+    for (const auto [n, iterations] : {std::pair{128, 7}, std::pair{256, 3}})
+      benchmark::RegisterBenchmark((std::string("BM_ContourTree/") + name).c_str(), BM_ContourTree, std::string(name))
+          ->Arg(n)
+          ->Unit(benchmark::kSecond)
+          ->Iterations(iterations);
+  return true;
+}();
+
+}  // namespace
 
 BENCHMARK_MAIN();

@@ -14,30 +14,22 @@
 //
 // Deletes stay the library's (free): libstdc++'s operator delete frees what malloc and
 // aligned_alloc returned, which is what these return.
-#include <sys/mman.h>
-
 #include <cstddef>
-#include <cstdint>
 #include <cstdlib>
 #include <new>
+
+#include "common/huge_pages.hpp"
 
 namespace {
 
 // From 16 MiB: smaller blocks gain little, and each advised block may round its last huge page
 // up (white-noise GroEL 128³ contour tree: 39.3 -> 40.2-40.4 B/voxel in some runs from 4 MiB).
 constexpr std::size_t kHugeFrom = std::size_t(16) << 20;
-constexpr std::uintptr_t kHugePage = std::uintptr_t(2) << 20;
-
-void adviseHugePages(void* p, std::size_t n) {
-  const auto begin = (reinterpret_cast<std::uintptr_t>(p) + kHugePage - 1) & ~(kHugePage - 1);
-  const auto end = (reinterpret_cast<std::uintptr_t>(p) + n) & ~(kHugePage - 1);
-  if (begin < end) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // a hint: errors ignored
-}
 
 void* allocate(std::size_t n, std::size_t align) {
   if (n == 0) n = 1;
   void* p = align <= alignof(std::max_align_t) ? std::malloc(n) : std::aligned_alloc(align, (n + align - 1) / align * align);
-  if (p != nullptr && n >= kHugeFrom) adviseHugePages(p, n);
+  if (p != nullptr && n >= kHugeFrom) isocurate::adviseHugePages(p, n);
   return p;
 }
 

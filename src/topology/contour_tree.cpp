@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "common/huge_pages.hpp"
 #include "common/scatter.hpp"
 #include "common/union_find.hpp"
 #include "topology/detail_contour_tree.hpp"
@@ -93,15 +94,14 @@ constexpr std::size_t kHugeFrom = std::size_t(4) << 20;
 // huge page: the tail keeps 4 KiB pages, so rounding adds no resident memory (advised to the
 // end, white-noise GroEL 128³ read 41.8 instead of 39.3 B/voxel). GroEL 128³: ct_s 0.153 ->
 // 0.13, the floor's too.
-constexpr std::size_t kHugePage = std::size_t(2) << 20;
 std::size_t mappedLength(std::size_t bytes) {
-  return bytes >= kHugeFrom ? (bytes + kHugePage - 1) / kHugePage * kHugePage : bytes;
+  return bytes >= kHugeFrom ? (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes : bytes;
 }
 
 void* mapPages(std::size_t bytes) {
   void* p = mmap(nullptr, mappedLength(bytes), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (p == MAP_FAILED) throw std::bad_alloc();
-  if (bytes >= kHugeFrom) madvise(p, bytes / kHugePage * kHugePage, MADV_HUGEPAGE);
+  if (bytes >= kHugeFrom) adviseHugePages(p, bytes);  // p is aligned: every whole page of the buffer
   return p;
 }
 void unmapPages(void* p, std::size_t bytes) {
@@ -308,9 +308,8 @@ void slabKeys(const PaddedGrid& g, int k, std::uint64_t* keys, std::int32_t* rin
     const std::uint64_t p0 = g.fromVolume(0, j, k);
     const std::size_t row = std::size_t(j) * dx;
     for (int i = 0; i < dx; ++i) {
-      const std::uint32_t o = orderedKey(v[row + i]);
-      if constexpr (kKeys) keys[row + i] = std::uint64_t(o) << 32 | (p0 + i);
-      if constexpr (kRing) ring[row + i] = std::int32_t(o ^ 0x80000000u);
+      if constexpr (kKeys) keys[row + i] = simulationKey(v[row + i], p0 + i);
+      if constexpr (kRing) ring[row + i] = std::int32_t(orderedKey(v[row + i]) ^ 0x80000000u);
     }
   }
 }
@@ -1161,7 +1160,7 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   Buffer<std::uint32_t> newId = arcOrder(raw, nodeVertices.size() + 1);
   // The output's node records (and the arcs' pages) are written beside the labels, whose tree
   // numbering is serial: that core would otherwise idle while the other faults them in later.
-  auto writeNodes = [&] {
+  auto startOutput = [&] {
     t.nodes.resize(nodeVertices.size() + 1);
     t.arcs.resize(nodeVertices.size());
     const VolumeIndexer toVolume(g);
@@ -1181,7 +1180,7 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
           labelRegularSamples(g, {sweeps.joinSlots.get(), sweeps.splitSlots.get(), sweeps.numCritical, merge.get()},
                               nodeVertices, joined, newId.get(), raw, t.vertexLabel.data());
         },
-        writeNodes);
+        startOutput);
     sweeps = {};
     if (!opt.labelVertices) decltype(t.vertexLabel)().swap(t.vertexLabel);
   } else if (opt.labelVertices) {
@@ -1189,7 +1188,7 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   }
   merge.reset();
   order = {};
-  if (!onCritical) writeNodes();  // after the merge records: here up to half the samples are nodes
+  if (!onCritical) startOutput();  // after the merge records: here up to half the samples are nodes
   report(opt.progress, "contour tree", 0.8);
   buildArcs(raw, newId.get(), nodeVertices.size(), t.arcs);
   std::vector<RawArc>().swap(raw);

@@ -121,9 +121,9 @@ void arcsByParent(const std::vector<RawArc>& raw, std::size_t nn, RootedTree& t,
 }
 
 // Subtree sizes (peeling order: children first), then, from the root down (reverse order),
-// preorder intervals, depths and Myers' skew-binary jump pointers. Returns the root.
+// preorder intervals, depths and Myers' skew-binary jump pointers.
 // `rec`: nn default records.
-std::uint32_t numberTree(const std::vector<RawArc>& raw, std::size_t nn, RootedTree& t, std::vector<RootPass>& rec) {
+void numberTree(const std::vector<RawArc>& raw, std::size_t nn, RootedTree& t, std::vector<RootPass>& rec) {
   const std::size_t na = raw.size();
   constexpr std::size_t kAhead = 8;
   std::uint64_t childSum = 0;  // every node but the root is one arc's child
@@ -166,7 +166,6 @@ std::uint32_t numberTree(const std::vector<RawArc>& raw, std::size_t nn, RootedT
     t.climb[c] = {p, rc.jump};
   }
   if (rec[root].sizeOrCursor != nn) throw std::logic_error("contour tree: the labels' tree is not connected");
-  return root;
 }
 
 // `raw`: arc ends are node ids, upper first (resolveArcEnds); newId: final arc ids.
