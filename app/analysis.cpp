@@ -14,20 +14,18 @@ void addAnalysisOptions(CLI::App& cmd, AnalysisOptions& o) {
   cmd.add_option("--iso", o.iso, "Isovalue (default: models their density's level, maps mean + SIGMA x rms)");
   cmd.add_option("--sigma", o.sigma, "Maps without --iso: isovalue in rms above the mean")->capture_default_str();
   addModelOptions(cmd, o.model);
-  cmd.add_option("--decimate", o.pipeline.sampling.decimation,
-                 "Drop marching-tetrahedra vertices closer than this many voxels to a kept one "
-                 "(0 keeps all; refinement restores what the topology needs)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  cmd.add_option("--feature-sensitivity", o.pipeline.sampling.featureSensitivity,
+  cmd.add_option("--decimate", o.decimate,
+                 "Drop marching-tetrahedra vertices closer than this many voxels to a kept one (0 keeps all; "
+                 "refinement restores what the topology needs). Default: the feature-sensitive sampling "
+                 "(--decimate 3 --feature-sensitivity 0.2 --keep-below 2.5) on grids of 0.5 A or finer, 0 otherwise")
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--feature-sensitivity", o.featureSensitivity,
                  "With --decimate: sample radius min(DECIMATE voxels, this x local feature size), dense in "
                  "narrow channels and creases (0: uniform)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  cmd.add_option("--keep-below", o.pipeline.sampling.keepBelow,
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--keep-below", o.keepBelow,
                  "With --feature-sensitivity: keep every vertex whose local feature size is below this many voxels")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+      ->check(CLI::NonNegativeNumber);
   cmd.add_option("--max-rounds", o.pipeline.sampling.maxRounds, "Refinement passes before giving up")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -47,6 +45,21 @@ void addAnalysisOptions(CLI::App& cmd, AnalysisOptions& o) {
   cmd.add_option("--noise-min", o.pipeline.features.cutoff.expressionMin, "Threshold of --noise-expression");
   addCommonOptions(cmd, o.common);
 }
+
+namespace {
+
+/// The sampling a run uses: the grid's default unless the user set any of the three options
+/// (then exactly those, the others 0: `--decimate 3` alone is the uniform decimation).
+void setSampling(SamplingSettings& s, const AnalysisOptions& o, double voxel) {
+  const SamplingSettings chosen = o.decimate || o.featureSensitivity || o.keepBelow
+                                      ? SamplingSettings{}
+                                      : defaultSampling(voxel);
+  s.decimation = o.decimate.value_or(chosen.decimation);
+  s.featureSensitivity = o.featureSensitivity.value_or(chosen.featureSensitivity);
+  s.keepBelow = o.keepBelow.value_or(chosen.keepBelow);
+}
+
+}  // namespace
 
 Analysis runAnalysis(AnalysisOptions& o) {
   // Refuse a bad expression before minutes of work, not after.
@@ -81,10 +94,14 @@ Analysis runAnalysis(AnalysisOptions& o) {
   PipelineOptions po = o.pipeline;
   po.progress = progress;
   po.features.gridSpacing = std::min({a.input.volume.spacing().x, a.input.volume.spacing().y, a.input.volume.spacing().z});
+  setSampling(po.sampling, o, po.features.gridSpacing);
   po.features.cutoff.minVolume = o.minVolume;
   // Molecular densities are rough at the isovalue: regularize at once rather than after a failure.
   if (a.input.model && po.regularize < 0) po.regularize = PipelineOptions::kAutoRegularize;
   a.result = analyzeSurface(a.padded, a.isovalue, po);
+  if (!a.result.sparseFallback.empty() && !o.common.quiet)
+    std::fprintf(stderr, "isocurate: the decimated sampling failed its guard (%s); the results are the full sampling's\n",
+                 a.result.sparseFallback.c_str());
   const SamplingReport& r = a.result.restricted.report;
   if (!r.ok() && !o.common.quiet)
     std::fprintf(stderr, "isocurate: WARNING: %s; features below are computed on a surface that is not what it "
@@ -118,8 +135,11 @@ void printAnalysisHeader(std::FILE* out, const Analysis& a, const AnalysisOption
   std::fprintf(out, "  surface    %zu components, genus %d, area %.1f A^2, volume %.1f A^3\n", t.components.size(),
                t.totalGenus(), t.area, t.volume);
   const SamplingReport& s = r.restricted.report;
-  std::fprintf(out, "  sampling   %d samples (%d isosurface vertices, %d inserted in %d rounds%s): %s\n",
-               s.vertices, s.isosurfaceVertices, s.insertedPoints, s.rounds,
+  const char* kind = s.settings.decimation <= 0           ? ""
+                     : s.settings.featureSensitivity > 0 ? ", feature-sensitive"
+                                                         : ", decimated";
+  std::fprintf(out, "  sampling   %d samples (%d isosurface vertices%s, %d inserted in %d rounds%s): %s\n",
+               s.vertices, s.isosurfaceVertices, kind, s.insertedPoints, s.rounds,
                r.regularized > 0 ? ", regularized" : "", s.ok() ? "closed 2-manifold, topology verified" : s.failure.c_str());
 }
 

@@ -17,6 +17,9 @@ struct AnalysisOptions {
   std::optional<double> iso;
   double sigma = 1.5;
   PipelineOptions pipeline;
+  /// --decimate, --feature-sensitivity, --keep-below: when none is given, defaultSampling() of
+  /// the grid's voxel; when any is, exactly these (the others 0).
+  std::optional<double> decimate, featureSensitivity, keepBelow;
   std::optional<double> minVolume;
   CommonOptions common;
 };

@@ -47,7 +47,7 @@ nlohmann::json parameters(const Analysis& a, const AnalysisOptions& o, const Rep
       {"isovalue_source", a.isoSource},
       {"effective_isovalue", a.result.isovalue},
       {"regularized", a.result.regularized},
-      {"sampling", samplingSettingsJson(o.pipeline.sampling)},
+      {"sampling", samplingSettingsJson(a.result.restricted.report.settings)},
       {"features",
        {{"importance", o.pipeline.features.importance},
         {"min_volume", o.minVolume ? nlohmann::json(*o.minVolume) : nlohmann::json("default (30 x spacing^1.5 A^3)")},

@@ -10,7 +10,7 @@ A full feature is matched when a sparse significant feature has the same class a
 its centroid within --max-distance Å and its volume within --volume-tolerance. Unmatched
 features are printed with their nearest sparse feature (noise included) and what differs.
 
-  bench/compare_sampling.py --isocurate build/isocurate data/1GRM.pdb \
+  bench/compare_sampling.py --isocurate build/isocurate data/1GRM.pdb --sparse "" \
       --sparse "--decimate 3 --feature-sensitivity 0.3" --sparse "--decimate 4 --feature-sensitivity 0.3"
 Exit status 1 when some sparse setting fails (guard, kept fraction above --max-kept or an
 unmatched feature on either side), so the script can gate a parameter choice. --shift X,Y,Z
@@ -27,6 +27,11 @@ import subprocess
 import sys
 import tempfile
 import time
+
+
+# Every marching-tetrahedra vertex: the reference (grids of 0.5 A or finer default to the
+# feature-sensitive sampling).
+FULL = "--decimate 0"
 
 
 def run(exe, inp, spacing, extra):
@@ -49,7 +54,7 @@ def shifted_run(exe, inp, spacing, voxels):
                 xyz = [float(line[30 + 8 * a:38 + 8 * a]) + shift[a] for a in range(3)]
                 line = line[:30] + "".join(f"{c:8.3f}" for c in xyz) + line[54:]
             out.write(line)
-    j = run(exe, out.name, spacing, "")
+    j = run(exe, out.name, spacing, FULL)
     os.unlink(out.name)
     for f in j["features"]:
         f["centroid"] = [c - d for c, d in zip(f["centroid"], shift)]
@@ -125,6 +130,8 @@ def report(label, full, fsig, sp, args, robust):
           f"in {sp['sampling']['rounds']} rounds), guard {'ok' if guard else 'FAILED'}, matched {len(taken)}/"
           f"{len(fsig)} (robust {matched_robust}/{len(robust)}), unmatched sparse {len(extra_sparse)}, "
           f"{sp['wall_s']:.1f} s  {'PASS' if good else 'FAIL'}")
+    if sp["sampling"].get("decimated_attempt_failed"):
+        print(f"  (decimated attempt failed, full sampling used: {sp['sampling']['decimated_attempt_failed']})")
     print(f"  {'id':>3} {'class':7} {'m':>2} {'volume':>8} | {'id':>3} {'class':7} {'m':>2} {'volume':>8} "
           f"{'ratio':>6} {'dist':>5}  note")
     for i, f in enumerate(fsig):
@@ -171,7 +178,7 @@ def main():
         full = json.load(open(args.full_json))
         full.setdefault("wall_s", float("nan"))
     else:
-        full = run(args.isocurate, args.input, args.spacing, "")
+        full = run(args.isocurate, args.input, args.spacing, FULL)
     full = load(full)
     fsig = significant(full)
     _, _, ok = summary(full)

@@ -412,9 +412,9 @@ TEST(FeatureSensitiveSampling, LocalFeatureSizeOfKnownShapes) {
   EXPECT_GT(quantile(ls, 0.5), 2.25 - h);
 }
 
-// Feature-sensitive decimation on every shape at 0.5 Å: at most half the marching-tetrahedra
-// vertices (measured 2-34% with ε = 0.3, keep-below 3), Σ_P passes its guard (refinement may insert) and lies within a
-// voxel of the isosurface.
+// The default sampling on every shape at 0.5 Å (featureSensitiveSampling(), the default of such
+// grids): at most half the marching-tetrahedra vertices, Σ_P passes its guard (refinement may
+// insert) and lies within a voxel of the isosurface.
 class FeatureSensitiveOnShape : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(FeatureSensitiveOnShape, HalfTheSamplesSameTopology) {
@@ -429,9 +429,8 @@ TEST_P(FeatureSensitiveOnShape, HalfTheSamplesSameTopology) {
   const double iso = effectiveIsovalue(v, s.isovalue);
   const Mesh mt = extractIsosurface(v, iso);
   SamplingOptions so;
-  so.decimation = 3;
-  so.featureSensitivity = 0.3;
-  so.keepBelow = 3;
+  static_cast<SamplingSettings&>(so) = defaultSampling(o.spacing);
+  ASSERT_GT(so.featureSensitivity, 0.0);
   const RestrictedDelaunay rd = buildRestrictedDelaunay(v, iso, mt, so);
   ASSERT_TRUE(rd.report.ok()) << rd.report.failure;
   const int samples = int(rd.del.points.size());
@@ -447,18 +446,17 @@ TEST_P(FeatureSensitiveOnShape, HalfTheSamplesSameTopology) {
 INSTANTIATE_TEST_SUITE_P(AllShapes, FeatureSensitiveOnShape, ::testing::ValuesIn(shapeNames()),
                          isocurate::testing::ShapeParamName());
 
-// Gramicidin at 0.5 Å (issue 4's target case), with the recommended sparse setting
-// (--decimate 3 --feature-sensitivity 0.3 --keep-below 3): at most half the marching-tetrahedra vertices, the
-// guard passes, and every significant feature of the full sampling has its sparse twin (same
-// class and mouth count, centroid within 1 Å, volume within 10%) and none is left over.
-// Measured: 35.3% of the vertices, the channel 56.4 Å³ in both. Uniform --decimate 3 fails it
-// (channel 17% smaller), so does --feature-sensitivity 0.05 (85% of the vertices kept).
+// Gramicidin at 0.5 Å (issue 4's target case), with the default sampling of that grid (the
+// feature-sensitive one): at most half the marching-tetrahedra vertices, the guard passes, and
+// every significant feature of the full sampling has its sparse twin (same class and mouth
+// count, centroid within 1 Å, volume within 10%) and none is left over. Uniform --decimate 3
+// fails it (channel 17% smaller), so does --feature-sensitivity 0.05 (85% of the vertices kept).
 TEST(FeatureSensitiveSampling, GramicidinAtHalfAngstromSameFeatures) {
   GramicidinCase g = gramicidin(0.5);
+  ASSERT_EQ(g.pipeline.sampling.decimation, 0.0);  // the library's SamplingSettings{}: full
   const SurfaceAnalysis full = analyzeSurface(g.padded, g.iso(), g.pipeline);
-  g.pipeline.sampling.decimation = 3;
-  g.pipeline.sampling.featureSensitivity = 0.3;
-  g.pipeline.sampling.keepBelow = 3;
+  static_cast<SamplingSettings&>(g.pipeline.sampling) = defaultSampling(0.5);
+  ASSERT_GT(g.pipeline.sampling.featureSensitivity, 0.0);
   const SurfaceAnalysis sparse = analyzeSurface(g.padded, g.iso(), g.pipeline);
   ASSERT_TRUE(full.restricted.report.ok()) << full.restricted.report.failure;
   ASSERT_TRUE(sparse.restricted.report.ok()) << sparse.restricted.report.failure;

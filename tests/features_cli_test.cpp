@@ -118,6 +118,43 @@ void expectFillReproduced(const json& curated, const json& again) {
 
 }  // namespace
 
+// The sampling default follows the grid (issue 4): on a 0.5 Å grid the feature-sensitive
+// sampling, at most half the marching-tetrahedra vertices with the full sampling's features (the
+// three blind holes: same class, mouths, centroid within 1 Å, volume within 15%); on the 1 Å grid
+// every vertex; any sampling option given replaces the default (--decimate 0: full sampling).
+TEST_F(FeaturesCli, SamplingDefaultFollowsTheGrid) {
+  const fs::path fine = tmp_ / "fine.mrc";
+  ASSERT_EQ(runCli("synth ball-with-blind-holes --size 16 --spacing 0.5 -q -o " + fine.string(), tmp_).status, 0);
+  const json sparse = features(fine.string());
+  const json full = features(fine.string(), "--decimate 0");
+  const json coarse = features(map("ball-with-blind-holes"));
+  ASSERT_FALSE(sparse.is_null() || full.is_null() || coarse.is_null());
+  for (const char* key : {"decimate", "feature_sensitivity", "keep_below"}) {
+    EXPECT_EQ(num(full["sampling"], key), 0.0) << key;
+    EXPECT_EQ(num(coarse["sampling"], key), 0.0) << key;
+  }
+  EXPECT_EQ(num(sparse["sampling"], "decimate"), 3.0);
+  EXPECT_EQ(num(sparse["sampling"], "feature_sensitivity"), 0.2);
+  EXPECT_EQ(num(sparse["sampling"], "keep_below"), 2.5);
+  for (const json* j : {&sparse, &full, &coarse}) EXPECT_TRUE((*j)["sampling"]["ok"].get<bool>());
+  EXPECT_LE(num(sparse["sampling"], "samples"), 0.5 * num(sparse["sampling"], "isosurface_vertices"));
+  // Welding merges near-duplicate vertices (here 15% of them): the full sampling keeps the rest.
+  EXPECT_GE(num(full["sampling"], "samples"), 0.75 * num(full["sampling"], "isosurface_vertices"));
+  EXPECT_LE(num(sparse["sampling"], "samples"), 0.5 * num(full["sampling"], "samples"));
+  const auto a = significant(full), b = significant(sparse);
+  ASSERT_EQ(a.size(), 3u);
+  ASSERT_EQ(b.size(), a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const json &f = *a[k], &g = *b[k];
+    EXPECT_EQ(f["type"], g["type"]);
+    EXPECT_EQ(f["mouths"].size(), g["mouths"].size());
+    double d2 = 0;
+    for (int c = 0; c < 3; ++c) d2 += std::pow(f["centroid"][c].get<double>() - g["centroid"][c].get<double>(), 2);
+    EXPECT_LT(std::sqrt(d2), 1.0) << "feature " << k + 1;
+    EXPECT_NEAR(num(g, "volume"), num(f, "volume"), 0.15 * num(f, "volume")) << "feature " << k + 1;
+  }
+}
+
 TEST_F(FeaturesCli, ImportanceExpressionChangesTheRanking) {
   const std::string ball = map("ball-with-blind-holes");
   const json byVolume = features(ball);

@@ -21,7 +21,7 @@ struct ShapeRun {
   SurfaceAnalysis a;
 };
 
-ShapeRun run(ShapeKind kind, double spacing, Vec3 rot = {}, double noise = 0) {
+ShapeRun run(ShapeKind kind, double spacing, Vec3 rot = {}, double noise = 0, SamplingSettings sampling = {}) {
   ShapeOptions so;
   so.kind = kind;
   so.spacing = spacing;
@@ -30,6 +30,7 @@ ShapeRun run(ShapeKind kind, double spacing, Vec3 rot = {}, double noise = 0) {
   ShapeRun r{makeShape(so), {}, {}};
   r.padded = padVolume(r.shape.volume);
   PipelineOptions po;
+  static_cast<SamplingSettings&>(po.sampling) = sampling;
   po.features.gridSpacing = spacing;
   r.a = analyzeSurface(r.padded, r.shape.isovalue, po);
   return r;
@@ -96,6 +97,50 @@ TEST_P(ShapeFeatures, KnownAnswersAtTwoSpacingsThreeRotationsAndWithNoise) {
   ShapeOptions so;
   so.kind = kind;
   expectKnownAnswers(run(kind, 1.0, {10, 20, 30}, 0.5 * maxNoiseAmplitude(so)), shapeName(kind) + " noisy");
+}
+
+// The same known answers at 0.5 Å with that grid's default sampling (the feature-sensitive one,
+// issue 4), rotated so that no sheet follows the grid.
+TEST_P(ShapeFeatures, KnownAnswersAtHalfAngstromWithTheDefaultSampling) {
+  const ShapeKind kind = GetParam();
+  const SamplingSettings sampling = defaultSampling(0.5);
+  ASSERT_GT(sampling.featureSensitivity, 0.0);
+  const ShapeRun r = run(kind, 0.5, {20, 35, 10}, 0, sampling);
+  const SamplingReport& rep = r.a.restricted.report;
+  std::printf("%s: %d samples of %d vertices\n", shapeName(kind).c_str(), rep.vertices, rep.isosurfaceVertices);
+  EXPECT_TRUE(r.a.sparseFallback.empty()) << r.a.sparseFallback;
+  EXPECT_LE(rep.vertices, rep.isosurfaceVertices / 2);
+  expectKnownAnswers(r, shapeName(kind) + " h=0.5 default sampling");
+}
+
+// The pipeline's guard on a decimated sampling: uniform decimation by 12 voxels without
+// refinement rounds leaves the torus's Σ_P non-manifold (DESIGN.md §4); the pipeline then
+// samples every vertex, whose Σ_P needs no refinement, and says so. Without the fallback the
+// wrong Σ_P stands (and reports its failure).
+TEST(Features, FullSamplingFallbackWhenADecimatedSigmaFailsItsGuard) {
+  const Shape shape = makeShape({.kind = ShapeKind::Torus});
+  const Volume padded = padVolume(shape.volume);
+  PipelineOptions po;
+  po.features.gridSpacing = 1.0;
+  po.sampling.maxRounds = 0;
+  const SurfaceAnalysis full = analyzeSurface(padded, shape.isovalue, po);
+  ASSERT_TRUE(full.restricted.report.ok()) << full.restricted.report.failure;
+  po.sampling.decimation = 12;
+  po.fullSamplingFallback = false;
+  const SurfaceAnalysis sparse = analyzeSurface(padded, shape.isovalue, po);
+  EXPECT_FALSE(sparse.restricted.report.ok()) << "decimation now passes unrefined: pick another case for this test";
+  EXPECT_TRUE(sparse.sparseFallback.empty());
+  po.fullSamplingFallback = true;
+  const SurfaceAnalysis guarded = analyzeSurface(padded, shape.isovalue, po);
+  EXPECT_EQ(guarded.sparseFallback, sparse.restricted.report.failure);
+  EXPECT_TRUE(guarded.restricted.report.ok());
+  EXPECT_EQ(guarded.restricted.report.settings.decimation, 0.0);
+  EXPECT_EQ(guarded.restricted.report.vertices, full.restricted.report.vertices);
+  EXPECT_EQ(guarded.features.features.size(), full.features.features.size());
+  EXPECT_EQ(guarded.flow.maxima.size(), full.flow.maxima.size());
+  int decimatedSteps = 0;
+  for (const StepTime& t : guarded.times) decimatedSteps += t.step.find("(decimated attempt)") != std::string::npos;
+  EXPECT_GE(decimatedSteps, 2);  // isosurface and delaunay of the first attempt
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ShapeFeatures,

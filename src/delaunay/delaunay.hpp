@@ -75,6 +75,25 @@ struct SamplingSettings {
   int maxRounds = 10;
 };
 
+/// The feature-sensitive sampling (decimate 3 voxels, ε = 0.2, keep below 2.5 voxels). Measured
+/// with bench/compare_sampling.py against three sub-voxel shifts of the full sampling, whose
+/// common ("robust") features are what any sampling of that grid can be asked to reproduce: at
+/// 0.5 Å it keeps 46% (1EVE) and 38% (1GRM) of the marching-tetrahedra vertices, matches every
+/// robust feature of both and 34 of 1EVE's 39 in all (the shifted grids match 26-31). Larger ε
+/// keeps fewer (0.5: 40% of 1EVE) but breaks the flow complex of smooth sheets: the torus and
+/// double torus at 0.5 Å with 2% of their vertices gain spurious chamber-less loops.
+SamplingSettings featureSensitiveSampling();
+
+/// Grids whose smallest voxel edge is at most this (Å) get featureSensitiveSampling() by default.
+/// Coarser grids keep every vertex: there the sparse Σ_P chords a feature a few voxels across
+/// (with ε = 0.5 a sphere of 8 voxels lost 8% of its volume, a double torus at 1 Å gained
+/// spurious tunnels), and at 1 Å proteins keep 82-89% of their vertices anyway (1GRM, 1EVE, GroEL).
+inline constexpr double kFeatureSensitiveMaxVoxel = 0.5;
+
+/// The default sampling of a grid with smallest voxel edge `voxel` (Å): feature-sensitive on
+/// fine grids (issue 4's target, proteins at 0.5 Å), every marching-tetrahedra vertex otherwise.
+SamplingSettings defaultSampling(double voxel);
+
 struct SamplingOptions : SamplingSettings {
   ProgressFn progress;
 };

@@ -714,6 +714,19 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
 
 namespace isocurate {
 
+SamplingSettings featureSensitiveSampling() {
+  SamplingSettings s;
+  s.decimation = 3.0;
+  s.featureSensitivity = 0.2;
+  s.keepBelow = 2.5;
+  return s;
+}
+
+SamplingSettings defaultSampling(double voxel) {
+  // The tolerance keeps a voxel stored as float32 (0.5 Å from a map header) on the fine side.
+  return voxel <= kFeatureSensitiveMaxVoxel * (1 + 1e-6) ? featureSensitiveSampling() : SamplingSettings{};
+}
+
 std::vector<int> nonManifoldSamples(const RestrictedDelaunay& rd) {
   const detail::ManifoldCheck check = detail::checkManifold(rd);
   std::vector<int> out;

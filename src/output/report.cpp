@@ -45,7 +45,8 @@ json samplingJson(const SurfaceAnalysis& a) {
                 {"topology_matches", r.topologyMatches},
                 {"ok", r.ok()},
                 {"failure", r.failure},
-                {"regularized", a.regularized}});
+                {"regularized", a.regularized},
+                {"decimated_attempt_failed", a.sparseFallback}});
   return j;
 }
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <string>
 
 namespace isocurate {
 namespace {
@@ -38,13 +39,39 @@ SurfaceAnalysis analyzeOnce(const Volume& padded, double iso, const PipelineOpti
 
 }  // namespace
 
-SurfaceAnalysis analyzeSurface(const Volume& padded, double iso, const PipelineOptions& opt) {
+namespace {
+
+/// Surface and samples, with the regularization retry: first without, then (if Σ_P fails its
+/// guard) with kAutoRegularize, unless the options fix the fraction.
+SurfaceAnalysis sampleSurface(const Volume& padded, double iso, const PipelineOptions& opt) {
   SurfaceAnalysis a = analyzeOnce(padded, iso, opt, std::max(0.0, opt.regularize));
   if (opt.regularize < 0 && !a.restricted.report.ok()) {
-    std::vector<StepTime> first = a.times;
+    std::vector<StepTime> first = std::move(a.times);
     a = analyzeOnce(padded, iso, opt, PipelineOptions::kAutoRegularize);
     for (StepTime& t : first) t.step += " (unregularized attempt)";
     a.times.insert(a.times.begin(), first.begin(), first.end());
+  }
+  return a;
+}
+
+}  // namespace
+
+SurfaceAnalysis analyzeSurface(const Volume& padded, double iso, const PipelineOptions& opt) {
+  SurfaceAnalysis a = sampleSurface(padded, iso, opt);
+  // A decimated sampling whose Σ_P fails its guard after every refinement round is replaced by
+  // the full sampling (the reference: the features must not rest on a wrong surface when a right
+  // one is within reach). Only Σ_P's guard decides: the features' own check (genus = tunnels +
+  // chamber-less + leftover) fails on proteins with every sampling (1EVE at 0.5 Å: leftover -5
+  // with every vertex), so it cannot tell a bad sampling from a bridging region.
+  if (opt.sampling.decimation > 0 && opt.fullSamplingFallback && !a.restricted.report.ok()) {
+    std::vector<StepTime> first = std::move(a.times);
+    std::string failure = a.restricted.report.failure;
+    PipelineOptions full = opt;
+    full.sampling.decimation = 0;
+    a = sampleSurface(padded, iso, full);
+    for (StepTime& t : first) t.step += " (decimated attempt)";
+    a.times.insert(a.times.begin(), first.begin(), first.end());
+    a.sparseFallback = std::move(failure);
   }
   // The flow and features steps have no inner progress of their own: report their start and end
   // so a terminal shows which step a long run is in and how long it took.

@@ -24,6 +24,9 @@ struct PipelineOptions {
   double regularize = -1;
   static constexpr double kAutoRegularize = 0.2;
   SamplingOptions sampling;
+  /// With a decimated sampling: when Σ_P fails its guard (after the regularization retry), sample
+  /// again with every marching-tetrahedra vertex (SurfaceAnalysis::sparseFallback says why).
+  bool fullSamplingFallback = true;
   /// The features read the flow, basins, saddles and the index-1 saddles' counts, never the
   /// stable-manifold patches or blue edges (only `isocurate critical` reports those): off here,
   /// where they were a third of computeFlow on large inputs (GroEL 256: ~3.8 of 10.4 s).
@@ -42,6 +45,9 @@ struct SurfaceAnalysis {
   FlowComplex flow;
   FeatureSet features;
   std::vector<StepTime> times;
+  /// Non-empty when a decimated sampling's Σ_P failed its guard and this is the full sampling's
+  /// result: the decimated attempt's failure.
+  std::string sparseFallback;
 };
 
 /// Marching tetrahedra on `padded` at `iso`, restricted Delaunay surface, flow complex, features.
