@@ -201,13 +201,13 @@ void BM_Delaunay(benchmark::State& state, const std::string& name, double decima
 BENCHMARK_CAPTURE(BM_Delaunay, 1GRM, std::string("1GRM"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_Delaunay, 1EVE, std::string("1EVE"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Delaunay, groel256, std::string("groel256"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(1);
-// Issue 4's sampling target at 0.5 Å: all marching-tetrahedra vertices against feature-sensitive
-// decimation (--decimate 3 --feature-sensitivity 0.3 --keep-below 3: on 1EVE its features differ from
-// the full sampling's no more than the full sampling's own on a sub-voxel-shifted grid do;
+// Issue 4's sampling target at 0.5 Å: all marching-tetrahedra vertices against the default of
+// such grids, featureSensitiveSampling() (--decimate 3 --feature-sensitivity 0.2 --keep-below 2.5:
+// on 1EVE it matches every feature that three sub-voxel shifts of the grid agree on;
 // bench/compare_sampling.py).
 BENCHMARK_CAPTURE(BM_Delaunay, 1GRM_0.5_full, std::string("1GRM_0.5"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Delaunay, 1GRM_0.5_fs, std::string("1GRM_0.5"), 3.0, 0.3, 3.0)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Delaunay, 1GRM_0.5_fs, std::string("1GRM_0.5"), 3.0, 0.2, 2.5)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Delaunay, 1EVE_0.5_full, std::string("1EVE_0.5"), 0.0, 0.0)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Delaunay, 1EVE_0.5_fs, std::string("1EVE_0.5"), 3.0, 0.3, 3.0)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Delaunay, 1EVE_0.5_fs, std::string("1EVE_0.5"), 3.0, 0.2, 2.5)->Unit(benchmark::kSecond)->Iterations(1);
 
 BENCHMARK_MAIN();
