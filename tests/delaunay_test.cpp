@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <functional>
+#include <filesystem>
 #include <random>
 
 #include "delaunay/delaunay.hpp"
@@ -17,6 +18,7 @@
 #include "isosurface/isosurface.hpp"
 #include "pipeline/pipeline.hpp"
 #include "synth/synth.hpp"
+#include "volume/volume.hpp"
 #include "shape_params.hpp"
 
 using namespace isocurate;
@@ -380,6 +382,42 @@ TEST(RestrictedDelaunay, WithinOneVoxelOfTheIsosurfaceOnGramicidin) {
   EXPECT_LT(h.aToB, d.spacing);
   EXPECT_LT(h.bToA, d.spacing);
 }
+
+// The real maps at their default isovalue (mean + 1.5 rms, as `isocurate features` picks):
+// Σ_P a closed 2-manifold with the isosurface's components and genus, within a voxel of it, and
+// refinement that adds a few percent of the samples. The X-ray map has 171 components at 0.96 Å;
+// one spurious Σ_P component there used to halve the size bound everywhere until 271k points
+// were inserted in 10 rounds and the guard still failed (now: 5k points in 6 rounds).
+class RestrictedDelaunayOnRealMap : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RestrictedDelaunayOnRealMap, ClosedManifoldWithTheIsosurfaceTopologyWithinAVoxel) {
+  const Volume map = readMap(std::filesystem::path(ISOCURATE_DATA_DIR) / GetParam());
+  const ValueStats st = computeStats(map);
+  const Volume padded = padVolume(map);
+  const SurfaceAnalysis a = analyzeSurface(padded, st.mean + 1.5 * st.rms);
+  const SamplingReport& r = a.restricted.report;
+  ASSERT_TRUE(r.ok()) << r.failure;
+  const MeshTopology topo = analyzeMesh(a.restricted.surface);
+  EXPECT_TRUE(topo.closedManifold());
+  EXPECT_EQ(topo.components.size(), a.isosurfaceTopology.components.size());
+  EXPECT_EQ(topo.totalGenus(), a.isosurfaceTopology.totalGenus());
+  const double voxel = std::min({map.spacing().x, map.spacing().y, map.spacing().z});
+  const HausdorffDistance h = hausdorffDistance(a.restricted.surface, a.isosurface, 3);
+  std::printf("%s: %zu components, genus %d, samples %d (MT %d, +%d in %d rounds, %d targeted), Hausdorff %.3f / %.3f voxel\n",
+              GetParam(), topo.components.size(), topo.totalGenus(), r.vertices, r.isosurfaceVertices,
+              r.insertedPoints, r.rounds, r.targetedRounds, h.aToB / voxel, h.bToA / voxel);
+  // Every point of Σ_P is within a voxel of the isosurface. The other way round emd_1832 (5.7 Å
+  // voxels) reaches 1.4 voxels: on a 24-triangle blob (one grid vertex above the isovalue) Σ_P
+  // is a sphere through some of the blob's samples only, the farthest sample 8 Å from it (a
+  // sample is on Σ and in its own Voronoi cell, yet no Voronoi edge of that cell changes label).
+  EXPECT_LT(h.aToB, voxel);
+  EXPECT_LT(h.bToA, 1.5 * voxel);
+  EXPECT_LE(r.insertedPoints, r.isosurfaceVertices / 10);
+}
+
+INSTANTIATE_TEST_SUITE_P(Maps, RestrictedDelaunayOnRealMap,
+                         ::testing::Values("emd_1832.map", "betaGal_cryoEM_3.54A_vox.mrc", "3PQR_xray_density.ccp4.gz"),
+                         [](const auto& info) { return std::string(info.param).substr(0, 4); });
 
 namespace {
 

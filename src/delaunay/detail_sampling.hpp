@@ -25,6 +25,20 @@ std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, d
 std::vector<double> localFeatureSize(const Mesh& isosurface, const Volume& padded, double iso, double reach,
                                      double voxel);
 
+/// Where a closed-manifold Σ_P differs from the isosurface's topology. Every sample lies on the
+/// isosurface (marching-tetrahedra vertices, and crossings of the same PL interpolant), so each
+/// Σ_P component belongs to the isosurface component holding most of its samples (the one of
+/// their nearest marching-tetrahedra vertex). An isosurface component is matched when exactly
+/// one Σ_P component belongs to it and their Euler characteristics agree.
+struct TopologyMismatch {
+  std::vector<std::uint8_t> samples;  // per point of rd.del: on a Σ_P component of an unmatched one
+  int unmatched = 0;                  // isosurface components not matched
+  int lost = 0;                       // of those, with no Σ_P component at all
+};
+TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh& isosurface,
+                                        const std::vector<int>& isosurfaceComponent,
+                                        const std::vector<ComponentTopology>& components, double voxel);
+
 /// rd.surface and rd.surfaceSample from rd.facets: the surface vertices numbered by first use
 /// over the facets' corners. `slot` is per-point scratch, kUnusedPoint everywhere before and
 /// after (kept across calls, it is not allocated and paged in again for each mesh).

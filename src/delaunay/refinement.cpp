@@ -74,6 +74,7 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
   detail::SlotChanges changes;
   detail::CellCenters centers;
   detail::SurfaceTracker surface;
+  std::vector<int> isosurfaceLabels;  // triangleComponents(isosurface), when a round needs them
   rd.del.points = std::move(points);
   for (int round = 0;; ++round) {
     timed(time.exportCells, [&] {
@@ -112,11 +113,27 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
       if (!rep.closedManifold) recordTopology();
       break;
     }
-    // A manifold of the wrong topology means the samples are too sparse somewhere the checks
-    // cannot point at: tighten the size bound (DESIGN.md §4, decimated samples).
-    if (rep.closedManifold) sizeBound *= 0.5;
-    std::vector<Vec3> added =
-        timed(time.refinement, [&] { return detail::refinementPoints(rd, centers, padded, iso, check, sizeBound, voxel); });
+    // A manifold of the wrong topology: insert the crossings of every facet of the Σ_P components
+    // that do not match their isosurface component. Only when none can be pointed at (a lost
+    // component) or they yield nothing, tighten the size bound everywhere (DESIGN.md §4). The
+    // global halving alone sent the 3PQR X-ray map from 5k to 1.4M inserted points for one
+    // spurious component.
+    std::vector<Vec3> added;
+    if (rep.closedManifold) {
+      timed(time.refinement, [&] {
+        if (isosurfaceLabels.empty()) isosurfaceLabels = triangleComponents(isosurface);
+        const detail::TopologyMismatch mismatch =
+            detail::locateTopologyMismatch(rd, isosurface, isosurfaceLabels, target.components, voxel);
+        rep.targetedRounds += mismatch.unmatched > mismatch.lost;
+        if (mismatch.unmatched == mismatch.lost) return;
+        detail::ManifoldCheck focus;
+        focus.nearBad = mismatch.samples;
+        added = detail::refinementPoints(rd, centers, padded, iso, focus, sizeBound, voxel);
+      });
+      if (added.empty()) sizeBound *= 0.5;
+    }
+    if (added.empty())
+      added = timed(time.refinement, [&] { return detail::refinementPoints(rd, centers, padded, iso, check, sizeBound, voxel); });
     while (added.empty() && rep.closedManifold && sizeBound > 0.05 * voxel) {
       sizeBound *= 0.5;
       added =

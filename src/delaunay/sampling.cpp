@@ -9,6 +9,7 @@
 #include <span>
 
 #include "common/rows.hpp"
+#include "common/union_find.hpp"
 #include "common/scatter.hpp"
 #include "delaunay/detail_cgal.hpp"
 #include "delaunay/detail_sampling.hpp"
@@ -707,6 +708,68 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
   for (const auto& block : candidates)
     for (const Vec3& c : block)
       if (spread.tryKeep(c)) out.push_back(c);
+  return out;
+}
+
+TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh& isosurface,
+                                        const std::vector<int>& isosurfaceComponent,
+                                        const std::vector<ComponentTopology>& components, double voxel) {
+  // Component of each marching-tetrahedra vertex, and a grid over the vertices for nearest queries.
+  std::vector<int> vertexComponent(isosurface.vertices.size(), -1);
+  for (std::size_t t = 0; t < isosurface.triangles.size(); ++t)
+    for (int v : isosurface.triangles[t]) vertexComponent[v] = isosurfaceComponent[t];
+  CellGrid grid(voxel);
+  for (int v = 0; v < int(isosurface.vertices.size()); ++v)
+    if (vertexComponent[v] >= 0) grid.add(grid.key(isosurface.vertices[v]), v);
+  auto componentNear = [&](Vec3 p) {
+    int best = -1;
+    double bestD = 0;
+    for (double r = voxel; best < 0 && r <= 8 * voxel; r *= 2)
+      grid.forWithin(p, r, [&](int v) {
+        const double d = squaredNorm(isosurface.vertices[v] - p);
+        if (best < 0 || d < bestD) best = v, bestD = d;
+        return true;
+      });
+    return best < 0 ? -1 : vertexComponent[best];
+  };
+  // Σ_P's components (closed manifold: χ = V - F/2) and the vote of their samples.
+  const Mesh& m = rd.surface;
+  UnionFind uf(m.vertices.size());
+  for (const auto& t : m.triangles) uf.unite(t[0], t[1]), uf.unite(t[1], t[2]);
+  std::vector<int> root(m.vertices.size()), rootIndex(m.vertices.size(), -1);
+  int nSigma = 0;
+  for (int v = 0; v < int(m.vertices.size()); ++v) {
+    root[v] = int(uf.find(v));
+    if (rootIndex[root[v]] < 0) rootIndex[root[v]] = nSigma++;
+  }
+  std::vector<int> sigmaOf(m.vertices.size()), twiceEuler(nSigma, 0);
+  std::vector<std::vector<std::pair<int, int>>> votes(nSigma);  // (isosurface component, count)
+  for (int v = 0; v < int(m.vertices.size()); ++v) {
+    const int s = sigmaOf[v] = rootIndex[root[v]];
+    twiceEuler[s] += 2;
+    const int c = componentNear(m.vertices[v]);
+    auto it = std::find_if(votes[s].begin(), votes[s].end(), [&](const auto& e) { return e.first == c; });
+    if (it == votes[s].end()) votes[s].push_back({c, 1});
+    else ++it->second;
+  }
+  for (const auto& t : m.triangles) --twiceEuler[sigmaOf[t[0]]];
+  std::vector<int> owner(nSigma), count(components.size(), 0), euler(components.size(), 0);
+  for (int s = 0; s < nSigma; ++s) {
+    owner[s] = std::max_element(votes[s].begin(), votes[s].end(), [](const auto& a, const auto& b) {
+                 return a.second < b.second || (a.second == b.second && a.first > b.first);
+               })->first;
+    if (owner[s] >= 0) ++count[owner[s]], euler[owner[s]] += twiceEuler[s] / 2;
+  }
+  TopologyMismatch out;
+  out.samples.assign(rd.del.points.size(), 0);
+  std::vector<std::uint8_t> bad(components.size(), 0);
+  for (std::size_t c = 0; c < components.size(); ++c) {
+    bad[c] = count[c] != 1 || euler[c] != components[c].euler;
+    out.unmatched += bad[c];
+    out.lost += count[c] == 0;
+  }
+  for (int v = 0; v < int(m.vertices.size()); ++v)
+    if (owner[sigmaOf[v]] < 0 || bad[owner[sigmaOf[v]]]) out.samples[rd.surfaceSample[v]] = 1;
   return out;
 }
 

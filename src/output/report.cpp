@@ -41,6 +41,7 @@ json samplingJson(const SurfaceAnalysis& a) {
                 {"inserted_points", r.insertedPoints},
                 {"samples", r.vertices},
                 {"rounds", r.rounds},
+                {"targeted_rounds", r.targetedRounds},
                 {"closed_manifold", r.closedManifold},
                 {"topology_matches", r.topologyMatches},
                 {"ok", r.ok()},
