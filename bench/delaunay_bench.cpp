@@ -38,6 +38,11 @@
 //   1EVE 0.5 Å   1.87 / 1.58-1.76      0.65 / 0.40-0.50       0.79 / 0.58-0.76     0.34 / 0.28-0.35 0.95 / 0.80-0.84 / 0.80-0.92
 // bytes/sample 1171-1184 (0.5 Å: 1253-1315). Stop 16's table (other VM; GroEL after 0.985-1.023)
 // is in bench/HISTORY.md.
+// Stop 18 (same VM, slower this stop: cgal_s GroEL 18.2 s), one full run after the targeted
+// topology refinement and with the 0.5 Å rows at the new default (fs = ε 0.2, keep below 2.5):
+//   1GRM 1 Å after 0.74, 1EVE 1 Å 0.90, GroEL 256 1.00 (refine 6.9, flow 6.7, features 4.7 s);
+//   1GRM 0.5 Å full 0.60 / fs 0.57 (samples 40.1k / 15.5k, cgal_s 0.25 / 0.10);
+//   1EVE 0.5 Å full 0.73 / fs 0.72 (samples 358k / 167k, cgal_s 1.89 / 0.96).
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
