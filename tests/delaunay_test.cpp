@@ -403,15 +403,19 @@ TEST_P(RestrictedDelaunayOnRealMap, ClosedManifoldWithTheIsosurfaceTopologyWithi
   EXPECT_EQ(topo.totalGenus(), a.isosurfaceTopology.totalGenus());
   const double voxel = std::min({map.spacing().x, map.spacing().y, map.spacing().z});
   const HausdorffDistance h = hausdorffDistance(a.restricted.surface, a.isosurface, 3);
-  std::printf("%s: %zu components, genus %d, samples %d (MT %d, +%d in %d rounds, %d targeted), Hausdorff %.3f / %.3f voxel\n",
+  std::printf("%s: %zu components, genus %d, samples %d (MT %d, +%d in %d rounds, %d targeted, %d uncovered), "
+              "Hausdorff %.3f / %.3f voxel\n",
               GetParam(), topo.components.size(), topo.totalGenus(), r.vertices, r.isosurfaceVertices,
-              r.insertedPoints, r.rounds, r.targetedRounds, h.aToB / voxel, h.bToA / voxel);
+              r.insertedPoints, r.rounds, r.targetedRounds, r.uncoveredSamples, h.aToB / voxel, h.bToA / voxel);
   // Every point of Σ_P is within a voxel of the isosurface. The other way round emd_1832 (5.7 Å
   // voxels) reaches 1.4 voxels: on a 24-triangle blob (one grid vertex above the isovalue) Σ_P
   // is a sphere through some of the blob's samples only, the farthest sample 8 Å from it (a
   // sample is on Σ and in its own Voronoi cell, yet no Voronoi edge of that cell changes label).
   EXPECT_LT(h.aToB, voxel);
   EXPECT_LT(h.bToA, 1.5 * voxel);
+  // The report counts such samples (over half a voxel from every Σ_P vertex): a handful at most
+  // (emd_1832 1, betaGal 0, 3PQR 6 of 156k).
+  EXPECT_LE(r.uncoveredSamples, 10);
   EXPECT_LE(r.insertedPoints, r.isosurfaceVertices / 10);
 }
 

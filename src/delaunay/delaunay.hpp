@@ -118,6 +118,7 @@ struct SamplingReport {
   int vertices = 0;  // of Del(P): the points less exact duplicates (one vertex for equal points)
   int rounds = 0;
   int targetedRounds = 0;  // rounds that refined only the Σ_P components of the wrong topology
+  int uncoveredSamples = 0;  // samples farther than half a voxel from Σ_P (none on Σ_P) at the end
   bool closedManifold = false;  // Σ_P: every edge in 2 triangles, every vertex a single disk
   bool topologyMatches = false; // Σ_P's components and χ equal the isosurface's
   int components = 0, euler = 0;            // of Σ_P

@@ -39,6 +39,13 @@ TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh
                                         const std::vector<int>& isosurfaceComponent,
                                         const std::vector<ComponentTopology>& components, double voxel);
 
+/// Samples that Σ_P does not come near: points of rd.del (all on Σ) that are no vertex of Σ_P and
+/// lie farther than `reach` from every vertex of it. Such a sample's Voronoi cell holds part of Σ
+/// but none of its Voronoi edges changes label, so Σ_P cuts that part off (a one-vertex blob of
+/// emd_1832: 1.4 voxels). Reported, not refined: inserting the crossings of the neighbouring
+/// facets (1.6k points on emd_1832) left the same sample uncovered.
+int uncoveredSamples(const RestrictedDelaunay& rd, double reach);
+
 /// rd.surface and rd.surfaceSample from rd.facets: the surface vertices numbered by first use
 /// over the facets' corners. `slot` is per-point scratch, kUnusedPoint everywhere before and
 /// after (kept across calls, it is not allocated and paged in again for each mesh).

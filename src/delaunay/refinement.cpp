@@ -150,6 +150,7 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
     timed(time.triangulation, [&] { detail::insertPoints(dt, rd.del.points, first, &inserted); });
   }
   timed(time.exportCells, [&] { detail::compactSlots(rd, changes); });
+  if (rep.closedManifold) rep.uncoveredSamples = detail::uncoveredSamples(rd, 0.5 * voxel);
   rep.vertices = int(dt.number_of_vertices());
   report(opt.progress, "Delaunay refinement", 1.0);
   if (!rep.ok()) {

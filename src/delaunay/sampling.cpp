@@ -773,6 +773,21 @@ TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh
   return out;
 }
 
+int uncoveredSamples(const RestrictedDelaunay& rd, double reach) {
+  const Tetrahedralization& t = rd.del;
+  std::vector<std::uint8_t> onSurface(t.points.size(), 0);
+  for (int s : rd.surfaceSample) onSurface[s] = 1;
+  CellGrid grid(reach);
+  for (int v = 0; v < int(rd.surface.vertices.size()); ++v) grid.add(grid.key(rd.surface.vertices[v]), v);
+  int count = 0;
+  for (int p = 0; p < int(t.points.size()); ++p) {
+    if (onSurface[p]) continue;
+    const Vec3 x = t.points[p];
+    count += grid.forWithin(x, reach, [&](int v) { return squaredNorm(rd.surface.vertices[v] - x) > reach * reach; });
+  }
+  return count;
+}
+
 }  // namespace isocurate::detail
 
 namespace isocurate {

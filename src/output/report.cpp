@@ -42,6 +42,7 @@ json samplingJson(const SurfaceAnalysis& a) {
                 {"samples", r.vertices},
                 {"rounds", r.rounds},
                 {"targeted_rounds", r.targetedRounds},
+                {"uncovered_samples", r.uncoveredSamples},
                 {"closed_manifold", r.closedManifold},
                 {"topology_matches", r.topologyMatches},
                 {"ok", r.ok()},
