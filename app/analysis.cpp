@@ -102,6 +102,10 @@ Analysis runAnalysis(AnalysisOptions& o) {
   if (!a.result.sparseFallback.empty() && !o.common.quiet)
     std::fprintf(stderr, "isocurate: the decimated sampling failed its guard (%s); the results are the full sampling's\n",
                  a.result.sparseFallback.c_str());
+  if (a.result.roundedPadding > 0 && !o.common.quiet)
+    std::fprintf(stderr, "isocurate: the level set reaches the map's box; its cap there was rounded over %d voxels "
+                         "(Σ_P failed with the box's right-angled edge; components and genus unchanged)\n",
+                 a.result.roundedPadding);
   const SamplingReport& r = a.result.restricted.report;
   if (!r.ok() && !o.common.quiet)
     std::fprintf(stderr, "isocurate: WARNING: %s; features below are computed on a surface that is not what it "

@@ -423,6 +423,38 @@ INSTANTIATE_TEST_SUITE_P(Maps, RestrictedDelaunayOnRealMap,
                          ::testing::Values("emd_1832.map", "betaGal_cryoEM_3.54A_vox.mrc", "3PQR_xray_density.ccp4.gz"),
                          [](const auto& info) { return std::string(info.param).substr(0, 4); });
 
+// A level set cut by the map's box: the 3PQR X-ray map at 3σ reaches the box faces, where the
+// pad layer closes it with a right-angled crease and Σ_P stays non-manifold (every bad vertex on
+// a box face). The pipeline then rounds the cap (roundedPadding) and keeps that result: Σ_P
+// passes, and the isosurface's components and χ are those of the box-cut one.
+TEST(RestrictedDelaunay, RoundedPaddingClosesABoxCutXrayMap) {
+  const Volume map = readMap(std::filesystem::path(ISOCURATE_DATA_DIR) / "3PQR_xray_density.ccp4.gz");
+  const ValueStats st = computeStats(map);
+  const Volume padded = padVolume(map);
+  const double iso = st.mean + 3 * st.rms;
+  ASSERT_TRUE(levelSetTouchesBox(padded, iso));
+  PipelineOptions po;
+  po.roundBoxCrease = false;
+  const SurfaceAnalysis cut = analyzeSurface(padded, iso, po);
+  EXPECT_FALSE(cut.restricted.report.ok()) << "the box-cut surface now passes: pick another case for this test";
+  EXPECT_EQ(cut.roundedPadding, 0);
+  po.roundBoxCrease = true;
+  const SurfaceAnalysis rounded = analyzeSurface(padded, iso, po);
+  ASSERT_TRUE(rounded.restricted.report.ok()) << rounded.restricted.report.failure;
+  EXPECT_GT(rounded.roundedPadding, 0);
+  EXPECT_EQ(rounded.isosurfaceTopology.components.size(), cut.isosurfaceTopology.components.size());
+  EXPECT_EQ(rounded.isosurfaceTopology.euler, cut.isosurfaceTopology.euler);
+  const MeshTopology topo = analyzeMesh(rounded.restricted.surface);
+  EXPECT_EQ(topo.components.size(), cut.isosurfaceTopology.components.size());
+  EXPECT_EQ(topo.totalGenus(), cut.isosurfaceTopology.totalGenus());
+  // Inside the data box the rounded volume holds the map's own values.
+  const Volume r = roundedPadding(padded, iso, 3);
+  EXPECT_EQ(r.dims[0], map.dims[0] + 8);
+  EXPECT_EQ(r.at(4, 4, 4), map.at(0, 0, 0));
+  EXPECT_EQ(r.at(4 + 17, 4 + 9, 4 + 5), map.at(17, 9, 5));
+  EXPECT_EQ(r.at(0, 0, 0), padded.at(0, 0, 0));  // the outermost layer keeps the pad value
+}
+
 namespace {
 
 double quantile(std::vector<double> v, double q) {

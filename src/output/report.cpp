@@ -48,7 +48,8 @@ json samplingJson(const SurfaceAnalysis& a) {
                 {"ok", r.ok()},
                 {"failure", r.failure},
                 {"regularized", a.regularized},
-                {"decimated_attempt_failed", a.sparseFallback}});
+                {"decimated_attempt_failed", a.sparseFallback},
+                {"rounded_padding", a.roundedPadding}});
   return j;
 }
 

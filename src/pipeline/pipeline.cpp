@@ -54,6 +54,14 @@ SurfaceAnalysis sampleSurface(const Volume& padded, double iso, const PipelineOp
   return a;
 }
 
+PipelineOptions fullSampling(const PipelineOptions& opt) {
+  PipelineOptions full = opt;
+  full.sampling.decimation = 0;
+  return full;
+}
+
+constexpr int kRoundedLayers = 3;
+
 }  // namespace
 
 SurfaceAnalysis analyzeSurface(const Volume& padded, double iso, const PipelineOptions& opt) {
@@ -66,12 +74,32 @@ SurfaceAnalysis analyzeSurface(const Volume& padded, double iso, const PipelineO
   if (opt.sampling.decimation > 0 && opt.fullSamplingFallback && !a.restricted.report.ok()) {
     std::vector<StepTime> first = std::move(a.times);
     std::string failure = a.restricted.report.failure;
-    PipelineOptions full = opt;
-    full.sampling.decimation = 0;
-    a = sampleSurface(padded, iso, full);
+    a = sampleSurface(padded, iso, fullSampling(opt));
     for (StepTime& t : first) t.step += " (decimated attempt)";
     a.times.insert(a.times.begin(), first.begin(), first.end());
     a.sparseFallback = std::move(failure);
+  }
+  // A level set cut by the map's box is closed by the pad layer with a right-angled crease, which
+  // restricted Delaunay refinement (made for smooth surfaces) cannot resolve: the 3PQR X-ray map
+  // at 3σ stayed non-manifold at the box faces only (with the cap rounded: 795 points, 2 rounds).
+  // Then try once more with the cap rounded; keep that result only if its Σ_P passes.
+  if (!a.restricted.report.ok() && opt.roundBoxCrease && levelSetTouchesBox(padded, iso)) {
+    const PipelineOptions& used = a.sparseFallback.empty() ? opt : fullSampling(opt);
+    SurfaceAnalysis b = analyzeOnce(roundedPadding(padded, iso, kRoundedLayers), iso, used, a.regularized);
+    // Rounding moves the cap, never the level set's topology; checked, not assumed.
+    const MeshTopology &was = a.isosurfaceTopology, &now = b.isosurfaceTopology;
+    const bool better = b.restricted.report.ok() && now.components.size() == was.components.size() &&
+                        now.euler == was.euler;
+    std::vector<StepTime>& failed = better ? a.times : b.times;
+    for (StepTime& t : failed) t.step += better ? " (box-cut attempt)" : " (rounded padding attempt)";
+    if (better) {
+      b.times.insert(b.times.begin(), a.times.begin(), a.times.end());
+      b.sparseFallback = std::move(a.sparseFallback);
+      b.roundedPadding = kRoundedLayers;
+      a = std::move(b);
+    } else {
+      a.times.insert(a.times.end(), b.times.begin(), b.times.end());
+    }
   }
   // The flow and features steps have no inner progress of their own: report their start and end
   // so a terminal shows which step a long run is in and how long it took.

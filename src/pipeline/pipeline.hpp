@@ -27,6 +27,9 @@ struct PipelineOptions {
   /// With a decimated sampling: when Σ_P fails its guard (after the regularization retry), sample
   /// again with every marching-tetrahedra vertex (SurfaceAnalysis::sparseFallback says why).
   bool fullSamplingFallback = true;
+  /// When Σ_P still fails and the level set reaches the map's box: once more with the closing
+  /// cap rounded (roundedPadding), kept if its Σ_P passes (SurfaceAnalysis::roundedPadding).
+  bool roundBoxCrease = true;
   /// The features read the flow, basins, saddles and the index-1 saddles' counts, never the
   /// stable-manifold patches or blue edges (only `isocurate critical` reports those): off here,
   /// where they were a third of computeFlow on large inputs (GroEL 256: ~3.8 of 10.4 s).
@@ -48,6 +51,8 @@ struct SurfaceAnalysis {
   /// Non-empty when a decimated sampling's Σ_P failed its guard and this is the full sampling's
   /// result: the decimated attempt's failure.
   std::string sparseFallback;
+  /// Layers of roundedPadding around the data when the box-cut surface needed them (0: none).
+  int roundedPadding = 0;
 };
 
 /// Marching tetrahedra on `padded` at `iso`, restricted Delaunay surface, flow complex, features.

@@ -60,6 +60,46 @@ Volume padVolume(const Volume& v, std::optional<float> padValue) {
   return p;
 }
 
+bool levelSetTouchesBox(const Volume& padded, double iso) {
+  const auto& n = padded.dims;
+  for (int k = 1; k < n[2] - 1; ++k)
+    for (int j = 1; j < n[1] - 1; ++j)
+      for (int i = 1; i < n[0] - 1; ++i) {
+        const bool face = i == 1 || j == 1 || k == 1 || i == n[0] - 2 || j == n[1] - 2 || k == n[2] - 2;
+        if (!face) i = n[0] - 3;  // jump to the row's last data sample
+        else if (padded.at(i, j, k) >= iso) return true;
+      }
+  return false;
+}
+
+Volume roundedPadding(const Volume& padded, double iso, int layers) {
+  const float pad = padded.values.empty() ? 0.0f : padded.values[0];
+  const std::array<int, 3> data{padded.dims[0] - 2, padded.dims[1] - 2, padded.dims[2] - 2};
+  const ValueStats s = computeStats(padded);
+  const double c = std::max(0.0, s.max - iso) / (double(layers) * layers);
+  const int e = layers + 1;  // samples outside the data box on each side
+  Volume r;
+  r.dims = {data[0] + 2 * e, data[1] + 2 * e, data[2] + 2 * e};
+  r.axes = padded.axes;
+  r.origin = padded.origin - padded.axes * Vec3{double(layers), double(layers), double(layers)};
+  r.values.assign(r.size(), pad);
+  for (int k = 1; k < r.dims[2] - 1; ++k)
+    for (int j = 1; j < r.dims[1] - 1; ++j)
+      for (int i = 1; i < r.dims[0] - 1; ++i) {
+        // Data index (into padded: +1) clamped to the data box, and the squared grid distance.
+        const int q[3] = {i - e, j - e, k - e};
+        double d2 = 0;
+        int cq[3];
+        for (int a = 0; a < 3; ++a) {
+          cq[a] = std::clamp(q[a], 0, data[a] - 1);
+          d2 += double(q[a] - cq[a]) * (q[a] - cq[a]);
+        }
+        const double b = padded.at(cq[0] + 1, cq[1] + 1, cq[2] + 1);
+        r.at(i, j, k) = d2 == 0 ? float(b) : float(std::max(double(pad), b - c * d2));
+      }
+  return r;
+}
+
 double effectiveIsovalue(const Volume& v, double iso) {
   const float fiso = float(iso);
   if (double(fiso) != iso) return iso;  // not representable: no float sample can equal it

@@ -51,6 +51,19 @@ ValueStats computeStats(const Volume& v);
 /// closes every isosurface, DESIGN.md §3). Without a value: below the data minimum by the range.
 Volume padVolume(const Volume& v, std::optional<float> padValue = std::nullopt);
 
+/// Whether the level set {f >= iso} reaches the closing layer's neighbours: some sample on the
+/// outermost data layer of `padded` (one in from its faces) is >= iso, so the pad layer closes
+/// the surface with a crease along the box.
+bool levelSetTouchesBox(const Volume& padded, double iso);
+
+/// `padded` (a padVolume result) with `layers` more samples on every side that round the
+/// closing cap: outside the data the value falls as b - c d² with d the grid distance to the
+/// data box, b the value on its nearest face (clamped) and c = (max - iso) / layers², so a
+/// surface leaving the box closes within `layers` samples, meeting its cap tangentially instead
+/// of at a right angle (restricted Delaunay refinement assumes a smooth surface); the outermost
+/// layer keeps the pad value. Inside the data box the values are unchanged.
+Volume roundedPadding(const Volume& padded, double iso, int layers);
+
 /// Level sets are taken of {f >= iso}: a sample equal to the isovalue counts as inside, the same
 /// symbolic rule the contour tree uses. To keep marching-tetrahedra vertices off grid vertices,
 /// an isovalue that equals some sample value is moved down to the midpoint between it and the
