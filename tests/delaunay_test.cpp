@@ -433,6 +433,8 @@ TEST(RestrictedDelaunay, RoundedPaddingClosesABoxCutXrayMap) {
   const Volume padded = padVolume(map);
   const double iso = st.mean + 3 * st.rms;
   ASSERT_TRUE(levelSetTouchesBox(padded, iso));
+  const Shape ball = makeShape({.kind = ShapeKind::Sphere});  // inside its grid: no box cut
+  EXPECT_FALSE(levelSetTouchesBox(padVolume(ball.volume), ball.isovalue));
   PipelineOptions po;
   po.roundBoxCrease = false;
   const SurfaceAnalysis cut = analyzeSurface(padded, iso, po);

@@ -124,8 +124,9 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
         if (isosurfaceLabels.empty()) isosurfaceLabels = triangleComponents(isosurface);
         const detail::TopologyMismatch mismatch =
             detail::locateTopologyMismatch(rd, isosurface, isosurfaceLabels, target.components, voxel);
-        rep.targetedRounds += mismatch.unmatched > mismatch.lost;
-        if (mismatch.unmatched == mismatch.lost) return;
+        const bool targeted = mismatch.unmatched > mismatch.lost;  // some unmatched one has Σ_P samples
+        rep.targetedRounds += targeted;
+        if (!targeted) return;
         detail::ManifoldCheck focus;
         focus.nearBad = mismatch.samples;
         added = detail::refinementPoints(rd, centers, padded, iso, focus, sizeBound, voxel);

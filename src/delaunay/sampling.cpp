@@ -9,7 +9,6 @@
 #include <span>
 
 #include "common/rows.hpp"
-#include "common/union_find.hpp"
 #include "common/scatter.hpp"
 #include "delaunay/detail_cgal.hpp"
 #include "delaunay/detail_sampling.hpp"
@@ -711,13 +710,23 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
   return out;
 }
 
+namespace {
+
+/// The component of each vertex from the components of its triangles (-1: in none).
+std::vector<int> vertexComponents(const Mesh& m, const std::vector<int>& triangleLabels) {
+  std::vector<int> out(m.vertices.size(), -1);
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    for (int v : m.triangles[t]) out[v] = triangleLabels[t];
+  return out;
+}
+
+}  // namespace
+
 TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh& isosurface,
                                         const std::vector<int>& isosurfaceComponent,
                                         const std::vector<ComponentTopology>& components, double voxel) {
-  // Component of each marching-tetrahedra vertex, and a grid over the vertices for nearest queries.
-  std::vector<int> vertexComponent(isosurface.vertices.size(), -1);
-  for (std::size_t t = 0; t < isosurface.triangles.size(); ++t)
-    for (int v : isosurface.triangles[t]) vertexComponent[v] = isosurfaceComponent[t];
+  // A grid over the marching-tetrahedra vertices for nearest queries.
+  const std::vector<int> vertexComponent = vertexComponents(isosurface, isosurfaceComponent);
   CellGrid grid(voxel);
   for (int v = 0; v < int(isosurface.vertices.size()); ++v)
     if (vertexComponent[v] >= 0) grid.add(grid.key(isosurface.vertices[v]), v);
@@ -732,33 +741,24 @@ TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh
       });
     return best < 0 ? -1 : vertexComponent[best];
   };
-  // Σ_P's components (closed manifold: χ = V - F/2) and the vote of their samples.
+  // Σ_P's components with their χ, and the vote of their samples.
   const Mesh& m = rd.surface;
-  UnionFind uf(m.vertices.size());
-  for (const auto& t : m.triangles) uf.unite(t[0], t[1]), uf.unite(t[1], t[2]);
-  std::vector<int> root(m.vertices.size()), rootIndex(m.vertices.size(), -1);
-  int nSigma = 0;
+  const MeshTopology sigma = analyzeMesh(m);
+  const std::vector<int> sigmaOf = vertexComponents(m, triangleComponents(m));
+  std::vector<std::vector<std::pair<int, int>>> votes(sigma.components.size());  // (isosurface component, count)
   for (int v = 0; v < int(m.vertices.size()); ++v) {
-    root[v] = int(uf.find(v));
-    if (rootIndex[root[v]] < 0) rootIndex[root[v]] = nSigma++;
-  }
-  std::vector<int> sigmaOf(m.vertices.size()), twiceEuler(nSigma, 0);
-  std::vector<std::vector<std::pair<int, int>>> votes(nSigma);  // (isosurface component, count)
-  for (int v = 0; v < int(m.vertices.size()); ++v) {
-    const int s = sigmaOf[v] = rootIndex[root[v]];
-    twiceEuler[s] += 2;
     const int c = componentNear(m.vertices[v]);
-    auto it = std::find_if(votes[s].begin(), votes[s].end(), [&](const auto& e) { return e.first == c; });
-    if (it == votes[s].end()) votes[s].push_back({c, 1});
+    auto& vs = votes[sigmaOf[v]];
+    auto it = std::find_if(vs.begin(), vs.end(), [&](const auto& e) { return e.first == c; });
+    if (it == vs.end()) vs.push_back({c, 1});
     else ++it->second;
   }
-  for (const auto& t : m.triangles) --twiceEuler[sigmaOf[t[0]]];
-  std::vector<int> owner(nSigma), count(components.size(), 0), euler(components.size(), 0);
-  for (int s = 0; s < nSigma; ++s) {
+  std::vector<int> owner(votes.size()), count(components.size(), 0), euler(components.size(), 0);
+  for (std::size_t s = 0; s < votes.size(); ++s) {
     owner[s] = std::max_element(votes[s].begin(), votes[s].end(), [](const auto& a, const auto& b) {
                  return a.second < b.second || (a.second == b.second && a.first > b.first);
                })->first;
-    if (owner[s] >= 0) ++count[owner[s]], euler[owner[s]] += twiceEuler[s] / 2;
+    if (owner[s] >= 0) ++count[owner[s]], euler[owner[s]] += sigma.components[s].euler;
   }
   TopologyMismatch out;
   out.samples.assign(rd.del.points.size(), 0);

@@ -15,10 +15,6 @@ auto timed(std::vector<StepTime>& times, const char* step, F&& f) {
   return result;
 }
 
-}  // namespace
-
-namespace {
-
 SurfaceAnalysis analyzeOnce(const Volume& padded, double iso, const PipelineOptions& opt, double regularize) {
   SurfaceAnalysis a;
   a.volume = padded;
@@ -37,9 +33,11 @@ SurfaceAnalysis analyzeOnce(const Volume& padded, double iso, const PipelineOpti
   return a;
 }
 
-}  // namespace
-
-namespace {
+/// `a` replaces an earlier attempt: the earlier steps' times go first, labelled with `label`.
+void keepEarlierTimes(SurfaceAnalysis& a, std::vector<StepTime> earlier, const char* label) {
+  for (StepTime& t : earlier) t.step += label;
+  a.times.insert(a.times.begin(), earlier.begin(), earlier.end());
+}
 
 /// Surface and samples, with the regularization retry: first without, then (if Σ_P fails its
 /// guard) with kAutoRegularize, unless the options fix the fraction.
@@ -48,8 +46,7 @@ SurfaceAnalysis sampleSurface(const Volume& padded, double iso, const PipelineOp
   if (opt.regularize < 0 && !a.restricted.report.ok()) {
     std::vector<StepTime> first = std::move(a.times);
     a = analyzeOnce(padded, iso, opt, PipelineOptions::kAutoRegularize);
-    for (StepTime& t : first) t.step += " (unregularized attempt)";
-    a.times.insert(a.times.begin(), first.begin(), first.end());
+    keepEarlierTimes(a, std::move(first), " (unregularized attempt)");
   }
   return a;
 }
@@ -62,45 +59,49 @@ PipelineOptions fullSampling(const PipelineOptions& opt) {
 
 constexpr int kRoundedLayers = 3;
 
+/// A decimated sampling whose Σ_P fails its guard after every refinement round is replaced by
+/// the full sampling (the reference: the features must not rest on a wrong surface when a right
+/// one is within reach). Only Σ_P's guard decides: the features' own check (genus = tunnels +
+/// chamber-less + leftover) fails on proteins with every sampling (1EVE at 0.5 Å: leftover -5
+/// with every vertex), so it cannot tell a bad sampling from a bridging region.
+void fallBackToFullSampling(SurfaceAnalysis& a, const Volume& padded, double iso, const PipelineOptions& opt) {
+  if (opt.sampling.decimation <= 0 || !opt.fullSamplingFallback || a.restricted.report.ok()) return;
+  std::vector<StepTime> first = std::move(a.times);
+  std::string failure = a.restricted.report.failure;
+  a = sampleSurface(padded, iso, fullSampling(opt));
+  keepEarlierTimes(a, std::move(first), " (decimated attempt)");
+  a.sparseFallback = std::move(failure);
+}
+
+/// A level set cut by the map's box is closed by the pad layer with a right-angled crease, which
+/// restricted Delaunay refinement (made for smooth surfaces) cannot resolve: the 3PQR X-ray map
+/// at 3σ stayed non-manifold at the box faces only (with the cap rounded: 795 points, 2 rounds).
+/// Then try once more with the cap rounded; keep that result only if its Σ_P passes.
+void roundBoxCutCap(SurfaceAnalysis& a, const Volume& padded, double iso, const PipelineOptions& opt) {
+  if (a.restricted.report.ok() || !opt.roundBoxCrease || !levelSetTouchesBox(padded, iso)) return;
+  const PipelineOptions used = a.sparseFallback.empty() ? opt : fullSampling(opt);
+  SurfaceAnalysis b = analyzeOnce(roundedPadding(padded, iso, kRoundedLayers), iso, used, a.regularized);
+  // Rounding moves the cap, never the level set's topology; checked, not assumed.
+  const MeshTopology &was = a.isosurfaceTopology, &now = b.isosurfaceTopology;
+  const bool better =
+      b.restricted.report.ok() && now.components.size() == was.components.size() && now.euler == was.euler;
+  if (!better) {
+    for (StepTime& t : b.times) t.step += " (rounded padding attempt)";
+    a.times.insert(a.times.end(), b.times.begin(), b.times.end());
+    return;
+  }
+  keepEarlierTimes(b, std::move(a.times), " (box-cut attempt)");
+  b.sparseFallback = std::move(a.sparseFallback);
+  b.roundedPadding = kRoundedLayers;
+  a = std::move(b);
+}
+
 }  // namespace
 
 SurfaceAnalysis analyzeSurface(const Volume& padded, double iso, const PipelineOptions& opt) {
   SurfaceAnalysis a = sampleSurface(padded, iso, opt);
-  // A decimated sampling whose Σ_P fails its guard after every refinement round is replaced by
-  // the full sampling (the reference: the features must not rest on a wrong surface when a right
-  // one is within reach). Only Σ_P's guard decides: the features' own check (genus = tunnels +
-  // chamber-less + leftover) fails on proteins with every sampling (1EVE at 0.5 Å: leftover -5
-  // with every vertex), so it cannot tell a bad sampling from a bridging region.
-  if (opt.sampling.decimation > 0 && opt.fullSamplingFallback && !a.restricted.report.ok()) {
-    std::vector<StepTime> first = std::move(a.times);
-    std::string failure = a.restricted.report.failure;
-    a = sampleSurface(padded, iso, fullSampling(opt));
-    for (StepTime& t : first) t.step += " (decimated attempt)";
-    a.times.insert(a.times.begin(), first.begin(), first.end());
-    a.sparseFallback = std::move(failure);
-  }
-  // A level set cut by the map's box is closed by the pad layer with a right-angled crease, which
-  // restricted Delaunay refinement (made for smooth surfaces) cannot resolve: the 3PQR X-ray map
-  // at 3σ stayed non-manifold at the box faces only (with the cap rounded: 795 points, 2 rounds).
-  // Then try once more with the cap rounded; keep that result only if its Σ_P passes.
-  if (!a.restricted.report.ok() && opt.roundBoxCrease && levelSetTouchesBox(padded, iso)) {
-    const PipelineOptions& used = a.sparseFallback.empty() ? opt : fullSampling(opt);
-    SurfaceAnalysis b = analyzeOnce(roundedPadding(padded, iso, kRoundedLayers), iso, used, a.regularized);
-    // Rounding moves the cap, never the level set's topology; checked, not assumed.
-    const MeshTopology &was = a.isosurfaceTopology, &now = b.isosurfaceTopology;
-    const bool better = b.restricted.report.ok() && now.components.size() == was.components.size() &&
-                        now.euler == was.euler;
-    std::vector<StepTime>& failed = better ? a.times : b.times;
-    for (StepTime& t : failed) t.step += better ? " (box-cut attempt)" : " (rounded padding attempt)";
-    if (better) {
-      b.times.insert(b.times.begin(), a.times.begin(), a.times.end());
-      b.sparseFallback = std::move(a.sparseFallback);
-      b.roundedPadding = kRoundedLayers;
-      a = std::move(b);
-    } else {
-      a.times.insert(a.times.end(), b.times.begin(), b.times.end());
-    }
-  }
+  fallBackToFullSampling(a, padded, iso, opt);
+  roundBoxCutCap(a, padded, iso, opt);
   // The flow and features steps have no inner progress of their own: report their start and end
   // so a terminal shows which step a long run is in and how long it took.
   report(opt.progress, "flow complex", 0.0);

@@ -61,13 +61,13 @@ Volume padVolume(const Volume& v, std::optional<float> padValue) {
 }
 
 bool levelSetTouchesBox(const Volume& padded, double iso) {
+  // Called after a failure only: a plain scan of the data box keeps it obvious.
   const auto& n = padded.dims;
   for (int k = 1; k < n[2] - 1; ++k)
     for (int j = 1; j < n[1] - 1; ++j)
       for (int i = 1; i < n[0] - 1; ++i) {
         const bool face = i == 1 || j == 1 || k == 1 || i == n[0] - 2 || j == n[1] - 2 || k == n[2] - 2;
-        if (!face) i = n[0] - 3;  // jump to the row's last data sample
-        else if (padded.at(i, j, k) >= iso) return true;
+        if (face && padded.at(i, j, k) >= iso) return true;
       }
   return false;
 }
