@@ -407,21 +407,89 @@ TEST_P(RestrictedDelaunayOnRealMap, ClosedManifoldWithTheIsosurfaceTopologyWithi
               "Hausdorff %.3f / %.3f voxel\n",
               GetParam(), topo.components.size(), topo.totalGenus(), r.vertices, r.isosurfaceVertices,
               r.insertedPoints, r.rounds, r.targetedRounds, r.uncoveredSamples, h.aToB / voxel, h.bToA / voxel);
-  // Every point of Σ_P is within a voxel of the isosurface. The other way round emd_1832 (5.7 Å
-  // voxels) reaches 1.4 voxels: on a 24-triangle blob (one grid vertex above the isovalue) Σ_P
-  // is a sphere through some of the blob's samples only, the farthest sample 8 Å from it (a
-  // sample is on Σ and in its own Voronoi cell, yet no Voronoi edge of that cell changes label).
+  // Within a voxel both ways. emd_1832 (5.7 Å voxels) was 1.4 voxels the other way while the
+  // guard compared totals only: a 0.06 Å blob (one grid vertex above the isovalue) was lost and a
+  // component split elsewhere balanced the count; the per-component guard sends it to the
+  // regularized attempt, where both are right (0.17 / 0.23 voxel).
   EXPECT_LT(h.aToB, voxel);
-  EXPECT_LT(h.bToA, 1.5 * voxel);
-  // The report counts such samples (over half a voxel from every Σ_P vertex): a handful at most
-  // (emd_1832 1, betaGal 0, 3PQR 6 of 156k).
+  EXPECT_LT(h.bToA, voxel);
+  // The report counts samples over half a voxel from every Σ_P vertex: a handful at most
+  // (emd_1832 0, betaGal 0, 3PQR 6 of 156k).
   EXPECT_LE(r.uncoveredSamples, 10);
+  EXPECT_EQ(r.unmatchedComponents, 0);
   EXPECT_LE(r.insertedPoints, r.isosurfaceVertices / 10);
 }
 
 INSTANTIATE_TEST_SUITE_P(Maps, RestrictedDelaunayOnRealMap,
                          ::testing::Values("emd_1832.map", "betaGal_cryoEM_3.54A_vox.mrc", "3PQR_xray_density.ccp4.gz"),
                          [](const auto& info) { return std::string(info.param).substr(0, 4); });
+
+// The guard compares Σ_P with the isosurface component by component: equal totals can hide a
+// lost component balanced by a split one (emd_1832 passed that way before). Isosurface: two
+// octahedra far apart; Σ_P: the first one and a copy beside it, none near the second. Totals
+// agree (2 components, χ 4), yet both isosurface components are unmatched, one of them lost.
+namespace {
+Mesh octahedron(Vec3 c, double r) {
+  Mesh m;
+  for (const Vec3 d : {Vec3{r, 0, 0}, Vec3{-r, 0, 0}, Vec3{0, r, 0}, Vec3{0, -r, 0}, Vec3{0, 0, r}, Vec3{0, 0, -r}})
+    m.vertices.push_back(c + d);
+  m.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  return m;
+}
+Mesh join(Mesh a, const Mesh& b) {
+  const int offset = int(a.vertices.size());
+  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (const auto& t : b.triangles) a.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  return a;
+}
+}  // namespace
+
+TEST(RestrictedDelaunay, TopologyIsMatchedComponentByComponent) {
+  const Mesh iso = join(octahedron({0, 0, 0}, 2), octahedron({40, 0, 0}, 2));
+  RestrictedDelaunay rd;
+  rd.surface = join(octahedron({0, 0, 0}, 2), octahedron({3, 0, 0}, 0.5));
+  rd.del.points = rd.surface.vertices;
+  for (int v = 0; v < int(rd.surface.vertices.size()); ++v) rd.surfaceSample.push_back(v);
+  const MeshTopology target = analyzeMesh(iso), sigma = analyzeMesh(rd.surface);
+  ASSERT_EQ(sigma.components.size(), target.components.size());
+  ASSERT_EQ(sigma.euler, target.euler);
+  const detail::TopologyMismatch m =
+      detail::locateTopologyMismatch(rd, iso, triangleComponents(iso), target.components, 1.0);
+  EXPECT_EQ(m.unmatched, 2);
+  EXPECT_EQ(m.lost, 1);
+  EXPECT_EQ(m.unmatchedVertices.size(), iso.vertices.size());
+  EXPECT_EQ(std::count(m.samples.begin(), m.samples.end(), 1), 12);  // both Σ_P components
+  // The same Σ_P for the first octahedron alone: matched.
+  const Mesh one = octahedron({0, 0, 0}, 2);
+  const MeshTopology oneTopo = analyzeMesh(one);
+  RestrictedDelaunay rdOne;
+  rdOne.surface = one;
+  rdOne.del.points = one.vertices;
+  rdOne.surfaceSample = {0, 1, 2, 3, 4, 5};
+  EXPECT_EQ(detail::locateTopologyMismatch(rdOne, one, triangleComponents(one), oneTopo.components, 1.0).unmatched, 0);
+}
+
+// A component smaller than the near-duplicate merge of the initial samples (0.1 voxel): one
+// grid vertex barely above the isovalue beside a ball, its 14 crossings within 0.01 voxel, one
+// sample after the merge, so Σ_P lost it. Refinement inserts the marching-tetrahedra vertices of
+// the components Σ_P does not match, and Σ_P then has both, each with its χ.
+TEST(RestrictedDelaunay, RecoversAComponentBelowTheSampleMerge) {
+  Volume v = sampleField([](Vec3 p) { return 6.0 - norm(p); }, 10, 1.0, {0.13, 0.29, 0.07});
+  const int i = v.dims[0] - 4, j = v.dims[1] / 2, k = v.dims[2] / 2;  // far from the ball
+  ASSERT_LT(v.at(i, j, k), -1.0f);
+  v.at(i, j, k) = 0.01f;  // neighbours at about -2..-3: crossings within 0.005 voxel
+  const double iso = effectiveIsovalue(v, 0.0);
+  const Mesh mt = extractIsosurface(v, iso);
+  const MeshTopology target = analyzeMesh(mt);
+  ASSERT_EQ(target.components.size(), 2u);
+  const RestrictedDelaunay rd = buildRestrictedDelaunay(v, iso, mt);
+  EXPECT_LT(rd.report.initialSamples, int(mt.vertices.size()) - 10);  // the blob's crossings merged
+  ASSERT_TRUE(rd.report.ok()) << rd.report.failure;
+  EXPECT_EQ(rd.report.components, 2);
+  EXPECT_EQ(rd.report.unmatchedComponents, 0);
+  EXPECT_GE(rd.report.targetedRounds, 1);
+  EXPECT_EQ(rd.report.uncoveredSamples, 0);
+}
 
 // A level set cut by the map's box: the 3PQR X-ray map at 3σ reaches the box faces, where the
 // pad layer closes it with a right-angled crease and Σ_P stays non-manifold (every bad vertex on

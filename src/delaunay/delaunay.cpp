@@ -38,6 +38,12 @@ void insertPoints(Delaunay& dt, const std::vector<Vec3>& points, int firstIndex,
   }
 }
 
+bool isVertexAt(const Delaunay& dt, const Vec3& p) {
+  if (dt.number_of_vertices() == 0) return false;
+  const Point q = toPoint(p);
+  return dt.nearest_vertex(q)->point() == q;
+}
+
 Tetrahedralization exportTriangulation(Delaunay& dt, const std::vector<Vec3>& points) {
   Tetrahedralization t;
   t.points = points;

@@ -119,8 +119,11 @@ struct SamplingReport {
   int rounds = 0;
   int targetedRounds = 0;  // rounds that refined only the Σ_P components of the wrong topology
   int uncoveredSamples = 0;  // samples farther than half a voxel from Σ_P (none on Σ_P) at the end
+  /// Isosurface components without exactly one Σ_P component of their χ, and of those the ones
+  /// with none (locateTopologyMismatch), at the last closed-manifold round.
+  int unmatchedComponents = 0, lostComponents = 0;
   bool closedManifold = false;  // Σ_P: every edge in 2 triangles, every vertex a single disk
-  bool topologyMatches = false; // Σ_P's components and χ equal the isosurface's
+  bool topologyMatches = false; // Σ_P's components and χ equal the isosurface's, one by one
   int components = 0, euler = 0;            // of Σ_P
   int targetComponents = 0, targetEuler = 0;  // of the isosurface
   int badEdges = 0, badVertices = 0;        // non-manifold edges / vertices left

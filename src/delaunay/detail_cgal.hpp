@@ -31,6 +31,8 @@ struct InsertedVertex {
 };
 void insertPoints(Delaunay& dt, const std::vector<Vec3>& points, int firstIndex,
                   std::vector<InsertedVertex>* inserted = nullptr);
+/// Whether p is already a vertex of dt (exactly).
+bool isVertexAt(const Delaunay& dt, const Vec3& p);
 /// The triangulation as arrays, cells in CGAL's order; sets every cell's info to its index.
 Tetrahedralization exportTriangulation(Delaunay& dt, const std::vector<Vec3>& points);
 

@@ -34,6 +34,7 @@ struct TopologyMismatch {
   std::vector<std::uint8_t> samples;  // per point of rd.del: on a Σ_P component of an unmatched one
   int unmatched = 0;                  // isosurface components not matched
   int lost = 0;                       // of those, with no Σ_P component at all
+  std::vector<Vec3> unmatchedVertices;  // the marching-tetrahedra vertices of the unmatched ones
 };
 TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh& isosurface,
                                         const std::vector<int>& isosurfaceComponent,
@@ -42,8 +43,7 @@ TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh
 /// Samples that Σ_P does not come near: points of rd.del (all on Σ) that are no vertex of Σ_P and
 /// lie farther than `reach` from every vertex of it. Such a sample's Voronoi cell holds part of Σ
 /// but none of its Voronoi edges changes label, so Σ_P cuts that part off (a one-vertex blob of
-/// emd_1832: 1.4 voxels). Reported, not refined: inserting the crossings of the neighbouring
-/// facets (1.6k points on emd_1832) left the same sample uncovered.
+/// a lost component). Reported beside the topology guard.
 int uncoveredSamples(const RestrictedDelaunay& rd, double reach);
 
 /// rd.surface and rd.surfaceSample from rd.facets: the surface vertices numbered by first use

@@ -2,6 +2,7 @@
 // 2-manifold with the isosurface's components and Euler characteristic.
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <tuple>
 #include <type_traits>
 
@@ -102,10 +103,23 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
       meshBuilt = true;
     };
     // The topology decides a manifold round; a non-manifold one only matters when it is the last.
+    // Equal totals are not enough: a lost component and a split one elsewhere balance (emd_1832:
+    // a 0.06 Å blob, one grid vertex above the isovalue, whose samples the near-duplicate merge
+    // had made one, against a component split in two), so equal totals are checked component by
+    // component (locateTopologyMismatch), which also says where to refine.
+    std::optional<detail::TopologyMismatch> mismatch;
     auto recordTopology = [&] {
       buildMesh();
       timed(time.surface, [&] { std::tie(rep.components, rep.euler) = surfaceTopology(rd.surface, rep.closedManifold); });
       rep.topologyMatches = rep.components == rep.targetComponents && rep.euler == rep.targetEuler;
+      if (!rep.closedManifold) return;
+      timed(time.refinement, [&] {
+        if (isosurfaceLabels.empty()) isosurfaceLabels = triangleComponents(isosurface);
+        mismatch = detail::locateTopologyMismatch(rd, isosurface, isosurfaceLabels, target.components, voxel);
+      });
+      rep.unmatchedComponents = mismatch->unmatched;
+      rep.lostComponents = mismatch->lost;
+      rep.topologyMatches = rep.topologyMatches && mismatch->unmatched == 0;
     };
     if (rep.closedManifold) recordTopology();
     report(opt.progress, "Delaunay refinement", std::min(1.0, double(round) / opt.maxRounds));
@@ -114,22 +128,22 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
       break;
     }
     // A manifold of the wrong topology: insert the crossings of every facet of the Σ_P components
-    // that do not match their isosurface component. Only when none can be pointed at (a lost
-    // component) or they yield nothing, tighten the size bound everywhere (DESIGN.md §4). The
-    // global halving alone sent the 3PQR X-ray map from 5k to 1.4M inserted points for one
-    // spurious component.
+    // that do not match their isosurface component, and the marching-tetrahedra vertices of the
+    // components Σ_P lost that are not samples yet. Only when none can be pointed at or they
+    // yield nothing, tighten the size bound everywhere (DESIGN.md §4). The global halving alone
+    // sent the 3PQR X-ray map from 5k to 1.4M inserted points for one spurious component.
     std::vector<Vec3> added;
     if (rep.closedManifold) {
       timed(time.refinement, [&] {
-        if (isosurfaceLabels.empty()) isosurfaceLabels = triangleComponents(isosurface);
-        const detail::TopologyMismatch mismatch =
-            detail::locateTopologyMismatch(rd, isosurface, isosurfaceLabels, target.components, voxel);
-        const bool targeted = mismatch.unmatched > mismatch.lost;  // some unmatched one has Σ_P samples
-        rep.targetedRounds += targeted;
+        for (const Vec3& p : mismatch->unmatchedVertices)
+          if (!detail::isVertexAt(dt, p)) added.push_back(p);
+        const bool targeted = mismatch->unmatched > mismatch->lost;  // some unmatched one has Σ_P samples
+        rep.targetedRounds += targeted || !added.empty();
         if (!targeted) return;
         detail::ManifoldCheck focus;
-        focus.nearBad = mismatch.samples;
-        added = detail::refinementPoints(rd, centers, padded, iso, focus, sizeBound, voxel);
+        focus.nearBad = mismatch->samples;
+        std::vector<Vec3> crossings = detail::refinementPoints(rd, centers, padded, iso, focus, sizeBound, voxel);
+        added.insert(added.end(), crossings.begin(), crossings.end());
       });
       if (added.empty()) sizeBound *= 0.5;
     }
@@ -162,7 +176,9 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
                       : "restricted Delaunay surface has " + std::to_string(rep.components) +
                             " components and Euler characteristic " + std::to_string(rep.euler) +
                             ", the isosurface " + std::to_string(rep.targetComponents) + " and " +
-                            std::to_string(rep.targetEuler);
+                            std::to_string(rep.targetEuler) + "; " + std::to_string(rep.unmatchedComponents) +
+                            " isosurface components unmatched (" + std::to_string(rep.lostComponents) +
+                            " lost) after " + std::to_string(rep.rounds) + " refinement rounds";
   }
   return rd;
 }

@@ -768,6 +768,8 @@ TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh
     out.unmatched += bad[c];
     out.lost += count[c] == 0;
   }
+  for (int v = 0; v < int(isosurface.vertices.size()); ++v)
+    if (vertexComponent[v] >= 0 && bad[vertexComponent[v]]) out.unmatchedVertices.push_back(isosurface.vertices[v]);
   for (int v = 0; v < int(m.vertices.size()); ++v)
     if (owner[sigmaOf[v]] < 0 || bad[owner[sigmaOf[v]]]) out.samples[rd.surfaceSample[v]] = 1;
   return out;

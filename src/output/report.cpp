@@ -43,6 +43,8 @@ json samplingJson(const SurfaceAnalysis& a) {
                 {"rounds", r.rounds},
                 {"targeted_rounds", r.targetedRounds},
                 {"uncovered_samples", r.uncoveredSamples},
+                {"unmatched_components", r.unmatchedComponents},
+                {"lost_components", r.lostComponents},
                 {"closed_manifold", r.closedManifold},
                 {"topology_matches", r.topologyMatches},
                 {"ok", r.ok()},
