@@ -453,12 +453,16 @@ TEST(RestrictedDelaunay, TopologyIsMatchedComponentByComponent) {
   const MeshTopology target = analyzeMesh(iso), sigma = analyzeMesh(rd.surface);
   ASSERT_EQ(sigma.components.size(), target.components.size());
   ASSERT_EQ(sigma.euler, target.euler);
-  const detail::TopologyMismatch m =
-      detail::locateTopologyMismatch(rd, iso, triangleComponents(iso), target.components, 1.0);
-  EXPECT_EQ(m.unmatched, 2);
-  EXPECT_EQ(m.lost, 1);
-  EXPECT_EQ(m.unmatchedVertices.size(), iso.vertices.size());
-  EXPECT_EQ(std::count(m.samples.begin(), m.samples.end(), 1), 12);  // both Σ_P components
+  // Votes by nearest marching-tetrahedra vertex (no sources), and with the first octahedron's
+  // samples taken from its vertices (the copy's are refinement points: nearest vertex).
+  for (const std::vector<int>& source : {std::vector<int>{}, std::vector<int>{0, 1, 2, 3, 4, 5, -1, -1, -1, -1, -1, -1}}) {
+    const detail::TopologyMismatch m =
+        detail::locateTopologyMismatch(rd, iso, triangleComponents(iso), target.components, source, 1.0);
+    EXPECT_EQ(m.unmatched, 2);
+    EXPECT_EQ(m.lost, 1);
+    EXPECT_EQ(m.lostVertices.size(), 6u);  // the second octahedron's
+    EXPECT_EQ(std::count(m.samples.begin(), m.samples.end(), 1), 12);  // both Σ_P components
+  }
   // The same Σ_P for the first octahedron alone: matched.
   const Mesh one = octahedron({0, 0, 0}, 2);
   const MeshTopology oneTopo = analyzeMesh(one);
@@ -466,13 +470,13 @@ TEST(RestrictedDelaunay, TopologyIsMatchedComponentByComponent) {
   rdOne.surface = one;
   rdOne.del.points = one.vertices;
   rdOne.surfaceSample = {0, 1, 2, 3, 4, 5};
-  EXPECT_EQ(detail::locateTopologyMismatch(rdOne, one, triangleComponents(one), oneTopo.components, 1.0).unmatched, 0);
+  EXPECT_EQ(detail::locateTopologyMismatch(rdOne, one, triangleComponents(one), oneTopo.components, {}, 1.0).unmatched, 0);
 }
 
 // A component smaller than the near-duplicate merge of the initial samples (0.1 voxel): one
 // grid vertex barely above the isovalue beside a ball, its 14 crossings within 0.01 voxel, one
 // sample after the merge, so Σ_P lost it. Refinement inserts the marching-tetrahedra vertices of
-// the components Σ_P does not match, and Σ_P then has both, each with its χ.
+// the components Σ_P lost, and Σ_P then has both, each with its χ.
 TEST(RestrictedDelaunay, RecoversAComponentBelowTheSampleMerge) {
   Volume v = sampleField([](Vec3 p) { return 6.0 - norm(p); }, 10, 1.0, {0.13, 0.29, 0.07});
   const int i = v.dims[0] - 4, j = v.dims[1] / 2, k = v.dims[2] / 2;  // far from the ball

@@ -13,9 +13,9 @@ namespace isocurate::detail {
 struct SlotChanges;  // detail_cgal.hpp
 
 /// Marching-tetrahedra vertices, near-duplicates merged, optionally decimated (uniformly, or
-/// feature-sensitively by localFeatureSize).
+/// feature-sensitively by localFeatureSize). `source`, if given, receives each sample's vertex.
 std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, double iso,
-                                 const SamplingOptions& opt, double voxel);
+                                 const SamplingOptions& opt, double voxel, std::vector<int>* source = nullptr);
 
 /// Estimated local feature size at every vertex of the marching-tetrahedra surface (Å), capped
 /// at `reach`: the smallest of the radius of curvature (from the normal turning between
@@ -27,23 +27,26 @@ std::vector<double> localFeatureSize(const Mesh& isosurface, const Volume& padde
 
 /// Where a closed-manifold Σ_P differs from the isosurface's topology. Every sample lies on the
 /// isosurface (marching-tetrahedra vertices, and crossings of the same PL interpolant), so each
-/// Σ_P component belongs to the isosurface component holding most of its samples (the one of
-/// their nearest marching-tetrahedra vertex). An isosurface component is matched when exactly
+/// Σ_P component belongs to the isosurface component holding most of its samples: the component
+/// of the marching-tetrahedra vertex a sample was taken from (`sampleSource`, per point of
+/// rd.del, -1 or missing for refinement points), or for a Σ_P component of refinement points only,
+/// of their nearest marching-tetrahedra vertices. An isosurface component is matched when exactly
 /// one Σ_P component belongs to it and their Euler characteristics agree.
 struct TopologyMismatch {
   std::vector<std::uint8_t> samples;  // per point of rd.del: on a Σ_P component of an unmatched one
   int unmatched = 0;                  // isosurface components not matched
   int lost = 0;                       // of those, with no Σ_P component at all
-  std::vector<Vec3> unmatchedVertices;  // the marching-tetrahedra vertices of the unmatched ones
+  std::vector<Vec3> lostVertices;     // the marching-tetrahedra vertices of the lost ones
 };
 TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh& isosurface,
                                         const std::vector<int>& isosurfaceComponent,
-                                        const std::vector<ComponentTopology>& components, double voxel);
+                                        const std::vector<ComponentTopology>& components,
+                                        const std::vector<int>& sampleSource, double voxel);
 
 /// Samples that Σ_P does not come near: points of rd.del (all on Σ) that are no vertex of Σ_P and
 /// lie farther than `reach` from every vertex of it. Such a sample's Voronoi cell holds part of Σ
-/// but none of its Voronoi edges changes label, so Σ_P cuts that part off (a one-vertex blob of
-/// a lost component). Reported beside the topology guard.
+/// but none of its Voronoi edges changes label, so Σ_P cuts that part off (emd_1832's 0.06 Å blob
+/// before the guard matched components one by one: 1.4 voxels). Reported, not refined.
 int uncoveredSamples(const RestrictedDelaunay& rd, double reach);
 
 /// rd.surface and rd.surfaceSample from rd.facets: the surface vertices numbered by first use

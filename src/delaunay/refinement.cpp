@@ -57,8 +57,9 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
   SamplingReport& rep = rd.report;
   rep.settings = static_cast<const SamplingSettings&>(opt);
   SamplingTimes& time = rep.times;
-  std::vector<Vec3> points =
-      timed(time.initialSamples, [&] { return detail::initialSamples(isosurface, padded, iso, opt, voxel); });
+  std::vector<int> sampleSource;  // per initial sample: its marching-tetrahedra vertex
+  std::vector<Vec3> points = timed(
+      time.initialSamples, [&] { return detail::initialSamples(isosurface, padded, iso, opt, voxel, &sampleSource); });
 
   rep.isosurfaceVertices = int(isosurface.vertices.size());
   rep.initialSamples = int(points.size());
@@ -115,7 +116,8 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
       if (!rep.closedManifold) return;
       timed(time.refinement, [&] {
         if (isosurfaceLabels.empty()) isosurfaceLabels = triangleComponents(isosurface);
-        mismatch = detail::locateTopologyMismatch(rd, isosurface, isosurfaceLabels, target.components, voxel);
+        mismatch =
+            detail::locateTopologyMismatch(rd, isosurface, isosurfaceLabels, target.components, sampleSource, voxel);
       });
       rep.unmatchedComponents = mismatch->unmatched;
       rep.lostComponents = mismatch->lost;
@@ -129,13 +131,15 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
     }
     // A manifold of the wrong topology: insert the crossings of every facet of the Σ_P components
     // that do not match their isosurface component, and the marching-tetrahedra vertices of the
-    // components Σ_P lost that are not samples yet. Only when none can be pointed at or they
+    // components Σ_P lost that are not samples yet (only of the lost ones: a split or a handle is
+    // refined by its crossings, and testing every vertex of GroEL's unmatched main component
+    // against the triangulation cost seconds). Only when none can be pointed at or they
     // yield nothing, tighten the size bound everywhere (DESIGN.md §4). The global halving alone
     // sent the 3PQR X-ray map from 5k to 1.4M inserted points for one spurious component.
     std::vector<Vec3> added;
     if (rep.closedManifold) {
       timed(time.refinement, [&] {
-        for (const Vec3& p : mismatch->unmatchedVertices)
+        for (const Vec3& p : mismatch->lostVertices)
           if (!detail::isVertexAt(dt, p)) added.push_back(p);
         const bool targeted = mismatch->unmatched > mismatch->lost;  // some unmatched one has Σ_P samples
         rep.targetedRounds += targeted || !added.empty();

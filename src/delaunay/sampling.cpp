@@ -9,6 +9,7 @@
 #include <span>
 
 #include "common/rows.hpp"
+#include "common/union_find.hpp"
 #include "common/scatter.hpp"
 #include "delaunay/detail_cgal.hpp"
 #include "delaunay/detail_sampling.hpp"
@@ -274,7 +275,7 @@ std::vector<double> localFeatureSize(const Mesh& m, const Volume& padded, double
 }
 
 std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, double iso,
-                                 const SamplingOptions& opt, double voxel) {
+                                 const SamplingOptions& opt, double voxel, std::vector<int>* sourceOut) {
   // Merge near-duplicates first: marching-tetrahedra vertices on different grid edges can
   // nearly coincide next to a grid vertex whose value is just above the isovalue.
   PoissonFilter dedupe(0.1 * voxel);
@@ -283,13 +284,20 @@ std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, d
   unique.reserve(isosurface.vertices.size());
   for (int v = 0; v < int(isosurface.vertices.size()); ++v)
     if (dedupe.tryKeep(isosurface.vertices[v])) unique.push_back(isosurface.vertices[v]), source.push_back(v);
-  if (opt.decimation <= 0) return unique;
+  if (opt.decimation <= 0) {
+    if (sourceOut) *sourceOut = std::move(source);
+    return unique;
+  }
   const double rmax = opt.decimation * voxel;
   if (opt.featureSensitivity <= 0) {
     PoissonFilter sparse(rmax);
     std::vector<Vec3> kept;
-    for (const Vec3& p : unique)
-      if (sparse.tryKeep(p)) kept.push_back(p);
+    if (sourceOut) sourceOut->clear();
+    for (std::size_t k = 0; k < unique.size(); ++k)
+      if (sparse.tryKeep(unique[k])) {
+        kept.push_back(unique[k]);
+        if (sourceOut) sourceOut->push_back(source[k]);
+      }
     return kept;
   }
   // Variable-radius Poisson disk: points in increasing radius (dense regions first); a point is
@@ -304,7 +312,10 @@ std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, d
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return radius[a] < radius[b]; });
   // Every kept q has radius[q] <= radius[p], so the search around p needs radius[p] only;
   // cells fitted to the typical radius keep the candidate lists short.
-  if (order.empty()) return {};
+  if (order.empty()) {
+    if (sourceOut) sourceOut->clear();
+    return {};
+  }
   CellGrid grid(std::max(2 * radius[order[order.size() / 2]], 0.5 * rmax));
   std::vector<int> kept;
   for (int k : order) {
@@ -317,7 +328,11 @@ std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, d
   std::sort(kept.begin(), kept.end());
   std::vector<Vec3> out;
   out.reserve(kept.size());
-  for (int k : kept) out.push_back(unique[k]);
+  if (sourceOut) sourceOut->clear();
+  for (int k : kept) {
+    out.push_back(unique[k]);
+    if (sourceOut) sourceOut->push_back(source[k]);
+  }
   return out;
 }
 
@@ -724,52 +739,77 @@ std::vector<int> vertexComponents(const Mesh& m, const std::vector<int>& triangl
 
 TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh& isosurface,
                                         const std::vector<int>& isosurfaceComponent,
-                                        const std::vector<ComponentTopology>& components, double voxel) {
-  // A grid over the marching-tetrahedra vertices for nearest queries.
+                                        const std::vector<ComponentTopology>& components,
+                                        const std::vector<int>& sampleSource, double voxel) {
   const std::vector<int> vertexComponent = vertexComponents(isosurface, isosurfaceComponent);
-  CellGrid grid(voxel);
-  for (int v = 0; v < int(isosurface.vertices.size()); ++v)
-    if (vertexComponent[v] >= 0) grid.add(grid.key(isosurface.vertices[v]), v);
-  auto componentNear = [&](Vec3 p) {
-    int best = -1;
-    double bestD = 0;
-    for (double r = voxel; best < 0 && r <= 8 * voxel; r *= 2)
-      grid.forWithin(p, r, [&](int v) {
-        const double d = squaredNorm(isosurface.vertices[v] - p);
-        if (best < 0 || d < bestD) best = v, bestD = d;
-        return true;
-      });
-    return best < 0 ? -1 : vertexComponent[best];
-  };
-  // Σ_P's components with their χ, and the vote of their samples.
+  // Σ_P's components, and χ = V - F/2 for each (a closed 2-manifold: E = 3F/2).
   const Mesh& m = rd.surface;
-  const MeshTopology sigma = analyzeMesh(m);
-  const std::vector<int> sigmaOf = vertexComponents(m, triangleComponents(m));
-  std::vector<std::vector<std::pair<int, int>>> votes(sigma.components.size());  // (isosurface component, count)
+  UnionFind uf(m.vertices.size());
+  for (const auto& t : m.triangles) uf.unite(t[0], t[1]), uf.unite(t[1], t[2]);
+  std::vector<int> sigmaOf(m.vertices.size(), -1), rootId(m.vertices.size(), -1);
+  int numSigma = 0;
   for (int v = 0; v < int(m.vertices.size()); ++v) {
-    const int c = componentNear(m.vertices[v]);
-    auto& vs = votes[sigmaOf[v]];
+    int& id = rootId[uf.find(v)];
+    if (id < 0) id = numSigma++;
+    sigmaOf[v] = id;
+  }
+  std::vector<int> sigmaEuler2(numSigma, 0);  // 2χ = 2V - F
+  for (int v = 0; v < int(m.vertices.size()); ++v) sigmaEuler2[sigmaOf[v]] += 2;
+  for (const auto& t : m.triangles) --sigmaEuler2[sigmaOf[t[0]]];
+  // The votes: a sample taken from a marching-tetrahedra vertex votes for that vertex's
+  // component; a refinement point (no source) only in a Σ_P component without any such sample,
+  // by its nearest marching-tetrahedra vertex (the grid is built only then: on GroEL 256 it cost
+  // seconds per check).
+  std::vector<std::vector<std::pair<int, int>>> votes(numSigma);  // (isosurface component, count)
+  auto vote = [&](int sigma, int c) {
+    auto& vs = votes[sigma];
     auto it = std::find_if(vs.begin(), vs.end(), [&](const auto& e) { return e.first == c; });
     if (it == vs.end()) vs.push_back({c, 1});
     else ++it->second;
+  };
+  auto sourceOf = [&](int v) {
+    const int p = rd.surfaceSample[v];
+    return p < int(sampleSource.size()) ? sampleSource[p] : -1;
+  };
+  for (int v = 0; v < int(m.vertices.size()); ++v)
+    if (const int src = sourceOf(v); src >= 0) vote(sigmaOf[v], vertexComponent[src]);
+  std::vector<std::uint8_t> unsourced(numSigma);
+  for (int c = 0; c < numSigma; ++c) unsourced[c] = votes[c].empty();
+  std::optional<CellGrid> grid;
+  for (int v = 0; v < int(m.vertices.size()); ++v) {
+    if (!unsourced[sigmaOf[v]]) continue;
+    if (!grid) {
+      grid.emplace(voxel);
+      for (int w = 0; w < int(isosurface.vertices.size()); ++w)
+        if (vertexComponent[w] >= 0) grid->add(grid->key(isosurface.vertices[w]), w);
+    }
+    int best = -1;
+    double bestD = 0;
+    for (double r = voxel; best < 0 && r <= 8 * voxel; r *= 2)
+      grid->forWithin(m.vertices[v], r, [&](int w) {
+        const double d = squaredNorm(isosurface.vertices[w] - m.vertices[v]);
+        if (best < 0 || d < bestD) best = w, bestD = d;
+        return true;
+      });
+    vote(sigmaOf[v], best < 0 ? -1 : vertexComponent[best]);
   }
-  std::vector<int> owner(votes.size()), count(components.size(), 0), euler(components.size(), 0);
-  for (std::size_t s = 0; s < votes.size(); ++s) {
+  std::vector<int> owner(numSigma), count(components.size(), 0), euler2(components.size(), 0);
+  for (int s = 0; s < numSigma; ++s) {
     owner[s] = std::max_element(votes[s].begin(), votes[s].end(), [](const auto& a, const auto& b) {
                  return a.second < b.second || (a.second == b.second && a.first > b.first);
                })->first;
-    if (owner[s] >= 0) ++count[owner[s]], euler[owner[s]] += sigma.components[s].euler;
+    if (owner[s] >= 0) ++count[owner[s]], euler2[owner[s]] += sigmaEuler2[s];
   }
   TopologyMismatch out;
   out.samples.assign(rd.del.points.size(), 0);
   std::vector<std::uint8_t> bad(components.size(), 0);
   for (std::size_t c = 0; c < components.size(); ++c) {
-    bad[c] = count[c] != 1 || euler[c] != components[c].euler;
+    bad[c] = count[c] != 1 || euler2[c] != 2 * components[c].euler;
     out.unmatched += bad[c];
     out.lost += count[c] == 0;
   }
   for (int v = 0; v < int(isosurface.vertices.size()); ++v)
-    if (vertexComponent[v] >= 0 && bad[vertexComponent[v]]) out.unmatchedVertices.push_back(isosurface.vertices[v]);
+    if (vertexComponent[v] >= 0 && count[vertexComponent[v]] == 0) out.lostVertices.push_back(isosurface.vertices[v]);
   for (int v = 0; v < int(m.vertices.size()); ++v)
     if (owner[sigmaOf[v]] < 0 || bad[owner[sigmaOf[v]]]) out.samples[rd.surfaceSample[v]] = 1;
   return out;
