@@ -463,6 +463,20 @@ TEST(RestrictedDelaunay, TopologyIsMatchedComponentByComponent) {
     EXPECT_EQ(m.lostVertices.size(), 6u);  // the second octahedron's
     EXPECT_EQ(std::count(m.samples.begin(), m.samples.end(), 1), 12);  // both Σ_P components
   }
+  // A right surface with a small spurious piece beside it: only the piece is refined (pieces of
+  // similar size, as above, are a split: both are).
+  const Volume ballField = sampleField([](Vec3 p) { return 4.0 - norm(p); }, 6, 1.0, {0.13, 0.29, 0.07});
+  const Mesh ball = extractIsosurface(ballField, effectiveIsovalue(ballField, 0.0));
+  ASSERT_GT(ball.vertices.size(), 100u);
+  RestrictedDelaunay rdBall;
+  rdBall.surface = join(ball, octahedron({4.5, 0, 0}, 0.3));
+  rdBall.del.points = rdBall.surface.vertices;
+  for (int v = 0; v < int(rdBall.surface.vertices.size()); ++v) rdBall.surfaceSample.push_back(v);
+  const detail::TopologyMismatch mb =
+      detail::locateTopologyMismatch(rdBall, ball, triangleComponents(ball), analyzeMesh(ball).components, {}, 1.0);
+  EXPECT_EQ(mb.unmatched, 1);
+  EXPECT_EQ(std::count(mb.samples.begin(), mb.samples.end(), 1), 6);
+  for (std::size_t v = 0; v < ball.vertices.size(); ++v) EXPECT_EQ(mb.samples[v], 0);
   // The same Σ_P for the first octahedron alone: matched.
   const Mesh one = octahedron({0, 0, 0}, 2);
   const MeshTopology oneTopo = analyzeMesh(one);

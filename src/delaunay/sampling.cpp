@@ -810,8 +810,27 @@ TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh
   }
   for (int v = 0; v < int(isosurface.vertices.size()); ++v)
     if (vertexComponent[v] >= 0 && count[vertexComponent[v]] == 0) out.lostVertices.push_back(isosurface.vertices[v]);
+  // Where to refine: the Σ_P components of an unmatched one, except, when it has several, its
+  // largest if that one has the right χ and is over kSpuriousRatio times any other (they are
+  // spurious pieces beside a right surface: refining the whole of the 3PQR X-ray map's main
+  // component for a 144-vertex sphere inserted 106k points). Pieces of similar size are a split:
+  // both sides are refined (3PQR at 1σ: one side only did not converge).
+  constexpr int kSpuriousRatio = 10;
+  std::vector<int> sigmaSize(numSigma, 0), largest(components.size(), -1), second(components.size(), 0);
+  for (int v = 0; v < int(m.vertices.size()); ++v) ++sigmaSize[sigmaOf[v]];
+  for (int s = 0; s < numSigma; ++s)
+    if (const int c = owner[s]; c >= 0 && (largest[c] < 0 || sigmaSize[s] > sigmaSize[largest[c]])) largest[c] = s;
+  for (int s = 0; s < numSigma; ++s)
+    if (const int c = owner[s]; c >= 0 && s != largest[c]) second[c] = std::max(second[c], sigmaSize[s]);
+  std::vector<std::uint8_t> refine(numSigma, 0);
+  for (int s = 0; s < numSigma; ++s) {
+    const int c = owner[s];
+    const bool rightBesideSpurious = c >= 0 && count[c] > 1 && s == largest[c] &&
+                                     sigmaEuler2[s] == 2 * components[c].euler && sigmaSize[s] > kSpuriousRatio * second[c];
+    refine[s] = c < 0 || (bad[c] && !rightBesideSpurious);
+  }
   for (int v = 0; v < int(m.vertices.size()); ++v)
-    if (owner[sigmaOf[v]] < 0 || bad[owner[sigmaOf[v]]]) out.samples[rd.surfaceSample[v]] = 1;
+    if (refine[sigmaOf[v]]) out.samples[rd.surfaceSample[v]] = 1;
   return out;
 }
 
