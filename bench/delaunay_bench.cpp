@@ -43,6 +43,9 @@
 //   1GRM 1 Å after 0.74, 1EVE 1 Å 0.90, GroEL 256 1.00 (refine 6.9, flow 6.7, features 4.7 s);
 //   1GRM 0.5 Å full 0.60 / fs 0.57 (samples 40.1k / 15.5k, cgal_s 0.25 / 0.10);
 //   1EVE 0.5 Å full 0.73 / fs 0.72 (samples 358k / 167k, cgal_s 1.89 / 0.96).
+// Stop 19, one full run with the per-component guard (votes by source vertex): 1GRM 0.80, 1EVE
+//   0.83, GroEL 256 1.10 (cgal_s 14.0; refine 6.0, flow 5.5, features 3.9 s; 0.985 in a GroEL-only
+//   run with cgal_s 17.3), 1GRM 0.5 Å full 0.78 / fs 0.68, 1EVE 0.5 Å full 0.73 / fs 0.89.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
