@@ -184,9 +184,17 @@ RootedTree rootTree(const PaddedGrid& g, const std::vector<std::uint32_t>& nodeV
   tbb::parallel_invoke([&] { numberTree(raw, nn, t, rec); },
                        [&] {
                          tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodeVertices.size()), [&](const auto& range) {
-                           for (std::size_t q = range.begin(); q != range.end(); ++q) {
+                           // The nodes are in rank order, scattered over the grid: their values
+                           // are prefetched kAhead nodes ahead (band noise 128³: 12-16 -> 7 ms).
+                           constexpr std::size_t kAhead = 16;
+                           auto valueAt = [&](std::size_t q) -> const float& {
                              const auto p = g.coords(nodeVertices[q]);
-                             t.node[q].key = simulationKey(g.value(p[0], p[1], p[2]), nodeVertices[q]);
+                             return g.isPad(p[0], p[1], p[2]) ? g.padValue
+                                                              : g.volume->values[g.volume->index(p[0] - 1, p[1] - 1, p[2] - 1)];
+                           };
+                           for (std::size_t q = range.begin(); q != range.end(); ++q) {
+                             if (q + kAhead < range.end()) __builtin_prefetch(&valueAt(q + kAhead));
+                             t.node[q].key = simulationKey(valueAt(q), nodeVertices[q]);
                            }
                          });
                          arcsByParent(raw, nn, t, next, byParent);
