@@ -487,6 +487,49 @@ TEST(RestrictedDelaunay, TopologyIsMatchedComponentByComponent) {
   EXPECT_EQ(detail::locateTopologyMismatch(rdOne, one, triangleComponents(one), oneTopo.components, {}, 1.0).unmatched, 0);
 }
 
+// One Σ_P component of the wrong χ: refinement is focused on its vertices within a voxel of
+// the samples that are not on Σ_P (where the surfaces part), the whole component only when
+// there are none. Isosurface: an octahedron (χ 2); Σ_P: a torus (χ 0) around it.
+TEST(RestrictedDelaunay, WrongGenusIsRefinedWhereSamplesAreOffTheSurface) {
+  const Mesh iso = octahedron({0, 0, 0}, 3);
+  Mesh torus;
+  const int n = 24, m = 8;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      const double u = 2 * M_PI * i / n, w = 2 * M_PI * j / m, rr = 3 + std::cos(w);
+      torus.vertices.push_back({rr * std::cos(u), rr * std::sin(u), std::sin(w)});
+    }
+  auto at = [&](int i, int j) { return (i % n) * m + (j % m); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      torus.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      torus.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  ASSERT_EQ(analyzeMesh(torus).euler, 0);
+  RestrictedDelaunay rd;
+  rd.surface = torus;
+  rd.del.points = torus.vertices;
+  for (int v = 0; v < int(torus.vertices.size()); ++v) rd.surfaceSample.push_back(v);
+  const auto labels = triangleComponents(iso);
+  const auto components = analyzeMesh(iso).components;
+  auto flagged = [](const detail::TopologyMismatch& mm) { return std::count(mm.samples.begin(), mm.samples.end(), 1); };
+  const detail::TopologyMismatch whole = detail::locateTopologyMismatch(rd, iso, labels, components, {}, 1.0);
+  EXPECT_EQ(whole.unmatched, 1);
+  EXPECT_EQ(flagged(whole), n * m);
+  // A sample taken from the octahedron's vertex 0 that Σ_P misses, next to the torus vertex (4, 0, 0).
+  rd.del.points.push_back({4.2, 0.1, 0});
+  std::vector<int> source(torus.vertices.size(), -1);
+  source.push_back(0);
+  const detail::TopologyMismatch focused = detail::locateTopologyMismatch(rd, iso, labels, components, source, 1.0);
+  EXPECT_EQ(focused.unmatched, 1);
+  int within = 0;
+  for (const Vec3& v : torus.vertices) within += squaredNorm(v - Vec3{4.2, 0.1, 0}) <= 1.0;
+  ASSERT_GT(within, 0);
+  EXPECT_EQ(flagged(focused), within);
+  EXPECT_EQ(focused.samples[at(0, 0)], 1);  // (4, 0, 0)
+  EXPECT_EQ(focused.samples[at(12, 0)], 0);  // (-4, 0, 0)
+}
+
 // A component smaller than the near-duplicate merge of the initial samples (0.1 voxel): one
 // grid vertex barely above the isovalue beside a ball, its 14 crossings within 0.01 voxel, one
 // sample after the merge, so Σ_P lost it. Refinement inserts the marching-tetrahedra vertices of

@@ -829,8 +829,34 @@ TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh
                                      sigmaEuler2[s] == 2 * components[c].euler && sigmaSize[s] > kSpuriousRatio * second[c];
     refine[s] = c < 0 || (bad[c] && !rightBesideSpurious);
   }
-  for (int v = 0; v < int(m.vertices.size()); ++v)
-    if (refine[sigmaOf[v]]) out.samples[rd.surfaceSample[v]] = 1;
+  // One Σ_P component of the wrong χ (a handle too many or too few): the geometry agrees almost
+  // everywhere (3PQR at 1σ: every facet within 0.21 voxel of the isosurface), and where it
+  // does not, samples of that component are not on Σ_P. Only the Σ_P vertices within a voxel of
+  // those are refined; the whole component only when it has none (one crossing per facet:
+  // 240k points for the 3PQR map's main component).
+  std::vector<std::uint8_t> onSigma(rd.del.points.size(), 0);
+  for (int p : rd.surfaceSample) onSigma[p] = 1;
+  std::vector<std::vector<Vec3>> offSamples(components.size());
+  for (int p = 0; p < int(sampleSource.size()) && p < int(onSigma.size()); ++p)
+    if (!onSigma[p] && sampleSource[p] >= 0)
+      if (const int c = vertexComponent[sampleSource[p]]; c >= 0 && bad[c] && count[c] == 1)
+        offSamples[c].push_back(rd.del.points[p]);
+  std::vector<std::optional<CellGrid>> near(components.size());
+  for (std::size_t c = 0; c < components.size(); ++c)
+    if (!offSamples[c].empty()) {
+      near[c].emplace(voxel);
+      for (int k = 0; k < int(offSamples[c].size()); ++k) near[c]->add(near[c]->key(offSamples[c][k]), k);
+    }
+  for (int v = 0; v < int(m.vertices.size()); ++v) {
+    if (!refine[sigmaOf[v]]) continue;
+    const int c = owner[sigmaOf[v]];
+    const bool focused = c >= 0 && near[c].has_value();
+    if (focused && near[c]->forWithin(m.vertices[v], voxel, [&](int k) {
+          return squaredNorm(m.vertices[v] - offSamples[c][k]) > voxel * voxel;
+        }))
+      continue;  // no off-Σ_P sample within a voxel
+    out.samples[rd.surfaceSample[v]] = 1;
+  }
   return out;
 }
 
