@@ -735,49 +735,53 @@ std::vector<int> vertexComponents(const Mesh& m, const std::vector<int>& triangl
   return out;
 }
 
-}  // namespace
-
-TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh& isosurface,
-                                        const std::vector<int>& isosurfaceComponent,
-                                        const std::vector<ComponentTopology>& components,
-                                        const std::vector<int>& sampleSource, double voxel) {
-  const std::vector<int> vertexComponent = vertexComponents(isosurface, isosurfaceComponent);
-  // Σ_P's components, and χ = V - F/2 for each (a closed 2-manifold: E = 3F/2).
-  const Mesh& m = rd.surface;
+/// The components of a closed 2-manifold (Σ_P when it is checked): per vertex its component,
+/// per component its vertices and 2χ = 2V - F (E = 3F/2), from one union-find.
+struct ManifoldComponents {
+  std::vector<int> of;  // per vertex
+  std::vector<int> size, euler2;
+  int count() const { return int(size.size()); }
+};
+ManifoldComponents manifoldComponents(const Mesh& m) {
   UnionFind uf(m.vertices.size());
   for (const auto& t : m.triangles) uf.unite(t[0], t[1]), uf.unite(t[1], t[2]);
-  std::vector<int> sigmaOf(m.vertices.size(), -1), rootId(m.vertices.size(), -1);
-  int numSigma = 0;
+  ManifoldComponents mc;
+  mc.of.assign(m.vertices.size(), -1);
+  std::vector<int> idOfRoot(m.vertices.size(), -1);
   for (int v = 0; v < int(m.vertices.size()); ++v) {
-    int& id = rootId[uf.find(v)];
-    if (id < 0) id = numSigma++;
-    sigmaOf[v] = id;
+    int& id = idOfRoot[uf.find(v)];
+    if (id < 0) id = mc.count(), mc.size.push_back(0), mc.euler2.push_back(0);
+    mc.of[v] = id;
+    ++mc.size[id];
+    mc.euler2[id] += 2;
   }
-  std::vector<int> sigmaEuler2(numSigma, 0);  // 2χ = 2V - F
-  for (int v = 0; v < int(m.vertices.size()); ++v) sigmaEuler2[sigmaOf[v]] += 2;
-  for (const auto& t : m.triangles) --sigmaEuler2[sigmaOf[t[0]]];
-  // The votes: a sample taken from a marching-tetrahedra vertex votes for that vertex's
-  // component; a refinement point (no source) only in a Σ_P component without any such sample,
-  // by its nearest marching-tetrahedra vertex (the grid is built only then: on GroEL 256 it cost
-  // seconds per check).
-  std::vector<std::vector<std::pair<int, int>>> votes(numSigma);  // (isosurface component, count)
-  auto vote = [&](int sigma, int c) {
-    auto& vs = votes[sigma];
+  for (const auto& t : m.triangles) --mc.euler2[mc.of[t[0]]];
+  return mc;
+}
+
+/// The isosurface component each Σ_P component belongs to (-1: none near): the majority of its
+/// samples' source vertices; a component of refinement points only (no source) by its vertices'
+/// nearest marching-tetrahedra vertices, whose grid is built only then (on GroEL 256 the
+/// nearest queries for every vertex cost 5 s per check, the sources 0.24 s).
+std::vector<int> sigmaOwners(const RestrictedDelaunay& rd, const ManifoldComponents& sigma, const Mesh& isosurface,
+                             const std::vector<int>& vertexComponent, const std::vector<int>& sampleSource,
+                             double voxel) {
+  const Mesh& m = rd.surface;
+  std::vector<std::vector<std::pair<int, int>>> votes(sigma.count());  // (isosurface component, count)
+  auto vote = [&](int s, int c) {
+    auto& vs = votes[s];
     auto it = std::find_if(vs.begin(), vs.end(), [&](const auto& e) { return e.first == c; });
     if (it == vs.end()) vs.push_back({c, 1});
     else ++it->second;
   };
-  auto sourceOf = [&](int v) {
-    const int p = rd.surfaceSample[v];
-    return p < int(sampleSource.size()) ? sampleSource[p] : -1;
-  };
   for (int v = 0; v < int(m.vertices.size()); ++v)
-    if (const int src = sourceOf(v); src >= 0) vote(sigmaOf[v], vertexComponent[src]);
-  std::vector<std::uint8_t> unsourced(numSigma);
-  for (int c = 0; c < numSigma; ++c) unsourced[c] = votes[c].empty();
+    if (const int p = rd.surfaceSample[v]; p < int(sampleSource.size()) && sampleSource[p] >= 0)
+      vote(sigma.of[v], vertexComponent[sampleSource[p]]);
+  std::vector<std::uint8_t> unsourced(sigma.count());
+  for (int s = 0; s < sigma.count(); ++s) unsourced[s] = votes[s].empty();
   std::optional<CellGrid> grid;
   for (int v = 0; v < int(m.vertices.size()); ++v) {
-    if (!unsourced[sigmaOf[v]]) continue;
+    if (!unsourced[sigma.of[v]]) continue;
     if (!grid) {
       grid.emplace(voxel);
       for (int w = 0; w < int(isosurface.vertices.size()); ++w)
@@ -791,17 +795,72 @@ TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh
         if (best < 0 || d < bestD) best = w, bestD = d;
         return true;
       });
-    vote(sigmaOf[v], best < 0 ? -1 : vertexComponent[best]);
+    vote(sigma.of[v], best < 0 ? -1 : vertexComponent[best]);
   }
-  std::vector<int> owner(numSigma), count(components.size(), 0), euler2(components.size(), 0);
-  for (int s = 0; s < numSigma; ++s) {
+  std::vector<int> owner(sigma.count());
+  for (int s = 0; s < sigma.count(); ++s)
     owner[s] = std::max_element(votes[s].begin(), votes[s].end(), [](const auto& a, const auto& b) {
                  return a.second < b.second || (a.second == b.second && a.first > b.first);
                })->first;
-    if (owner[s] >= 0) ++count[owner[s]], euler2[owner[s]] += sigmaEuler2[s];
+  return owner;
+}
+
+/// Which Σ_P components to refine: those of an unmatched isosurface component, except, when it
+/// has several, its largest if that one has the right χ and over kSpuriousRatio times the
+/// vertices of any other (they are spurious pieces beside a right surface: refining the whole of
+/// the 3PQR X-ray map's main component for a 144-vertex sphere inserted 106k points). Pieces of
+/// similar size are a split: both sides are refined (3PQR at 1σ: one side only did not converge).
+std::vector<std::uint8_t> componentsToRefine(const ManifoldComponents& sigma, const std::vector<int>& owner,
+                                             const std::vector<int>& count, const std::vector<std::uint8_t>& bad,
+                                             const std::vector<ComponentTopology>& components) {
+  constexpr int kSpuriousRatio = 10;
+  std::vector<int> largest(components.size(), -1), second(components.size(), 0);
+  for (int s = 0; s < sigma.count(); ++s)
+    if (const int c = owner[s]; c >= 0 && (largest[c] < 0 || sigma.size[s] > sigma.size[largest[c]])) largest[c] = s;
+  for (int s = 0; s < sigma.count(); ++s)
+    if (const int c = owner[s]; c >= 0 && s != largest[c]) second[c] = std::max(second[c], sigma.size[s]);
+  std::vector<std::uint8_t> refine(sigma.count(), 0);
+  for (int s = 0; s < sigma.count(); ++s) {
+    const int c = owner[s];
+    const bool rightBesideSpurious = c >= 0 && count[c] > 1 && s == largest[c] &&
+                                     sigma.euler2[s] == 2 * components[c].euler && sigma.size[s] > kSpuriousRatio * second[c];
+    refine[s] = c < 0 || (bad[c] && !rightBesideSpurious);
   }
+  return refine;
+}
+
+/// Per unmatched isosurface component with one Σ_P component (of the wrong χ: a handle too many
+/// or too few), its samples that are not on Σ_P. The geometry agrees almost everywhere (3PQR at
+/// 1σ: every facet within 0.21 voxel of the isosurface); these mark where it does not, so only
+/// the Σ_P vertices within a voxel of them are refined, the whole component only when it has
+/// none (one crossing per facet: 240k points for the 3PQR map's main component).
+std::vector<std::vector<Vec3>> offSurfaceSamples(const RestrictedDelaunay& rd, const std::vector<int>& sampleSource,
+                                                 const std::vector<int>& vertexComponent, const std::vector<int>& count,
+                                                 const std::vector<std::uint8_t>& bad) {
+  std::vector<std::uint8_t> onSigma(rd.del.points.size(), 0);
+  for (int p : rd.surfaceSample) onSigma[p] = 1;
+  std::vector<std::vector<Vec3>> off(count.size());
+  for (int p = 0; p < int(std::min(sampleSource.size(), onSigma.size())); ++p)
+    if (!onSigma[p] && sampleSource[p] >= 0)
+      if (const int c = vertexComponent[sampleSource[p]]; c >= 0 && bad[c] && count[c] == 1)
+        off[c].push_back(rd.del.points[p]);
+  return off;
+}
+
+}  // namespace
+
+TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh& isosurface,
+                                        const std::vector<int>& isosurfaceComponent,
+                                        const std::vector<ComponentTopology>& components,
+                                        const std::vector<int>& sampleSource, double voxel) {
+  const std::vector<int> vertexComponent = vertexComponents(isosurface, isosurfaceComponent);
+  const Mesh& m = rd.surface;
+  const ManifoldComponents sigma = manifoldComponents(m);
+  const std::vector<int> owner = sigmaOwners(rd, sigma, isosurface, vertexComponent, sampleSource, voxel);
+  std::vector<int> count(components.size(), 0), euler2(components.size(), 0);
+  for (int s = 0; s < sigma.count(); ++s)
+    if (owner[s] >= 0) ++count[owner[s]], euler2[owner[s]] += sigma.euler2[s];
   TopologyMismatch out;
-  out.samples.assign(rd.del.points.size(), 0);
   std::vector<std::uint8_t> bad(components.size(), 0);
   for (std::size_t c = 0; c < components.size(); ++c) {
     bad[c] = count[c] != 1 || euler2[c] != 2 * components[c].euler;
@@ -810,52 +869,22 @@ TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh
   }
   for (int v = 0; v < int(isosurface.vertices.size()); ++v)
     if (vertexComponent[v] >= 0 && count[vertexComponent[v]] == 0) out.lostVertices.push_back(isosurface.vertices[v]);
-  // Where to refine: the Σ_P components of an unmatched one, except, when it has several, its
-  // largest if that one has the right χ and is over kSpuriousRatio times any other (they are
-  // spurious pieces beside a right surface: refining the whole of the 3PQR X-ray map's main
-  // component for a 144-vertex sphere inserted 106k points). Pieces of similar size are a split:
-  // both sides are refined (3PQR at 1σ: one side only did not converge).
-  constexpr int kSpuriousRatio = 10;
-  std::vector<int> sigmaSize(numSigma, 0), largest(components.size(), -1), second(components.size(), 0);
-  for (int v = 0; v < int(m.vertices.size()); ++v) ++sigmaSize[sigmaOf[v]];
-  for (int s = 0; s < numSigma; ++s)
-    if (const int c = owner[s]; c >= 0 && (largest[c] < 0 || sigmaSize[s] > sigmaSize[largest[c]])) largest[c] = s;
-  for (int s = 0; s < numSigma; ++s)
-    if (const int c = owner[s]; c >= 0 && s != largest[c]) second[c] = std::max(second[c], sigmaSize[s]);
-  std::vector<std::uint8_t> refine(numSigma, 0);
-  for (int s = 0; s < numSigma; ++s) {
-    const int c = owner[s];
-    const bool rightBesideSpurious = c >= 0 && count[c] > 1 && s == largest[c] &&
-                                     sigmaEuler2[s] == 2 * components[c].euler && sigmaSize[s] > kSpuriousRatio * second[c];
-    refine[s] = c < 0 || (bad[c] && !rightBesideSpurious);
-  }
-  // One Σ_P component of the wrong χ (a handle too many or too few): the geometry agrees almost
-  // everywhere (3PQR at 1σ: every facet within 0.21 voxel of the isosurface), and where it
-  // does not, samples of that component are not on Σ_P. Only the Σ_P vertices within a voxel of
-  // those are refined; the whole component only when it has none (one crossing per facet:
-  // 240k points for the 3PQR map's main component).
-  std::vector<std::uint8_t> onSigma(rd.del.points.size(), 0);
-  for (int p : rd.surfaceSample) onSigma[p] = 1;
-  std::vector<std::vector<Vec3>> offSamples(components.size());
-  for (int p = 0; p < int(sampleSource.size()) && p < int(onSigma.size()); ++p)
-    if (!onSigma[p] && sampleSource[p] >= 0)
-      if (const int c = vertexComponent[sampleSource[p]]; c >= 0 && bad[c] && count[c] == 1)
-        offSamples[c].push_back(rd.del.points[p]);
-  std::vector<std::optional<CellGrid>> near(components.size());
+  const std::vector<std::uint8_t> refine = componentsToRefine(sigma, owner, count, bad, components);
+  const std::vector<std::vector<Vec3>> off = offSurfaceSamples(rd, sampleSource, vertexComponent, count, bad);
+  std::vector<std::optional<CellGrid>> offGrid(components.size());
   for (std::size_t c = 0; c < components.size(); ++c)
-    if (!offSamples[c].empty()) {
-      near[c].emplace(voxel);
-      for (int k = 0; k < int(offSamples[c].size()); ++k) near[c]->add(near[c]->key(offSamples[c][k]), k);
+    if (!off[c].empty()) {
+      offGrid[c].emplace(voxel);
+      for (int k = 0; k < int(off[c].size()); ++k) offGrid[c]->add(offGrid[c]->key(off[c][k]), k);
     }
+  out.samples.assign(rd.del.points.size(), 0);
   for (int v = 0; v < int(m.vertices.size()); ++v) {
-    if (!refine[sigmaOf[v]]) continue;
-    const int c = owner[sigmaOf[v]];
-    const bool focused = c >= 0 && near[c].has_value();
-    if (focused && near[c]->forWithin(m.vertices[v], voxel, [&](int k) {
-          return squaredNorm(m.vertices[v] - offSamples[c][k]) > voxel * voxel;
-        }))
-      continue;  // no off-Σ_P sample within a voxel
-    out.samples[rd.surfaceSample[v]] = 1;
+    if (!refine[sigma.of[v]]) continue;
+    const int c = owner[sigma.of[v]];
+    const bool farFromOff = c >= 0 && offGrid[c] && offGrid[c]->forWithin(m.vertices[v], voxel, [&](int k) {
+      return squaredNorm(m.vertices[v] - off[c][k]) > voxel * voxel;
+    });
+    if (!farFromOff) out.samples[rd.surfaceSample[v]] = 1;
   }
   return out;
 }
