@@ -106,6 +106,9 @@ Analysis runAnalysis(AnalysisOptions& o) {
     std::fprintf(stderr, "isocurate: the level set reaches the map's box; its cap there was rounded over %d voxels "
                          "(Σ_P failed with the box's right-angled edge; components and genus unchanged)\n",
                  a.result.roundedPadding);
+  if (a.result.regularized > PipelineOptions::kAutoRegularize && !o.common.quiet)
+    std::fprintf(stderr, "isocurate: Σ_P passed only with the stronger regularization (%.2g: samples that near the "
+                         "isovalue moved off it; components and genus unchanged)\n", a.result.regularized);
   const SamplingReport& r = a.result.restricted.report;
   if (!r.ok() && !o.common.quiet)
     std::fprintf(stderr, "isocurate: WARNING: %s; features below are computed on a surface that is not what it "

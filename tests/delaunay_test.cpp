@@ -566,6 +566,7 @@ TEST(RestrictedDelaunay, RoundedPaddingClosesABoxCutXrayMap) {
   EXPECT_FALSE(levelSetTouchesBox(padVolume(ball.volume), ball.isovalue));
   PipelineOptions po;
   po.roundBoxCrease = false;
+  po.lastResortRegularize = 0;  // which passes here too (without the rounded cap)
   const SurfaceAnalysis cut = analyzeSurface(padded, iso, po);
   EXPECT_FALSE(cut.restricted.report.ok()) << "the box-cut surface now passes: pick another case for this test";
   EXPECT_EQ(cut.roundedPadding, 0);
@@ -584,6 +585,30 @@ TEST(RestrictedDelaunay, RoundedPaddingClosesABoxCutXrayMap) {
   EXPECT_EQ(r.at(4, 4, 4), map.at(0, 0, 0));
   EXPECT_EQ(r.at(4 + 17, 4 + 9, 4 + 5), map.at(17, 9, 5));
   EXPECT_EQ(r.at(0, 0, 0), padded.at(0, 0, 0));  // the outermost layer keeps the pad value
+}
+
+// The last resort: the 3PQR X-ray map at 0.5σ (755 components) stays non-manifold after the
+// unregularized, the regularized (0.2) and the rounded-cap attempts, at necks between samples
+// moved to iso ± 0.2 of a crossing jump; regularizing by 0.5 opens them and Σ_P passes. The
+// isosurface's components and χ are those of the map's own level set (regularization keeps
+// every sample's side).
+TEST(RestrictedDelaunay, StrongerRegularizationIsTheLastResort) {
+  const Volume map = readMap(std::filesystem::path(ISOCURATE_DATA_DIR) / "3PQR_xray_density.ccp4.gz");
+  const ValueStats st = computeStats(map);
+  const Volume padded = padVolume(map);
+  const double iso = st.mean + 0.5 * st.rms;
+  const SurfaceAnalysis a = analyzeSurface(padded, iso);
+  ASSERT_TRUE(a.restricted.report.ok()) << a.restricted.report.failure;
+  EXPECT_EQ(a.regularized, PipelineOptions{}.lastResortRegularize);
+  const MeshTopology own = analyzeMesh(extractIsosurface(padded, effectiveIsovalue(padded, iso)));
+  EXPECT_EQ(a.isosurfaceTopology.components.size(), own.components.size());
+  EXPECT_EQ(a.isosurfaceTopology.euler, own.euler);
+  const MeshTopology sigma = analyzeMesh(a.restricted.surface);
+  EXPECT_EQ(sigma.components.size(), own.components.size());
+  EXPECT_EQ(sigma.euler, own.euler);
+  bool weakerTimed = false;
+  for (const StepTime& t : a.times) weakerTimed |= t.step == "delaunay (weaker regularization attempt)";
+  EXPECT_TRUE(weakerTimed);
 }
 
 namespace {

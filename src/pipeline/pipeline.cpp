@@ -33,7 +33,8 @@ SurfaceAnalysis analyzeOnce(const Volume& padded, double iso, const PipelineOpti
   return a;
 }
 
-/// `a` replaces an earlier attempt: the earlier steps' times go first, labelled with `label`.
+/// `a` replaces an earlier attempt: the earlier steps' times go first, labelled with `label`
+/// (appended to the labels of attempts before it, so that every key of the report stays unique).
 void keepEarlierTimes(SurfaceAnalysis& a, std::vector<StepTime> earlier, const char* label) {
   for (StepTime& t : earlier) t.step += label;
   a.times.insert(a.times.begin(), earlier.begin(), earlier.end());
@@ -73,27 +74,52 @@ void fallBackToFullSampling(SurfaceAnalysis& a, const Volume& padded, double iso
   a.sparseFallback = std::move(failure);
 }
 
+/// `b`, a retry of the failed analysis `a`, replaces it if its Σ_P passes and the isosurface's
+/// components and χ are unchanged (rounding the cap and regularizing never change them: checked,
+/// not assumed), a's times going first labelled `replaced`; else b's times are appended to a's,
+/// labelled `failed`.
+void adoptIfBetter(SurfaceAnalysis& a, SurfaceAnalysis b, const char* replaced, const char* failed) {
+  const MeshTopology &was = a.isosurfaceTopology, &now = b.isosurfaceTopology;
+  const bool better =
+      b.restricted.report.ok() && now.components.size() == was.components.size() && now.euler == was.euler;
+  if (!better) {
+    for (StepTime& t : b.times) t.step += failed;
+    a.times.insert(a.times.end(), b.times.begin(), b.times.end());
+    return;
+  }
+  keepEarlierTimes(b, std::move(a.times), replaced);
+  b.sparseFallback = std::move(a.sparseFallback);
+  a = std::move(b);
+}
+
+/// Whether the level set reaches the map's box and its cap may be rounded.
+bool boxCut(const Volume& padded, double iso, const PipelineOptions& opt) {
+  return opt.roundBoxCrease && levelSetTouchesBox(padded, iso);
+}
+
 /// A level set cut by the map's box is closed by the pad layer with a right-angled crease, which
 /// restricted Delaunay refinement (made for smooth surfaces) cannot resolve: the 3PQR X-ray map
 /// at 3σ stayed non-manifold at the box faces only (with the cap rounded: 795 points, 2 rounds).
 /// Then try once more with the cap rounded; keep that result only if its Σ_P passes.
 void roundBoxCutCap(SurfaceAnalysis& a, const Volume& padded, double iso, const PipelineOptions& opt) {
-  if (a.restricted.report.ok() || !opt.roundBoxCrease || !levelSetTouchesBox(padded, iso)) return;
+  if (a.restricted.report.ok() || !boxCut(padded, iso, opt)) return;
   const PipelineOptions used = a.sparseFallback.empty() ? opt : fullSampling(opt);
   SurfaceAnalysis b = analyzeOnce(roundedPadding(padded, iso, kRoundedLayers), iso, used, a.regularized);
-  // Rounding moves the cap, never the level set's topology; checked, not assumed.
-  const MeshTopology &was = a.isosurfaceTopology, &now = b.isosurfaceTopology;
-  const bool better =
-      b.restricted.report.ok() && now.components.size() == was.components.size() && now.euler == was.euler;
-  if (!better) {
-    for (StepTime& t : b.times) t.step += " (rounded padding attempt)";
-    a.times.insert(a.times.end(), b.times.begin(), b.times.end());
-    return;
-  }
-  keepEarlierTimes(b, std::move(a.times), " (box-cut attempt)");
-  b.sparseFallback = std::move(a.sparseFallback);
   b.roundedPadding = kRoundedLayers;
-  a = std::move(b);
+  adoptIfBetter(a, std::move(b), " (box-cut attempt)", " (rounded padding attempt)");
+}
+
+/// The last resort when Σ_P still fails: regularize more strongly (opt.lastResortRegularize),
+/// the cap of a box-cut level set rounded. 3PQR at 0.5σ: 0.2 left necks that stayed
+/// non-manifold after 10 (and 25) rounds; 0.5 passes in 3 rounds with 700 points.
+void regularizeMore(SurfaceAnalysis& a, const Volume& padded, double iso, const PipelineOptions& opt) {
+  if (a.restricted.report.ok() || opt.lastResortRegularize <= a.regularized) return;
+  const PipelineOptions used = a.sparseFallback.empty() ? opt : fullSampling(opt);
+  const bool rounded = boxCut(padded, iso, opt);
+  SurfaceAnalysis b = analyzeOnce(rounded ? roundedPadding(padded, iso, kRoundedLayers) : padded, iso, used,
+                                  opt.lastResortRegularize);
+  b.roundedPadding = rounded ? kRoundedLayers : 0;
+  adoptIfBetter(a, std::move(b), " (weaker regularization attempt)", " (stronger regularization attempt)");
 }
 
 }  // namespace
@@ -102,6 +128,7 @@ SurfaceAnalysis analyzeSurface(const Volume& padded, double iso, const PipelineO
   SurfaceAnalysis a = sampleSurface(padded, iso, opt);
   fallBackToFullSampling(a, padded, iso, opt);
   roundBoxCutCap(a, padded, iso, opt);
+  regularizeMore(a, padded, iso, opt);
   // The flow and features steps have no inner progress of their own: report their start and end
   // so a terminal shows which step a long run is in and how long it took.
   report(opt.progress, "flow complex", 0.0);

@@ -30,6 +30,10 @@ struct PipelineOptions {
   /// When Σ_P still fails and the level set reaches the map's box: once more with the closing
   /// cap rounded (roundedPadding), kept if its Σ_P passes (SurfaceAnalysis::roundedPadding).
   bool roundBoxCrease = true;
+  /// When Σ_P still fails: once more with this regularizeNearIsovalue fraction (and the rounded
+  /// cap of a box-cut level set), kept if its Σ_P passes; 0: off. Thin necks at near-critical
+  /// samples that 0.2 leaves too thin for any sampling open up (3PQR X-ray map at 0.5σ).
+  double lastResortRegularize = 0.5;
   /// The features read the flow, basins, saddles and the index-1 saddles' counts, never the
   /// stable-manifold patches or blue edges (only `isocurate critical` reports those): off here,
   /// where they were a third of computeFlow on large inputs (GroEL 256: ~3.8 of 10.4 s).
