@@ -107,8 +107,9 @@ Analysis runAnalysis(AnalysisOptions& o) {
                          "(Σ_P failed with the box's right-angled edge; components and genus unchanged)\n",
                  a.result.roundedPadding);
   if (a.result.regularized > PipelineOptions::kAutoRegularize && !o.common.quiet)
-    std::fprintf(stderr, "isocurate: Σ_P passed only with the stronger regularization (%.2g: samples that near the "
-                         "isovalue moved off it; components and genus unchanged)\n", a.result.regularized);
+    std::fprintf(stderr, "isocurate: Σ_P passed only with the stronger regularization (grid samples within %.2g of a "
+                         "crossing jump of the isovalue moved that far off it; components and genus unchanged)\n",
+                 a.result.regularized);
   const SamplingReport& r = a.result.restricted.report;
   if (!r.ok() && !o.common.quiet)
     std::fprintf(stderr, "isocurate: WARNING: %s; features below are computed on a surface that is not what it "
