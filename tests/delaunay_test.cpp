@@ -457,7 +457,8 @@ TEST(RestrictedDelaunay, TopologyIsMatchedComponentByComponent) {
   // samples taken from its vertices (the copy's are refinement points: nearest vertex).
   for (const std::vector<int>& source : {std::vector<int>{}, std::vector<int>{0, 1, 2, 3, 4, 5, -1, -1, -1, -1, -1, -1}}) {
     const detail::TopologyMismatch m =
-        detail::locateTopologyMismatch(rd, iso, triangleComponents(iso), target.components, source, 1.0);
+        detail::locateTopologyMismatch(rd, iso, triangleComponents(iso), target.components, source,
+                                        detail::manifoldComponents(rd.surface), 1.0);
     EXPECT_EQ(m.unmatched, 2);
     EXPECT_EQ(m.lost, 1);
     EXPECT_EQ(m.lostVertices.size(), 6u);  // the second octahedron's
@@ -473,7 +474,8 @@ TEST(RestrictedDelaunay, TopologyIsMatchedComponentByComponent) {
   rdBall.del.points = rdBall.surface.vertices;
   for (int v = 0; v < int(rdBall.surface.vertices.size()); ++v) rdBall.surfaceSample.push_back(v);
   const detail::TopologyMismatch mb =
-      detail::locateTopologyMismatch(rdBall, ball, triangleComponents(ball), analyzeMesh(ball).components, {}, 1.0);
+      detail::locateTopologyMismatch(rdBall, ball, triangleComponents(ball), analyzeMesh(ball).components, {},
+                                      detail::manifoldComponents(rdBall.surface), 1.0);
   EXPECT_EQ(mb.unmatched, 1);
   EXPECT_EQ(std::count(mb.samples.begin(), mb.samples.end(), 1), 6);
   for (std::size_t v = 0; v < ball.vertices.size(); ++v) EXPECT_EQ(mb.samples[v], 0);
@@ -484,7 +486,9 @@ TEST(RestrictedDelaunay, TopologyIsMatchedComponentByComponent) {
   rdOne.surface = one;
   rdOne.del.points = one.vertices;
   rdOne.surfaceSample = {0, 1, 2, 3, 4, 5};
-  EXPECT_EQ(detail::locateTopologyMismatch(rdOne, one, triangleComponents(one), oneTopo.components, {}, 1.0).unmatched, 0);
+  EXPECT_EQ(detail::locateTopologyMismatch(rdOne, one, triangleComponents(one), oneTopo.components, {},
+                                           detail::manifoldComponents(one), 1.0)
+                .unmatched, 0);
 }
 
 // One Σ_P component of the wrong χ: refinement is focused on its vertices within a voxel of
@@ -513,14 +517,14 @@ TEST(RestrictedDelaunay, WrongGenusIsRefinedWhereSamplesAreOffTheSurface) {
   const auto labels = triangleComponents(iso);
   const auto components = analyzeMesh(iso).components;
   auto flagged = [](const detail::TopologyMismatch& mm) { return std::count(mm.samples.begin(), mm.samples.end(), 1); };
-  const detail::TopologyMismatch whole = detail::locateTopologyMismatch(rd, iso, labels, components, {}, 1.0);
+  const detail::TopologyMismatch whole = detail::locateTopologyMismatch(rd, iso, labels, components, {}, detail::manifoldComponents(torus), 1.0);
   EXPECT_EQ(whole.unmatched, 1);
   EXPECT_EQ(flagged(whole), n * m);
   // A sample taken from the octahedron's vertex 0 that Σ_P misses, next to the torus vertex (4, 0, 0).
   rd.del.points.push_back({4.2, 0.1, 0});
   std::vector<int> source(torus.vertices.size(), -1);
   source.push_back(0);
-  const detail::TopologyMismatch focused = detail::locateTopologyMismatch(rd, iso, labels, components, source, 1.0);
+  const detail::TopologyMismatch focused = detail::locateTopologyMismatch(rd, iso, labels, components, source, detail::manifoldComponents(torus), 1.0);
   EXPECT_EQ(focused.unmatched, 1);
   int within = 0;
   for (const Vec3& v : torus.vertices) within += squaredNorm(v - Vec3{4.2, 0.1, 0}) <= 1.0;

@@ -25,13 +25,23 @@ std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, d
 std::vector<double> localFeatureSize(const Mesh& isosurface, const Volume& padded, double iso, double reach,
                                      double voxel);
 
+/// The components of a closed 2-manifold (Σ_P when it passes the manifold check): per vertex its
+/// component, per component its vertices and 2χ = 2V - F (E = 3F/2), from one union-find.
+struct ManifoldComponents {
+  std::vector<int> of;  // per vertex
+  std::vector<int> size, euler2;
+  int count() const { return int(size.size()); }
+};
+ManifoldComponents manifoldComponents(const Mesh& m);
+
 /// Where a closed-manifold Σ_P differs from the isosurface's topology. Every sample lies on the
 /// isosurface (marching-tetrahedra vertices, and crossings of the same PL interpolant), so each
 /// Σ_P component belongs to the isosurface component holding most of its samples: the component
 /// of the marching-tetrahedra vertex a sample was taken from (`sampleSource`, per point of
 /// rd.del, -1 or missing for refinement points), or for a Σ_P component of refinement points only,
 /// of their nearest marching-tetrahedra vertices. An isosurface component is matched when exactly
-/// one Σ_P component belongs to it and their Euler characteristics agree.
+/// one Σ_P component belongs to it and their Euler characteristics agree. `sigma`:
+/// manifoldComponents(rd.surface).
 struct TopologyMismatch {
   std::vector<std::uint8_t> samples;  // per point of rd.del: on a Σ_P component of an unmatched one
   int unmatched = 0;                  // isosurface components not matched
@@ -41,7 +51,8 @@ struct TopologyMismatch {
 TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh& isosurface,
                                         const std::vector<int>& isosurfaceComponent,
                                         const std::vector<ComponentTopology>& components,
-                                        const std::vector<int>& sampleSource, double voxel);
+                                        const std::vector<int>& sampleSource, const ManifoldComponents& sigma,
+                                        double voxel);
 
 /// Samples that Σ_P does not come near: points of rd.del (all on Σ) that are no vertex of Σ_P and
 /// lie farther than `reach` from every vertex of it. Such a sample's Voronoi cell holds part of Σ

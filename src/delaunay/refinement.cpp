@@ -6,7 +6,6 @@
 #include <tuple>
 #include <type_traits>
 
-#include "common/union_find.hpp"
 #include "delaunay/delaunay.hpp"
 #include "delaunay/detail_cgal.hpp"
 #include "delaunay/detail_sampling.hpp"
@@ -31,19 +30,10 @@ auto timed(double& seconds, F&& f) {
   }
 }
 
-/// Components and χ of Σ_P. When every vertex link is one directed cycle (`manifold`, from
-/// checkManifold) the surface is a closed oriented 2-manifold: E = 3F/2, and its edge-connected
-/// components are its vertex-connected ones (the triangles around a vertex form one fan), so a
-/// union-find over the vertices gives what analyzeMesh would.
-std::pair<int, int> surfaceTopology(const Mesh& m, bool manifold) {
-  if (!manifold) {
-    const MeshTopology topo = analyzeMesh(m);
-    return {int(topo.components.size()), topo.euler};
-  }
-  UnionFind uf(m.vertices.size());
-  int components = int(m.vertices.size());
-  for (const auto& t : m.triangles) components -= int(uf.unite(t[0], t[1])) + int(uf.unite(t[1], t[2]));
-  return {components, int(m.vertices.size()) - int(m.triangles.size()) / 2};
+/// Components and χ of a non-manifold Σ_P (a manifold one's come from manifoldComponents).
+std::pair<int, int> nonManifoldTopology(const Mesh& m) {
+  const MeshTopology topo = analyzeMesh(m);
+  return {int(topo.components.size()), topo.euler};
 }
 
 }  // namespace
@@ -109,19 +99,29 @@ RestrictedDelaunay buildRestrictedDelaunay(const Volume& padded, double iso, con
     // had made one, against a component split in two), so equal totals are checked component by
     // component (locateTopologyMismatch), which also says where to refine.
     std::optional<detail::TopologyMismatch> mismatch;
+    // When every vertex link is one directed cycle (checkManifold) Σ_P is a closed oriented
+    // 2-manifold: its edge-connected components are its vertex-connected ones and E = 3F/2, so
+    // one union-find (manifoldComponents) gives what analyzeMesh would, and serves the check.
     auto recordTopology = [&] {
       buildMesh();
-      timed(time.surface, [&] { std::tie(rep.components, rep.euler) = surfaceTopology(rd.surface, rep.closedManifold); });
-      rep.topologyMatches = rep.components == rep.targetComponents && rep.euler == rep.targetEuler;
-      if (!rep.closedManifold) return;
+      if (!rep.closedManifold) {
+        timed(time.surface, [&] { std::tie(rep.components, rep.euler) = nonManifoldTopology(rd.surface); });
+        rep.topologyMatches = rep.components == rep.targetComponents && rep.euler == rep.targetEuler;
+        return;
+      }
+      const detail::ManifoldComponents sigma = timed(time.surface, [&] { return detail::manifoldComponents(rd.surface); });
+      rep.components = sigma.count();
+      rep.euler = 0;
+      for (int e2 : sigma.euler2) rep.euler += e2 / 2;
       timed(time.refinement, [&] {
         if (isosurfaceLabels.empty()) isosurfaceLabels = triangleComponents(isosurface);
-        mismatch =
-            detail::locateTopologyMismatch(rd, isosurface, isosurfaceLabels, target.components, sampleSource, voxel);
+        mismatch = detail::locateTopologyMismatch(rd, isosurface, isosurfaceLabels, target.components, sampleSource,
+                                                  sigma, voxel);
       });
       rep.unmatchedComponents = mismatch->unmatched;
       rep.lostComponents = mismatch->lost;
-      rep.topologyMatches = rep.topologyMatches && mismatch->unmatched == 0;
+      rep.topologyMatches =
+          rep.components == rep.targetComponents && rep.euler == rep.targetEuler && mismatch->unmatched == 0;
     };
     if (rep.closedManifold) recordTopology();
     report(opt.progress, "Delaunay refinement", std::min(1.0, double(round) / opt.maxRounds));

@@ -274,6 +274,47 @@ std::vector<double> localFeatureSize(const Mesh& m, const Volume& padded, double
   return lfs;
 }
 
+namespace {
+
+/// Which of the merged points `unique` (taken from the marching-tetrahedra vertices `source`) the
+/// decimation keeps, as ascending indices into `unique`.
+std::vector<int> decimatedSamples(const Mesh& isosurface, const Volume& padded, double iso, const SamplingOptions& opt,
+                                  double voxel, const std::vector<Vec3>& unique, const std::vector<int>& source) {
+  std::vector<int> kept;
+  const double rmax = opt.decimation * voxel;
+  if (opt.featureSensitivity <= 0) {
+    PoissonFilter sparse(rmax);
+    for (int k = 0; k < int(unique.size()); ++k)
+      if (sparse.tryKeep(unique[k])) kept.push_back(k);
+    return kept;
+  }
+  // Variable-radius Poisson disk: points in increasing radius (dense regions first); a point is
+  // dropped when a kept point lies within the kept point's radius (the smaller of the two), so
+  // narrow regions stay dense right up to their border.
+  if (unique.empty()) return kept;
+  const std::vector<double> lfs = localFeatureSize(isosurface, padded, iso, rmax / opt.featureSensitivity, voxel);
+  std::vector<double> radius(unique.size());
+  for (std::size_t k = 0; k < unique.size(); ++k)
+    radius[k] = lfs[source[k]] < opt.keepBelow * voxel ? 0.0 : std::min(rmax, opt.featureSensitivity * lfs[source[k]]);
+  std::vector<int> order(unique.size());
+  for (int k = 0; k < int(order.size()); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return radius[a] < radius[b]; });
+  // Every kept q has radius[q] <= radius[p], so the search around p needs radius[p] only;
+  // cells fitted to the typical radius keep the candidate lists short.
+  CellGrid grid(std::max(2 * radius[order[order.size() / 2]], 0.5 * rmax));
+  for (int k : order) {
+    const Vec3 p = unique[k];
+    if (!grid.forWithin(p, radius[k], [&](int q) { return squaredNorm(p - unique[q]) >= radius[q] * radius[q]; })) continue;
+    grid.add(grid.key(p), k);
+    kept.push_back(k);
+  }
+  // Back to the marching-tetrahedra order (spatially coherent, deterministic).
+  std::sort(kept.begin(), kept.end());
+  return kept;
+}
+
+}  // namespace
+
 std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, double iso,
                                  const SamplingOptions& opt, double voxel, std::vector<int>* sourceOut) {
   // Merge near-duplicates first: marching-tetrahedra vertices on different grid edges can
@@ -288,44 +329,7 @@ std::vector<Vec3> initialSamples(const Mesh& isosurface, const Volume& padded, d
     if (sourceOut) *sourceOut = std::move(source);
     return unique;
   }
-  const double rmax = opt.decimation * voxel;
-  if (opt.featureSensitivity <= 0) {
-    PoissonFilter sparse(rmax);
-    std::vector<Vec3> kept;
-    if (sourceOut) sourceOut->clear();
-    for (std::size_t k = 0; k < unique.size(); ++k)
-      if (sparse.tryKeep(unique[k])) {
-        kept.push_back(unique[k]);
-        if (sourceOut) sourceOut->push_back(source[k]);
-      }
-    return kept;
-  }
-  // Variable-radius Poisson disk: points in increasing radius (dense regions first); a point is
-  // dropped when a kept point lies within the kept point's radius (the smaller of the two), so
-  // narrow regions stay dense right up to their border.
-  const std::vector<double> lfs = localFeatureSize(isosurface, padded, iso, rmax / opt.featureSensitivity, voxel);
-  std::vector<double> radius(unique.size());
-  for (std::size_t k = 0; k < unique.size(); ++k)
-    radius[k] = lfs[source[k]] < opt.keepBelow * voxel ? 0.0 : std::min(rmax, opt.featureSensitivity * lfs[source[k]]);
-  std::vector<int> order(unique.size());
-  for (int k = 0; k < int(order.size()); ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return radius[a] < radius[b]; });
-  // Every kept q has radius[q] <= radius[p], so the search around p needs radius[p] only;
-  // cells fitted to the typical radius keep the candidate lists short.
-  if (order.empty()) {
-    if (sourceOut) sourceOut->clear();
-    return {};
-  }
-  CellGrid grid(std::max(2 * radius[order[order.size() / 2]], 0.5 * rmax));
-  std::vector<int> kept;
-  for (int k : order) {
-    const Vec3 p = unique[k];
-    if (!grid.forWithin(p, radius[k], [&](int q) { return squaredNorm(p - unique[q]) >= radius[q] * radius[q]; })) continue;
-    grid.add(grid.key(p), k);
-    kept.push_back(k);
-  }
-  // Back to the marching-tetrahedra order (spatially coherent, deterministic).
-  std::sort(kept.begin(), kept.end());
+  const std::vector<int> kept = decimatedSamples(isosurface, padded, iso, opt, voxel, unique, source);
   std::vector<Vec3> out;
   out.reserve(kept.size());
   if (sourceOut) sourceOut->clear();
@@ -725,23 +729,6 @@ std::vector<Vec3> refinementPoints(const RestrictedDelaunay& rd, CellCenters& cc
   return out;
 }
 
-namespace {
-
-/// The component of each vertex from the components of its triangles (-1: in none).
-std::vector<int> vertexComponents(const Mesh& m, const std::vector<int>& triangleLabels) {
-  std::vector<int> out(m.vertices.size(), -1);
-  for (std::size_t t = 0; t < m.triangles.size(); ++t)
-    for (int v : m.triangles[t]) out[v] = triangleLabels[t];
-  return out;
-}
-
-/// The components of a closed 2-manifold (Σ_P when it is checked): per vertex its component,
-/// per component its vertices and 2χ = 2V - F (E = 3F/2), from one union-find.
-struct ManifoldComponents {
-  std::vector<int> of;  // per vertex
-  std::vector<int> size, euler2;
-  int count() const { return int(size.size()); }
-};
 ManifoldComponents manifoldComponents(const Mesh& m) {
   UnionFind uf(m.vertices.size());
   for (const auto& t : m.triangles) uf.unite(t[0], t[1]), uf.unite(t[1], t[2]);
@@ -757,6 +744,16 @@ ManifoldComponents manifoldComponents(const Mesh& m) {
   }
   for (const auto& t : m.triangles) --mc.euler2[mc.of[t[0]]];
   return mc;
+}
+
+namespace {
+
+/// The component of each vertex from the components of its triangles (-1: in none).
+std::vector<int> vertexComponents(const Mesh& m, const std::vector<int>& triangleLabels) {
+  std::vector<int> out(m.vertices.size(), -1);
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    for (int v : m.triangles[t]) out[v] = triangleLabels[t];
+  return out;
 }
 
 /// The isosurface component each Σ_P component belongs to (-1: none near): the majority of its
@@ -852,10 +849,10 @@ std::vector<std::vector<Vec3>> offSurfaceSamples(const RestrictedDelaunay& rd, c
 TopologyMismatch locateTopologyMismatch(const RestrictedDelaunay& rd, const Mesh& isosurface,
                                         const std::vector<int>& isosurfaceComponent,
                                         const std::vector<ComponentTopology>& components,
-                                        const std::vector<int>& sampleSource, double voxel) {
+                                        const std::vector<int>& sampleSource, const ManifoldComponents& sigma,
+                                        double voxel) {
   const std::vector<int> vertexComponent = vertexComponents(isosurface, isosurfaceComponent);
   const Mesh& m = rd.surface;
-  const ManifoldComponents sigma = manifoldComponents(m);
   const std::vector<int> owner = sigmaOwners(rd, sigma, isosurface, vertexComponent, sampleSource, voxel);
   std::vector<int> count(components.size(), 0), euler2(components.size(), 0);
   for (int s = 0; s < sigma.count(); ++s)

@@ -74,11 +74,16 @@ void fallBackToFullSampling(SurfaceAnalysis& a, const Volume& padded, double iso
   a.sparseFallback = std::move(failure);
 }
 
-/// `b`, a retry of the failed analysis `a`, replaces it if its Σ_P passes and the isosurface's
-/// components and χ are unchanged (rounding the cap and regularizing never change them: checked,
-/// not assumed), a's times going first labelled `replaced`; else b's times are appended to a's,
-/// labelled `failed`.
-void adoptIfBetter(SurfaceAnalysis& a, SurfaceAnalysis b, const char* replaced, const char* failed) {
+/// Once more after a failure, on `padded` with the cap rounded or not and with the regularization
+/// `regularize` (the full sampling if the decimated one had failed). The retry replaces `a` if
+/// its Σ_P passes and the isosurface's components and χ are unchanged (rounding the cap and
+/// regularizing never change them: checked, not assumed), a's times going first labelled
+/// `replaced`; else its times are appended to a's, labelled `failed`.
+void retry(SurfaceAnalysis& a, const Volume& padded, double iso, const PipelineOptions& opt, bool rounded,
+           double regularize, const char* replaced, const char* failed) {
+  const PipelineOptions used = a.sparseFallback.empty() ? opt : fullSampling(opt);
+  SurfaceAnalysis b = analyzeOnce(rounded ? roundedPadding(padded, iso, kRoundedLayers) : padded, iso, used, regularize);
+  b.roundedPadding = rounded ? kRoundedLayers : 0;
   const MeshTopology &was = a.isosurfaceTopology, &now = b.isosurfaceTopology;
   const bool better =
       b.restricted.report.ok() && now.components.size() == was.components.size() && now.euler == was.euler;
@@ -103,10 +108,7 @@ bool boxCut(const Volume& padded, double iso, const PipelineOptions& opt) {
 /// Then try once more with the cap rounded; keep that result only if its Σ_P passes.
 void roundBoxCutCap(SurfaceAnalysis& a, const Volume& padded, double iso, const PipelineOptions& opt) {
   if (a.restricted.report.ok() || !boxCut(padded, iso, opt)) return;
-  const PipelineOptions used = a.sparseFallback.empty() ? opt : fullSampling(opt);
-  SurfaceAnalysis b = analyzeOnce(roundedPadding(padded, iso, kRoundedLayers), iso, used, a.regularized);
-  b.roundedPadding = kRoundedLayers;
-  adoptIfBetter(a, std::move(b), " (box-cut attempt)", " (rounded padding attempt)");
+  retry(a, padded, iso, opt, true, a.regularized, " (box-cut attempt)", " (rounded padding attempt)");
 }
 
 /// The last resort when Σ_P still fails: regularize more strongly (opt.lastResortRegularize),
@@ -114,12 +116,8 @@ void roundBoxCutCap(SurfaceAnalysis& a, const Volume& padded, double iso, const 
 /// non-manifold after 10 (and 25) rounds; 0.5 passes in 3 rounds with 700 points.
 void regularizeMore(SurfaceAnalysis& a, const Volume& padded, double iso, const PipelineOptions& opt) {
   if (a.restricted.report.ok() || opt.lastResortRegularize <= a.regularized) return;
-  const PipelineOptions used = a.sparseFallback.empty() ? opt : fullSampling(opt);
-  const bool rounded = boxCut(padded, iso, opt);
-  SurfaceAnalysis b = analyzeOnce(rounded ? roundedPadding(padded, iso, kRoundedLayers) : padded, iso, used,
-                                  opt.lastResortRegularize);
-  b.roundedPadding = rounded ? kRoundedLayers : 0;
-  adoptIfBetter(a, std::move(b), " (weaker regularization attempt)", " (stronger regularization attempt)");
+  retry(a, padded, iso, opt, boxCut(padded, iso, opt), opt.lastResortRegularize, " (weaker regularization attempt)",
+        " (stronger regularization attempt)");
 }
 
 }  // namespace

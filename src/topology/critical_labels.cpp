@@ -189,8 +189,7 @@ RootedTree rootTree(const PaddedGrid& g, const std::vector<std::uint32_t>& nodeV
                            constexpr std::size_t kAhead = 16;
                            auto valueAt = [&](std::size_t q) -> const float& {
                              const auto p = g.coords(nodeVertices[q]);
-                             return g.isPad(p[0], p[1], p[2]) ? g.padValue
-                                                              : g.volume->values[g.volume->index(p[0] - 1, p[1] - 1, p[2] - 1)];
+                             return g.valueRef(p[0], p[1], p[2]);
                            };
                            for (std::size_t q = range.begin(); q != range.end(); ++q) {
                              if (q + kAhead < range.end()) __builtin_prefetch(&valueAt(q + kAhead));

@@ -54,11 +54,12 @@ struct PaddedGrid {
   }
   /// Padded index of the volume's sample (i, j, k).
   std::size_t fromVolume(int i, int j, int k) const { return index(i + 1, j + 1, k + 1); }
-  /// Value at padded coordinates (any in [0, n*)).
-  float value(int i, int j, int k) const {
+  /// Value at padded coordinates (any in [0, n*)), by reference: where it is stored (for prefetches).
+  const float& valueRef(int i, int j, int k) const {
     if (isPad(i, j, k)) return padValue;
-    return volume->at(i - 1, j - 1, k - 1);
+    return volume->values[volume->index(i - 1, j - 1, k - 1)];
   }
+  float value(int i, int j, int k) const { return valueRef(i, j, k); }
   /// World position of padded coordinates.
   Vec3 position(int i, int j, int k) const { return volume->position(i - 1, j - 1, k - 1); }
 };
