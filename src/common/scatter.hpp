@@ -70,8 +70,8 @@ T exclusiveScan(T* a, std::size_t n) {
   });
   return sum[chunks];
 }
-template <class T>
-T exclusiveScan(std::vector<T>& a) {
+template <class T, class Allocator>
+T exclusiveScan(std::vector<T, Allocator>& a) {
   return exclusiveScan(a.data(), a.size());
 }
 

@@ -5,13 +5,16 @@
 #include <utility>
 #include <vector>
 
+#include "common/pages.hpp"
+
 namespace isocurate {
 
-/// std::allocator whose construction without a value leaves the memory as it is, for per-slot
+/// An allocator whose construction without a value leaves the memory as it is, for per-slot
 /// arrays that a parallel loop writes: resize then reserves without a serial fill, and the
 /// pages are first touched (faulted in, which costs more than the writes) by the loop's threads.
+/// Large blocks are mapped huge pages (PagedAllocator).
 template <class T>
-struct UninitializedAllocator : std::allocator<T> {
+struct UninitializedAllocator : PagedAllocator<T> {
   template <class U>
   struct rebind {
     using other = UninitializedAllocator<U>;

@@ -83,35 +83,6 @@ const std::array<std::int8_t, 1 << 14>& linkEulerTable() {
   return table;
 }
 
-// Arrays of this size and up ask for transparent huge pages (the system's THP mode is madvise):
-// the sweeps, the merge and the labels access them at random, and with 4 KiB pages nearly every
-// access also missed the TLB (noisy GroEL 256³ under load: the two sweeps 8.5-8.8 -> 4.9-5.0 CPU
-// s, the merge 0.90 -> 0.62-0.72). Released ranges (releasePages) split the huge pages.
-constexpr std::size_t kHugeFrom = std::size_t(4) << 20;
-
-// Huge-page candidates are mapped in whole 2 MiB units, which Linux aligns to 2 MiB (any other
-// length starts anywhere, leaving a head of 4 KiB pages), and advised up to their last whole
-// huge page: the tail keeps 4 KiB pages, so rounding adds no resident memory (advised to the
-// end, white-noise GroEL 128³ read 41.8 instead of 39.3 B/voxel). GroEL 128³: ct_s 0.153 ->
-// 0.13, the floor's too.
-std::size_t mappedLength(std::size_t bytes) {
-  return bytes >= kHugeFrom ? (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes : bytes;
-}
-
-void* mapPages(std::size_t bytes) {
-  void* p = mmap(nullptr, mappedLength(bytes), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-  if (p == MAP_FAILED) throw std::bad_alloc();
-  if (bytes >= kHugeFrom) adviseHugePages(p, bytes);  // p is aligned: every whole page of the buffer
-  return p;
-}
-void unmapPages(void* p, std::size_t bytes) {
-  if (p) munmap(p, mappedLength(bytes));
-}
-void releasePages(void* p, std::size_t bytes) {
-  const std::size_t page = 4096, end = bytes / page * page;  // whole pages of [p, p + bytes)
-  if (end > 0) madvise(p, end, MADV_DONTNEED);
-}
-
 namespace {
 
 // Stable LSD radix sort of 64-bit words by their high 32 bits (the order key of the value); the
@@ -474,11 +445,11 @@ inline std::uint32_t attachParent(const MergeVertex& a) { return a.up == 0 ? a.j
 //   Σ χ(contours just below) = Σ χ(contours just above) + δ(v),  δ(v) = 2 (1 - χ(UL(v))).
 // The padding is one Outside node whose only arc carries the sphere around the whole box
 // (χ = 2), so its boundary links (not spheres) never enter.
-std::vector<RawArc> mergeTrees(std::size_t n, MergeVertex* m, std::size_t numNodes, NodeSums* sums,
+RawArcs mergeTrees(std::size_t n, MergeVertex* m, std::size_t numNodes, NodeSums* sums,
                                std::uint32_t& last) {
   const auto queue = makeBuffer<std::uint32_t>(n);
   std::size_t tail = initialLeaves(n, m, queue.get());
-  std::vector<RawArc> arcs;
+  RawArcs arcs;
   arcs.reserve(numNodes + 2);  // one arc per node opened, one from the padding: no regrowth
   std::size_t head = 0, remaining = n;
   // The FIFO's consumed front is handed back as the head advances (the queue's pages are
@@ -695,7 +666,7 @@ CriticalSweeps sweepCritical(const PaddedGrid& g, const ProgressFn& progress) {
 
 // The merge records of C' (indexed by join order), with the nodes (by decreasing rank) flagged
 // and numbered; nodeVertices receives their vertices.
-Buffer<MergeVertex> mergeRecords(const CriticalSweeps& sw, bool genusNodes, std::vector<std::uint32_t>& nodeVertices) {
+Buffer<MergeVertex> mergeRecords(const CriticalSweeps& sw, bool genusNodes, NodeVertices& nodeVertices) {
   const std::size_t nc = sw.numCritical, firstPad = nc - sw.numPad;
   auto merge = makeBuffer<MergeVertex>(nc);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nc), [&](const auto& range) {
@@ -812,7 +783,7 @@ struct RankTrees {
 // optionally, regular vertices where the contour's genus changes (δ ≠ 0). nodeVertices
 // receives their vertices.
 Buffer<MergeVertex> rankRecords(const VertexOrder& ord, std::size_t n, const RankTrees& t, bool genusNodes,
-                                std::vector<std::uint32_t>& nodeVertices) {
+                                NodeVertices& nodeVertices) {
   auto isNode = [&](std::size_t r) {
     return r >= ord.numPad && isContourNode(t.up[r], t.down[r], t.linkEuler[r], genusNodes);
   };
@@ -852,7 +823,7 @@ namespace {
 // merge records. `ord` keeps the order (the labels need it). Peak memory is the sweeps' state:
 // order, two sweeps' RankSlots and the trees (23 bytes/sample), then trees, order and records.
 Buffer<MergeVertex> sweepAllSamples(const PaddedGrid& g, bool genusNodes, const ProgressFn& progress,
-                                    VertexOrder& ord, std::vector<std::uint32_t>& nodeVertices) {
+                                    VertexOrder& ord, NodeVertices& nodeVertices) {
   const std::size_t n = g.n;
   ord = sortVertices(g, true);
   auto slotsJ = makeBuffer<RankSlot>(n);  // kUnswept
@@ -940,7 +911,7 @@ double estimateCriticalFraction(const PaddedGrid& g) {
 // Checks the equation left over at the last vertex (Σ of every δ), and if the last vertex is
 // regular, joins the two arcs that met there.
 LastJoin closeLastVertex(MergeVertex* m, std::uint32_t last, const NodeSums* sums,
-                         std::vector<RawArc>& raw) {
+                         RawArcs& raw) {
   if (last == kNone || (m[last].flags & kPad)) return {};
   MergeVertex& ml = m[last];
   if (ml.flags & kNode) {
@@ -968,7 +939,7 @@ LastJoin closeLastVertex(MergeVertex* m, std::uint32_t last, const NodeSums* sum
 }
 
 // Replaces each arc's end vertices by node ids (the padding is the Outside node), upper first.
-void resolveArcEnds(const MergeVertex* m, std::uint32_t outside, std::vector<RawArc>& raw) {
+void resolveArcEnds(const MergeVertex* m, std::uint32_t outside, RawArcs& raw) {
   auto nodeId = [&](std::uint32_t v) { return (m[v].flags & kPad) ? outside : m[v].id; };
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
     for (std::size_t a = range.begin(); a != range.end(); ++a) {
@@ -989,7 +960,7 @@ void resolveArcEnds(const MergeVertex* m, std::uint32_t outside, std::vector<Raw
 // scatter's cursors are the prefix sums themselves, which end as the next node's start), mapped
 // pages handed back when freed, like the node sums' (heap blocks freed around here stayed
 // resident under the labels: noisy GroEL 128³ peaked at 42.8-44 B/voxel, 39.2 with both mapped).
-Buffer<std::uint32_t> arcOrder(const std::vector<RawArc>& raw, std::size_t numNodes) {
+Buffer<std::uint32_t> arcOrder(const RawArcs& raw, std::size_t numNodes) {
   auto newId = makeBuffer<std::uint32_t>(raw.size());
   auto next = makeBuffer<std::uint32_t>(numNodes + 1);  // zero
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
@@ -1019,8 +990,8 @@ Buffer<std::uint32_t> arcOrder(const std::vector<RawArc>& raw, std::size_t numNo
 }
 
 // The arcs by final id, with their Euler characteristics checked.
-void buildArcs(const std::vector<RawArc>& raw, const std::uint32_t* newId, std::size_t kept,
-               std::vector<ContourTreeArc>& arcs) {
+void buildArcs(const RawArcs& raw, const std::uint32_t* newId, std::size_t kept,
+               PagedVector<ContourTreeArc>& arcs) {
   arcs.resize(kept);
   std::atomic<bool> impossible = false;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
@@ -1058,7 +1029,7 @@ NodeKind kindOf(int up, int down) {
 // counters and then sorted: each list ascends by arc id, as a sequential pass would give.
 void buildIncidence(ContourTree& t) {
   const std::size_t nn = t.nodes.size(), na = t.arcs.size();
-  std::vector<int> upCount(nn, 0), downCount(nn, 0);
+  PagedVector<int> upCount(nn, 0), downCount(nn, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, na), [&](const auto& range) {
     for (std::size_t a = range.begin(); a != range.end(); ++a) {
       fetchAdd(upCount[std::size_t(t.arcs[a].lower)]);
@@ -1066,7 +1037,7 @@ void buildIncidence(ContourTree& t) {
     }
   });
   t.adjacencyStart.assign(nn + 1, 0);
-  std::vector<int> downFirst(nn + 1, 0);
+  PagedVector<int> downFirst(nn + 1, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn), [&](const auto& range) {
     for (std::size_t q = range.begin(); q != range.end(); ++q) {
       t.adjacencyStart[q] = upCount[q] + downCount[q];
@@ -1076,7 +1047,7 @@ void buildIncidence(ContourTree& t) {
   exclusiveScan(t.adjacencyStart);
   exclusiveScan(downFirst);
   t.adjacency.assign(std::size_t(t.adjacencyStart[nn]), -1);
-  std::vector<int> upFill(nn, 0);
+  PagedVector<int> upFill(nn, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, na), [&](const auto& range) {
     for (std::size_t a = range.begin(); a != range.end(); ++a) {
       const std::size_t lower = std::size_t(t.arcs[a].lower);
@@ -1121,7 +1092,7 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   const bool onCritical = g.n <= kHeadIndex && (opt.merge == ContourTreeMerge::CriticalSamples ||
                                                 (opt.merge == ContourTreeMerge::Auto &&
                                                  estimateCriticalFraction(g) <= kCriticalMergeMaxFraction));
-  std::vector<std::uint32_t> nodeVertices;
+  NodeVertices nodeVertices;
   CriticalSweeps sweeps;
   VertexOrder order;  // the merge over every sample: rank -> vertex, for the labels
   Buffer<MergeVertex> merge;
@@ -1141,7 +1112,7 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   // heap, they stayed resident under the labels at 128³ (peak +5 B/voxel).
   Buffer<NodeSums> sums = makeBuffer<NodeSums>(nodeVertices.size());
   std::uint32_t last = kNone;
-  std::vector<RawArc> raw = mergeTrees(merged, merge.get(), nodeVertices.size(), sums.get(), last);
+  RawArcs raw = mergeTrees(merged, merge.get(), nodeVertices.size(), sums.get(), last);
   const LastJoin joined = closeLastVertex(merge.get(), last, sums.get(), raw);
   sums.reset();
   report(opt.progress, "contour tree", 0.7);
@@ -1191,7 +1162,7 @@ ContourTree computeContourTree(const Volume& volume, const ContourTreeOptions& o
   if (!onCritical) startOutput();  // after the merge records: here up to half the samples are nodes
   report(opt.progress, "contour tree", 0.8);
   buildArcs(raw, newId.get(), nodeVertices.size(), t.arcs);
-  std::vector<RawArc>().swap(raw);
+  RawArcs().swap(raw);
   newId.reset();
   report(opt.progress, "contour tree", 0.9);
 

@@ -9,7 +9,6 @@
 #include <bit>
 #include <stdexcept>
 
-#include "common/scatter.hpp"
 #include "topology/detail_contour_tree.hpp"
 #include "topology/topology.hpp"
 
@@ -77,53 +76,39 @@ struct RootedTree {
 };
 
 // rootTree's per-node state in its two serial passes: the subtree size, replaced by the next
-// free preorder number among the node's children once the node is numbered; its depth, its jump
-// pointer and that jump's depth (so that the skew-binary rule reads two records, not four).
+// free preorder number among the node's children once the node is numbered; its depth (its
+// child count in the first pass), its jump pointer and that jump's depth (so that the
+// skew-binary rule reads two records, not four).
 struct RootPass {
-  std::uint32_t sizeOrCursor = 1, depth = 0, jump = 0, jumpDepth = 0;
+  std::uint32_t sizeOrCursor = 1, depthOrChildren = 0, jump = 0, jumpDepth = 0;
 };
 
 // The merge peels leaves, and the arc a node opens when it is peeled (raw[a].start before
 // resolveArcEnds) leads towards what is left: rooted at the merge's last node, each node's
 // parent arc is the one it opened (an arc opened at its lower end, `upward`, has its child
 // below), and raw arcs are in peeling order, so every arc comes after the arcs of its child's
-// subtree. Two serial passes in that order and its reverse give subtree sizes, then preorder
-// intervals, depths and jump pointers: no incidence lists, no depth-first search (that search
-// and its counting sort were ~0.15-0.2 s serial at 0.9M nodes, a fifth of the labels). The
-// searches need some root, not a particular one (arcOfRegularVertex walks the tree path
-// a -> lca -> b).
+// subtree. Two serial passes in that order and its reverse give subtree sizes and child counts,
+// then preorder intervals, depths, jump pointers and each child's slot among its parent's links:
+// no incidence lists, no depth-first search (that search and its counting sort were ~0.15-0.2 s
+// serial at 0.9M nodes, a fifth of the labels). The searches need some root, not a particular
+// one (arcOfRegularVertex walks the tree path a -> lca -> b).
 inline std::uint32_t childEnd(const RawArc& r) { return r.upward ? r.end : r.start; }
 inline std::uint32_t parentEnd(const RawArc& r) { return r.upward ? r.start : r.end; }
 
-// The kept arcs grouped by parent node, each node's by raw id: the child links' order.
-// `next`: nn + 1 zeros; `byParent`: nn - 1 entries.
-void arcsByParent(const std::vector<RawArc>& raw, std::size_t nn, RootedTree& t, std::vector<std::uint32_t>& next,
-                  std::vector<std::uint32_t>& byParent) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
-    for (std::size_t a = range.begin(); a != range.end(); ++a)
-      if (!raw[a].dropped) fetchAdd(next[parentEnd(raw[a])]);
-  });
-  const std::uint32_t kept = exclusiveScan(next);
-  if (kept + 1 != nn) throw std::logic_error("contour tree: the labels' tree is not a tree");
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
-    for (std::size_t a = range.begin(); a != range.end(); ++a)
-      if (!raw[a].dropped) byParent[fetchAdd(next[parentEnd(raw[a])])] = std::uint32_t(a);
-  });
-  // Node q's arcs are now [next[q - 1], next[q]).
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn), [&](const auto& range) {
-    for (std::size_t q = range.begin(); q != range.end(); ++q) {
-      const std::uint32_t lo = q == 0 ? 0 : next[q - 1];
-      std::sort(byParent.begin() + lo, byParent.begin() + next[q]);
-      t.node[q].link = lo;
-    }
-  });
-  t.node[nn].link = kept;
-}
+// A child link before its far end's key is known: the child and the arc's final id.
+struct ChildSlot {
+  std::uint32_t child, arc;
+};
 
-// Subtree sizes (peeling order: children first), then, from the root down (reverse order),
-// preorder intervals, depths and Myers' skew-binary jump pointers.
-// `rec`: nn default records.
-void numberTree(const std::vector<RawArc>& raw, std::size_t nn, RootedTree& t, std::vector<RootPass>& rec) {
+// Subtree sizes and child counts (peeling order: children first), then, from the root down
+// (reverse order), preorder intervals, depths, Myers' skew-binary jump pointers, and the child
+// links: t.node[q].link = the first of q's links, which hold its children in raw arc order
+// (slots handed out downwards from the end of q's range, in reverse raw order). Until stop 20
+// the links were grouped by a parallel counting sort with atomic counters beside this pass: it
+// took longer than both passes (band-noise GroEL 128³: 12 ms against 5.4).
+// `rec`: nn default records; `slots`: nn - 1 entries.
+void numberTree(const RawArcs& raw, const std::uint32_t* newId, std::size_t nn, RootedTree& t,
+                PagedVector<RootPass>& rec, PagedVector<ChildSlot>& slots) {
   const std::size_t na = raw.size();
   constexpr std::size_t kAhead = 8;
   std::uint64_t childSum = 0;  // every node but the root is one arc's child
@@ -133,13 +118,18 @@ void numberTree(const std::vector<RawArc>& raw, std::size_t nn, RootedTree& t, s
       __builtin_prefetch(&rec[parentEnd(raw[a + kAhead])]);
     }
     if (const RawArc& r = raw[a]; !r.dropped) {
-      rec[parentEnd(r)].sizeOrCursor += rec[childEnd(r)].sizeOrCursor;
+      RootPass& rp = rec[parentEnd(r)];
+      rp.sizeOrCursor += rec[childEnd(r)].sizeOrCursor;
+      ++rp.depthOrChildren;
       childSum += childEnd(r);
     }
   }
   const std::uint64_t rootId = std::uint64_t(nn) * (nn - 1) / 2 - childSum;
   if (rootId >= nn || rec[rootId].sizeOrCursor != nn)
     throw std::logic_error("contour tree: the labels' tree has no root");
+  std::uint32_t linkEnd = 0;  // node q's links end where q + 1's begin; slots count down from there
+  for (std::size_t q = 0; q < nn; ++q) t.node[q].link = linkEnd += rec[q].depthOrChildren;
+  t.node[nn].link = linkEnd;
   const std::uint32_t root = std::uint32_t(rootId);
   RootedTree::Node& nr = t.node[root];
   nr.tin = 0;
@@ -151,6 +141,7 @@ void numberTree(const std::vector<RawArc>& raw, std::size_t nn, RootedTree& t, s
     if (a >= kAhead && !raw[a - kAhead].dropped) {
       __builtin_prefetch(&rec[childEnd(raw[a - kAhead])]);
       __builtin_prefetch(&rec[parentEnd(raw[a - kAhead])]);
+      __builtin_prefetch(&t.node[parentEnd(raw[a - kAhead])], 1);
     }
     const RawArc& r = raw[a];
     if (r.dropped) continue;
@@ -160,28 +151,28 @@ void numberTree(const std::vector<RawArc>& raw, std::size_t nn, RootedTree& t, s
     rp.sizeOrCursor += size;
     t.node[c].tin = tin;
     t.node[c].tout = tin + size - 1;
+    slots[--t.node[p].link] = {c, newId[a]};
     const RootPass& rj = rec[rp.jump];
-    const bool far = rp.depth - rp.jumpDepth == rp.jumpDepth - rj.jumpDepth;
-    rc = {tin + 1, rp.depth + 1, far ? rj.jump : p, far ? rj.jumpDepth : rp.depth};
+    const bool far = rp.depthOrChildren - rp.jumpDepth == rp.jumpDepth - rj.jumpDepth;
+    rc = {tin + 1, rp.depthOrChildren + 1, far ? rj.jump : p, far ? rj.jumpDepth : rp.depthOrChildren};
     t.climb[c] = {p, rc.jump};
   }
   if (rec[root].sizeOrCursor != nn) throw std::logic_error("contour tree: the labels' tree is not connected");
 }
 
 // `raw`: arc ends are node ids, upper first (resolveArcEnds); newId: final arc ids.
-RootedTree rootTree(const PaddedGrid& g, const std::vector<std::uint32_t>& nodeVertices,
-                    const std::vector<RawArc>& raw, const std::uint32_t* newId) {
+RootedTree rootTree(const PaddedGrid& g, const NodeVertices& nodeVertices,
+                    const RawArcs& raw, const std::uint32_t* newId) {
   const std::size_t nn = nodeVertices.size() + 1;  // and Outside, whose key is 0
   RootedTree t;
   t.node = makeBuffer<RootedTree::Node>(nn + 1);  // zero: a sentinel closing the last node's links
   t.climb = makeBuffer<RootedTree::Climb>(nn);
-  // The serial numbering beside the keys and the links' grouping (other fields of the records).
-  // The temporaries are allocated here, in the calling thread: heap vectors whose pages the arcs
-  // and nodes built after the labels reuse (from a worker's malloc arena they were not reused:
-  // +0.03 s of page faults there).
-  std::vector<RootPass> rec(nn);
-  std::vector<std::uint32_t> next(nn + 1, 0), byParent(nn - 1);
-  tbb::parallel_invoke([&] { numberTree(raw, nn, t, rec); },
+  t.arc = makeBuffer<RootedTree::ArcEnds>(raw.size());
+  t.link = makeBuffer<RootedTree::Link>(nn - 1);
+  // The serial numbering beside the keys (another field of the records).
+  PagedVector<RootPass> rec(nn);
+  PagedVector<ChildSlot> slots(nn - 1);
+  tbb::parallel_invoke([&] { numberTree(raw, newId, nn, t, rec, slots); },
                        [&] {
                          tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodeVertices.size()), [&](const auto& range) {
                            // The nodes are in rank order, scattered over the grid: their values
@@ -196,24 +187,26 @@ RootedTree rootTree(const PaddedGrid& g, const std::vector<std::uint32_t>& nodeV
                              t.node[q].key = simulationKey(valueAt(q), nodeVertices[q]);
                            }
                          });
-                         arcsByParent(raw, nn, t, next, byParent);
                        });
-  t.arc = makeBuffer<RootedTree::ArcEnds>(raw.size());
-  t.link = makeBuffer<RootedTree::Link>(nn - 1);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, raw.size()), [&](const auto& range) {
-    for (std::size_t a = range.begin(); a != range.end(); ++a) {
-      const RawArc& r = raw[a];
-      if (r.dropped) continue;
-      const std::uint32_t c = childEnd(r), p = parentEnd(r);
-      t.node[c].parentKey = t.node[p].key;
-      t.node[c].parentArc = newId[a];
-      t.arc[newId[a]] = {c, p};
-    }
-  });
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn - 1), [&](const auto& range) {
-    for (std::size_t q = range.begin(); q != range.end(); ++q) {
-      const std::uint32_t a = byParent[q], c = childEnd(raw[a]);
-      t.link[q] = {t.node[c].key, t.node[c].tin, t.node[c].tout, newId[a]};
+  // Each child's parent arc and key, each arc's ends and the links' far ends, node by node: the
+  // children are the random accesses, prefetched kAhead links ahead.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nn), [&](const auto& range) {
+    constexpr std::uint32_t kAhead = 8;
+    const std::uint32_t end = t.node[range.end()].link;
+    for (std::uint32_t p = std::uint32_t(range.begin()); p != range.end(); ++p) {
+      const std::uint64_t key = t.node[p].key;
+      for (std::uint32_t q = t.node[p].link; q != t.node[p + 1].link; ++q) {
+        if (q + kAhead < end) {
+          __builtin_prefetch(&t.node[slots[q + kAhead].child], 1);
+          __builtin_prefetch(&t.arc[slots[q + kAhead].arc], 1);
+        }
+        const auto [c, f] = slots[q];
+        RootedTree::Node& nc = t.node[c];
+        nc.parentKey = key;
+        nc.parentArc = f;
+        t.arc[f] = {c, p};
+        t.link[q] = {nc.key, nc.tin, nc.tout, f};
+      }
     }
   });
   return t;
@@ -308,8 +301,8 @@ std::uint32_t arcOfRegularVertex(const RootedTree& t, TreePlace a, TreePlace b, 
 // bricks instead of rows searched as often: 13.7M with 2^16 entries either way.) Since stop 17 the
 // table holds 2^20 pairs in sets of four (one cache line): 7.7M -> 6.0M searches at 256³ (0.70M
 // at 128³, where the pairs outnumber the entries: capacity, not conflicts); label loop 2-5% faster.
-void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std::vector<std::uint32_t>& nodeVertices,
-                         const LastJoin& joined, const std::uint32_t* newId, std::vector<RawArc>& raw,
+void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const NodeVertices& nodeVertices,
+                         const LastJoin& joined, const std::uint32_t* newId, RawArcs& raw,
                          std::uint32_t* label) {
   const Volume& volume = *g.volume;
   const std::uint32_t outside = std::uint32_t(nodeVertices.size());  // the node after the others
@@ -356,10 +349,10 @@ void labelRegularSamples(const PaddedGrid& g, const CriticalHeads& sw, const std
   };
   struct Local {
     Buffer<PairSet> table;  // mapped: huge pages for the random probes
-    std::vector<std::uint32_t> count;  // by final arc id (sized by the raw arcs, which are more)
+    PagedVector<std::uint32_t> count;  // by final arc id (sized by the raw arcs, which are more)
   };
   tbb::enumerable_thread_specific<Local> locals([&] {
-    Local l{makeBuffer<PairSet>(std::size_t(1) << bits), std::vector<std::uint32_t>(raw.size(), 0)};
+    Local l{makeBuffer<PairSet>(std::size_t(1) << bits), PagedVector<std::uint32_t>(raw.size(), 0)};
     std::fill_n(l.table.get(), std::size_t(1) << bits, PairSet{});
     return l;
   });

@@ -7,32 +7,14 @@
 #include <type_traits>
 #include <vector>
 
+#include "common/pages.hpp"
 #include "topology/detail_grid.hpp"
 #include "topology/topology.hpp"
 
 namespace isocurate::detail {
 
-/// Per-vertex arrays straight from the kernel (mmap), without an initializing pass: freeing one
-/// returns its pages at once. Through malloc, arrays of a 128³ grid (8-17 MB) land on the heap
-/// once glibc's dynamic mmap threshold has risen, and freed ones then stay resident: the peak
-/// was 100 bytes/sample there against 64 on 256³ (measured with the contour tree benchmark).
-/// Arrays of 4 MiB and more ask for transparent huge pages (madvise).
-void* mapPages(std::size_t bytes);  // throws std::bad_alloc
-void unmapPages(void* p, std::size_t bytes);
-void releasePages(void* p, std::size_t bytes);  // drops the whole pages of [p, p + bytes); they read as 0
-template <class T>
-struct PageDeleter {
-  std::size_t bytes = 0;
-  void operator()(T* p) const { unmapPages(p, bytes); }
-};
-template <class T>
-using Buffer = std::unique_ptr<T[], PageDeleter<T>>;
-template <class T>
-Buffer<T> makeBuffer(std::size_t n) {
-  static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>);
-  const std::size_t bytes = std::max<std::size_t>(1, n) * sizeof(T);
-  return Buffer<T>(static_cast<T*>(mapPages(bytes)), PageDeleter<T>{bytes});
-}
+using isocurate::Buffer;  // the topology stage's arrays (common/pages.hpp)
+using isocurate::makeBuffer;
 
 /// The simulation-of-simplicity order of the padded grid's vertices: padding first (by index),
 /// then the data by (value, index). order[r] = vertex of rank r (the sweeps need no inverse).
@@ -106,6 +88,10 @@ struct RawArc {
   bool dropped = false;         // joined into another arc at the last vertex
 };
 
+using RawArcs = PagedVector<RawArc>;
+/// The padded vertices of the minimal tree's nodes, by node id.
+using NodeVertices = PagedVector<std::uint32_t>;
+
 /// When the merge's last vertex is regular, the two arcs that met there are one.
 struct LastJoin {
   std::uint32_t dropped = kNone, kept = kNone;
@@ -149,7 +135,7 @@ struct CriticalHeads {
 /// it) and adds the PL-regular samples to their arcs' vertex counts. `raw`: arc ends resolved to
 /// node ids; `nodeVertices`: the nodes' padded vertices (the Outside node's id comes after them).
 void labelRegularSamples(const PaddedGrid& grid, const CriticalHeads& heads,
-                         const std::vector<std::uint32_t>& nodeVertices, const LastJoin& joined,
-                         const std::uint32_t* newId, std::vector<RawArc>& raw, std::uint32_t* label);
+                         const NodeVertices& nodeVertices, const LastJoin& joined,
+                         const std::uint32_t* newId, RawArcs& raw, std::uint32_t* label);
 
 }  // namespace isocurate::detail

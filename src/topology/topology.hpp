@@ -68,16 +68,16 @@ struct ContourTree {
   Mat3 axes{};
   double minValue = 0, maxValue = 0;  // data range
   /// Nodes by decreasing (value, vertex): node 0 is the global maximum, the last is Outside.
-  std::vector<ContourTreeNode> nodes;
+  PagedVector<ContourTreeNode> nodes;
   /// Arcs sorted by (upper, lower). The tree has nodes.size() - 1 arcs.
-  std::vector<ContourTreeArc> arcs;
+  PagedVector<ContourTreeArc> arcs;
   int outside = -1;  // id of the Outside node
   /// Per sample (Volume::index): the arc whose interior holds it, or kNodeLabel | node id.
   /// Empty when not requested. This is the augmented tree's segmentation.
   UninitializedVector<std::uint32_t> vertexLabel;  // every entry written by the labelling: no serial zero-fill
   static constexpr std::uint32_t kNodeLabel = 0x80000000u;
   /// Arcs incident to each node: adjacency[adjacencyStart[n] .. adjacencyStart[n + 1]).
-  std::vector<int> adjacencyStart, adjacency;
+  PagedVector<int> adjacencyStart, adjacency;
 
   std::span<const int> arcsAt(int node) const {
     return {adjacency.data() + adjacencyStart[node],
