@@ -5,8 +5,10 @@
 
 #include "commands.hpp"
 #include "common/error.hpp"
+#include "common/malloc_huge_pages.hpp"
 
 int main(int argc, char** argv) {
+  isocurate::reexecWithMallocHugePages(argv);  // glibc's huge pages for malloc (huge_page_new.cpp)
   CLI::App app{
       "isocurate: topology-based selection and curation of level sets (isosurfaces) of 3D maps "
       "and atomic models"};

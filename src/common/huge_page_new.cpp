@@ -14,11 +14,22 @@
 //
 // Deletes stay the library's (free): libstdc++'s operator delete frees what malloc and
 // aligned_alloc returned, which is what these return.
+//
+// Since stop 20 the CLI also re-executes itself with glibc's tunable (reexecWithMallocHugePages):
+// a 4 KiB fault now costs 10-12 us on this VM (0.23 us per 4 KiB inside a huge page), and the
+// small and middle-sized blocks below this file's threshold (CGAL's cell and vertex blocks, the
+// per-round tables) took ~30k faults in `isocurate critical` on 1EVE: 1.37-1.41 s -> 0.90-1.06
+// s with the tunable, 30.6k -> 7.5-8k faults, peak RSS 130.5 -> 131.9 MB.
+#include <unistd.h>
+
 #include <cstddef>
 #include <cstdlib>
+#include <cstring>
 #include <new>
+#include <string>
 
 #include "common/huge_pages.hpp"
+#include "common/malloc_huge_pages.hpp"
 
 namespace {
 
@@ -43,6 +54,20 @@ void* allocateOrThrow(std::size_t n, std::size_t align) {
 }
 
 }  // namespace
+
+void isocurate::reexecWithMallocHugePages(char** argv) {
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if ((tunables != nullptr && std::strstr(tunables, "glibc.malloc.hugetlb") != nullptr) ||
+      std::getenv("ISOCURATE_NO_REEXEC") != nullptr)
+    return;
+  const std::string old = tunables != nullptr ? tunables : "";
+  const std::string value = old.empty() ? "glibc.malloc.hugetlb=1" : old + ":glibc.malloc.hugetlb=1";
+  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
+  execv("/proc/self/exe", argv);
+  // The exec failed: run on as we are, with the environment as it was.
+  if (tunables != nullptr) setenv("GLIBC_TUNABLES", old.c_str(), 1);
+  else unsetenv("GLIBC_TUNABLES");
+}
 
 void* operator new(std::size_t n) { return allocateOrThrow(n, 0); }
 void* operator new[](std::size_t n) { return allocateOrThrow(n, 0); }
