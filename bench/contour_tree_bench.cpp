@@ -25,25 +25,24 @@
 // over every sample does) and every mapped array asks for transparent huge pages. Since stop 15
 // the C' sweeps touch 4 bytes per vertex too (their heads; the union-find runs over C' indices).
 // Since stop 16 both kinds of sweep read the upper-neighbour masks (see above).
-// Stop 17, on a different VM (AMD EPYC Zen 5, paravirtualized: a page fault costs ~1-2 us, and
-// run-to-run swings of 30% in the floor itself). Idle, minimum of 7 iterations at 128³, 3 at 256³.
-// main: stop 16's (three full runs, eight more of band noise); mid: this stop's states before the
-// aligned buffers (labels' tree numbered in peeling order, 4-way pair table, output beside the
-// labels, the executables' huge pages for heap blocks; five runs); final: with the contour tree's
-// buffers mapped in whole, aligned huge pages (two full runs; the floor gains from it as much):
-//   input              ct_s main   ct_s final  ratio main  ratio mid   ratio final  B/voxel final
-//   GroEL 128³         0.12-0.14   0.12-0.15   1.05-1.33   1.06-1.43   1.16-1.32    22.0
-//   GroEL 256³         0.66-0.83   0.70-0.82   0.94-1.34   0.74-1.10   0.76-0.92    18.3
-//   betaGal 128³       0.19-0.23   0.18-0.19   1.36-1.81   1.27-1.71   1.38-1.43    27.3
-//   betaGal 256³       0.92-1.23   1.04-1.10   0.84-1.22   0.69-1.18   0.77-0.80    18.2
-//   band-noise 128³    0.20-0.27   0.21-0.22   1.32-2.00   1.25-1.54   1.39-1.43    30.4
-//   band-noise 256³    1.67-2.71   1.81-1.86   1.35-1.96   1.11-1.56   1.10-1.18    25.3
-//   noisy GroEL 128³   0.51-0.64   0.46-0.47   3.37-4.16   2.19-3.00   2.87-2.90    39.3
-//   noisy GroEL 256³   4.88-6.13   3.69-3.70   3.26-3.87   1.92-2.69   2.13-2.19    39.1
-// Band noise 256³, phases of the final runs: sort 0.32-0.33, sweeps 0.84-0.87, merge 0.04-0.05,
-// labels 0.61, output 0.03 (main: labels 0.75-1.03, merge 0.10, output 0.05-0.09): the labels'
-// tree 0.21-0.28 -> 0.08-0.12 s, the pair table's searches 7.7M -> 6.0M. Stop 16's figures (other
-// VM) are in bench/HISTORY.md.
+// Stop 20, same VM, whose 4 KiB page faults now cost 10-12 us (0.23 us per 4 KiB inside a huge
+// page): the arrays below 4 MiB (merge records, node sums, arcs, the labels' tree, the output's
+// nodes and arcs, the label array from the heap) took ~9000 faults per band-noise 128³ tree, a
+// third of its time. Since then every array from 256 KiB is mapped in huge pages (common/pages).
+// Idle, minimum of 7 iterations at 128³, 3 at 256³; stop 19: one run of its main alongside;
+// stop 20: three full runs (ranges). The floor gains a little from it too (its degree array).
+//   input              ct_s stop 19  ct_s stop 20  ratio stop 19  ratio stop 20  B/voxel 19 -> 20
+//   GroEL 128³         0.121         0.075-0.099   1.37           0.84-1.15      22.0 -> 27.8
+//   GroEL 256³         0.715         0.51-0.71     0.92           0.66-0.81      18.3 -> 18.2
+//   betaGal 128³       0.213         0.108-0.128   1.60           0.95-1.16      27.3 -> 34.7
+//   betaGal 256³       1.27          0.73-0.84     0.88           0.80-0.86      18.2 -> 18.2
+//   band-noise 128³    0.248         0.122-0.147   1.59           0.98-1.31      30.4 -> 35.9
+//   band-noise 256³    1.82          1.26-1.48     1.16           1.00-1.20      25.3 -> 24.4
+//   noisy GroEL 128³   0.447         0.285-0.304   3.02           2.41-2.50      39.3 -> 39.8
+//   noisy GroEL 256³   3.57          3.10-3.78     1.99           1.91-2.61      39.1 -> 39.1
+// The 128³ peaks rose: the small arrays' last huge pages are rounded up, and mapped arrays no
+// longer reuse heap pages left resident by the previous iteration (which the peak above the
+// level before the call did not count). Stop 17's table and earlier ones: bench/HISTORY.md.
 // Clean maps: C' (padding and non-PL-regular samples) is ~2% of the samples, the trees are built
 // and merged on it; band-noise (6.7%) too, where the labels' tree searches and the two C' sweeps
 // are the cost. White noise (45% of the samples in C'): the merge over every sample on

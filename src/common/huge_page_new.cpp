@@ -5,7 +5,7 @@
 // which anonymous memory gets 4 KiB pages unless asked). What it buys is page faults: the
 // pipeline builds and drops arrays of tens to hundreds of MB per stage (the restricted-Delaunay
 // tables, the flow's cell arrays, the contour tree's nodes and labels), and on the
-// paravirtualized VMs we run on a fault costs ~1-2 us. Same idea as glibc's
+// paravirtualized VMs we run on a fault cost ~1-2 us (10-12 us since stop 20). Same idea as glibc's
 // `glibc.malloc.hugetlb=1` tunable, which can only be set from the environment before the
 // process starts. delaunay_bench, GroEL 256: refine 8.5-10.0 -> 5.2-5.7 s, sampling 2.5-3.1 ->
 // 1.1-1.5 s (CGAL's bare insertion in the same process 16.6-18.1 -> 13.1-13.8 s, so the ratios
