@@ -13,8 +13,10 @@
 #include <vector>
 
 #include "common/bit_count.hpp"
+#include "common/pages.hpp"
 #include "common/rows.hpp"
 #include "common/scatter.hpp"
+#include "common/uninitialized.hpp"
 #include "common/union_find.hpp"
 
 namespace isocurate {
@@ -50,6 +52,36 @@ TEST(ScatterInBlocks, KeepsTheSubsetInIndexOrder) {
         });
     EXPECT_EQ(total, expected.size()) << n;
     EXPECT_EQ(kept, expected) << n;
+  }
+}
+
+// PagedAllocator maps blocks from kMapFrom and takes smaller ones from operator new: a vector
+// growing across that size, and shrinking back, must keep its elements and hand each block back
+// the way it came (a mismatch crashes or corrupts the heap).
+TEST(PagedVector, KeepsItsElementsAcrossTheMappingThreshold) {
+  const std::size_t large = 3 * kMapFrom / sizeof(std::uint32_t) + 12345;  // not a whole huge page
+  PagedVector<std::uint32_t> v;
+  for (std::uint32_t i = 0; i < large; ++i) v.push_back(i * 2654435761u);
+  for (std::uint32_t i = 0; i < large; ++i) ASSERT_EQ(v[i], i * 2654435761u) << i;
+  v.resize(100);
+  v.shrink_to_fit();  // back below the threshold: a heap block
+  for (std::uint32_t i = 0; i < 100; ++i) ASSERT_EQ(v[i], i * 2654435761u);
+  PagedVector<int> zeros(large);  // value-initialized whether mapped or not
+  EXPECT_TRUE(std::all_of(zeros.begin(), zeros.end(), [](int x) { return x == 0; }));
+  UninitializedVector<double> u(large);  // left unset: written by its users
+  std::iota(u.begin(), u.end(), 0.0);
+  EXPECT_EQ(u.back(), double(large - 1));
+}
+
+TEST(Buffer, IsZeroAndReleasedPagesReadAsZeroAgain) {
+  for (std::size_t n : {std::size_t(1000), kMapFrom + 1, 5 * (std::size_t(2) << 20) + 777}) {
+    auto b = makeBuffer<std::uint8_t>(n);
+    EXPECT_TRUE(std::all_of(b.get(), b.get() + n, [](std::uint8_t x) { return x == 0; })) << n;
+    std::fill_n(b.get(), n, std::uint8_t(7));
+    releasePages(b.get(), n);  // the whole 4 KiB pages only
+    const std::size_t whole = n / 4096 * 4096;
+    EXPECT_TRUE(std::all_of(b.get(), b.get() + whole, [](std::uint8_t x) { return x == 0; })) << n;
+    EXPECT_TRUE(std::all_of(b.get() + whole, b.get() + n, [](std::uint8_t x) { return x == 7; })) << n;
   }
 }
 
