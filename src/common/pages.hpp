@@ -4,13 +4,16 @@
 // the host program's malloc (the executables' operator new, huge_page_new.cpp, is a separate,
 // executable-only policy).
 //
-// Why: a 4 KiB page fault is expensive on the paravirtualized VMs we measure on, and a huge page
-// is not. Stop 20, one process faulting 64 MiB: 11.1-12.1 us per 4 KiB page (9.6 for 1 MiB;
-// 4.4-6.2 even when populated in the kernel by MAP_POPULATE / MADV_POPULATE_WRITE) against
-// 0.23-0.34 us per 4 KiB of a huge page (zeroing at ~18 GB/s). Earlier stops measured 1-2 us a
-// fault; from then on ~9000 faults of the arrays below 4 MiB (merge records, node sums, arcs,
-// the labels' tree, output nodes and arcs, the label array) cost band-noise GroEL 128³ about a
-// third of its contour tree time.
+// Why: the contour tree's sweeps, merge and labels access their arrays at random, and with 4 KiB
+// pages nearly every access also missed the TLB (noisy GroEL 256³ under load: the two sweeps
+// 8.5-8.8 -> 4.9-5.0 CPU s, the merge 0.90 -> 0.62-0.72, when arrays from 4 MiB got huge pages).
+// And a 4 KiB page fault is expensive on the paravirtualized VMs we measure on; a huge page is
+// not. Stop 20, one process faulting 64 MiB: 11.1-12.1 us per 4 KiB page (9.6 for 1 MiB; 4.4-6.2
+// even when populated in the kernel by MAP_POPULATE / MADV_POPULATE_WRITE) against 0.23-0.34 us
+// per 4 KiB of a huge page (zeroing at ~18 GB/s). Earlier stops measured 1-2 us a fault; by now
+// ~9000 faults of the arrays below 4 MiB (merge records, node sums, arcs, the labels' tree,
+// output nodes and arcs, the label array) cost band-noise GroEL 128³ about a third of its
+// contour tree time; mapped as below, ~600 faults remain.
 #include <algorithm>
 #include <cstddef>
 #include <memory>

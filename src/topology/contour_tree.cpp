@@ -3,7 +3,6 @@
 // contour each arc carries (Pascucci & Cole-McLaughlin 2003). Two merges give the same tree: on
 // C' (the samples that are not PL-regular; the others labelled in critical_labels.cpp) when C' is
 // sparse, over every sample when it is dense.
-#include <sys/mman.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
@@ -16,7 +15,6 @@
 #include <string>
 #include <vector>
 
-#include "common/huge_pages.hpp"
 #include "common/scatter.hpp"
 #include "common/union_find.hpp"
 #include "topology/detail_contour_tree.hpp"
@@ -445,8 +443,7 @@ inline std::uint32_t attachParent(const MergeVertex& a) { return a.up == 0 ? a.j
 //   Σ χ(contours just below) = Σ χ(contours just above) + δ(v),  δ(v) = 2 (1 - χ(UL(v))).
 // The padding is one Outside node whose only arc carries the sphere around the whole box
 // (χ = 2), so its boundary links (not spheres) never enter.
-RawArcs mergeTrees(std::size_t n, MergeVertex* m, std::size_t numNodes, NodeSums* sums,
-                               std::uint32_t& last) {
+RawArcs mergeTrees(std::size_t n, MergeVertex* m, std::size_t numNodes, NodeSums* sums, std::uint32_t& last) {
   const auto queue = makeBuffer<std::uint32_t>(n);
   std::size_t tail = initialLeaves(n, m, queue.get());
   RawArcs arcs;
