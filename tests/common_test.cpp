@@ -66,10 +66,15 @@ TEST(PagedVector, KeepsItsElementsAcrossTheMappingThreshold) {
   v.resize(100);
   v.shrink_to_fit();  // back below the threshold: a heap block
   for (std::uint32_t i = 0; i < 100; ++i) ASSERT_EQ(v[i], i * 2654435761u);
-  PagedVector<int> zeros(large);  // value-initialized whether mapped or not
+  PagedVector<int> zeros(large, 7);
+  zeros.clear();
+  zeros.resize(large);  // the same mapped block, dirty: value-initialization must write the zeros
   EXPECT_TRUE(std::all_of(zeros.begin(), zeros.end(), [](int x) { return x == 0; }));
-  UninitializedVector<double> u(large);  // left unset: written by its users
+  UninitializedVector<double> u(100);  // a heap block, left unset: written by its users
   std::iota(u.begin(), u.end(), 0.0);
+  u.resize(large);  // moved into a mapped block by the derived allocator, the heap one freed
+  std::iota(u.begin() + 100, u.end(), 100.0);
+  for (std::size_t i = 0; i < 100; ++i) ASSERT_EQ(u[i], double(i));
   EXPECT_EQ(u.back(), double(large - 1));
 }
 

@@ -64,13 +64,13 @@ struct PagedAllocator : std::allocator<T> {
   PagedAllocator(const PagedAllocator<U>&) noexcept {}
   T* allocate(std::size_t n) {
     if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
-    if (n * sizeof(T) >= kMapFrom) return static_cast<T*>(mapPages(n * sizeof(T)));
-    return std::allocator<T>::allocate(n);
+    return mapped(n) ? static_cast<T*>(mapPages(n * sizeof(T))) : std::allocator<T>::allocate(n);
   }
   void deallocate(T* p, std::size_t n) noexcept {
-    if (n * sizeof(T) >= kMapFrom) unmapPages(p, n * sizeof(T));
+    if (mapped(n)) unmapPages(p, n * sizeof(T));
     else std::allocator<T>::deallocate(p, n);
   }
+  static bool mapped(std::size_t n) { return n * sizeof(T) >= kMapFrom; }
   friend bool operator==(const PagedAllocator&, const PagedAllocator&) noexcept { return true; }
 };
 template <class T>

@@ -104,8 +104,9 @@ struct ChildSlot {
 // (reverse order), preorder intervals, depths, Myers' skew-binary jump pointers, and the child
 // links: t.node[q].link = the first of q's links, which hold its children in raw arc order
 // (slots handed out downwards from the end of q's range, in reverse raw order). Until stop 20
-// the links were grouped by a parallel counting sort with atomic counters beside this pass: it
-// took longer than both passes (band-noise GroEL 128³: 12 ms against 5.4).
+// a parallel counting sort with atomic counters grouped them beside this pass, with the keys:
+// that side took 12-19 ms against the numbering's 5.4-8 (band-noise GroEL 128³, with 4 KiB
+// page faults; the labels' tree 23-25 -> 21 ms without it, 6-7 ms once its arrays were mapped).
 // `rec`: nn default records; `slots`: nn - 1 entries.
 void numberTree(const RawArcs& raw, const std::uint32_t* newId, std::size_t nn, RootedTree& t,
                 PagedVector<RootPass>& rec, PagedVector<ChildSlot>& slots) {

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "common/geometry.hpp"
+#include "common/pages.hpp"
 #include "common/progress.hpp"
 #include "common/uninitialized.hpp"
 #include "volume/volume.hpp"
